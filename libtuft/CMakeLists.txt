@@ -1,0 +1,12 @@
+# libtuft: the VTK-free geometry core. Public headers use only the standard library and GLM.
+file(GLOB TUFT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB TUFT_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tuft/*.h)
+
+add_library(tuft_core ${TUFT_CORE_SOURCES} ${TUFT_CORE_HEADERS})
+add_library(tuft::core ALIAS tuft_core)
+target_include_directories(tuft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tuft_core
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads tuft_warnings)
+target_compile_definitions(tuft_core PUBLIC GLM_FORCE_XYZW_ONLY)
+set_target_properties(tuft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

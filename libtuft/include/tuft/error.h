@@ -1,0 +1,30 @@
+#pragma once
+//! \file error.h
+//! The one small exception hierarchy of libtuft. Every message names the thing and the
+//! reason (for project files: the JSON path, e.g. "tufts[3].d: 0 is outside 1..100").
+//! Front ends catch at the edge: the CLI exits 2 on InvalidInput, 1 on any other Error.
+
+#include <stdexcept>
+#include <string>
+
+namespace tuft {
+
+//! Base of every error libtuft throws.
+class Error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+//! The input (a file, a parameter, a mesh) is not acceptable. Nothing was changed.
+class InvalidInput : public Error {
+public:
+  using Error::Error;
+};
+
+//! Reading or writing a file failed for a reason outside the input's content.
+class IoError : public Error {
+public:
+  using Error::Error;
+};
+
+} // namespace tuft

@@ -1,0 +1,11 @@
+# tuft_vtk: the thin bridge from libtuft's plain arrays to VTK (vtkPolyData, readers,
+# writers, offscreen rendering, image comparison). VTK is linked here and nowhere in the core.
+file(GLOB TUFT_VTK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB TUFT_VTK_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tuft/vtk/*.h)
+
+add_library(tuft_vtk ${TUFT_VTK_SOURCES} ${TUFT_VTK_HEADERS})
+add_library(tuft::vtk ALIAS tuft_vtk)
+target_include_directories(tuft_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tuft_vtk PUBLIC tuft::core ${VTK_LIBRARIES} PRIVATE tuft_warnings)
+target_compile_definitions(tuft_vtk PRIVATE TUFT_DEFAULT_DATA_DIR="${TUFT_DATA_DIR}")
+vtk_module_autoinit(TARGETS tuft_vtk MODULES ${VTK_LIBRARIES})
