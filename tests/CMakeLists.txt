@@ -6,11 +6,17 @@ tuft_add_gtest(tuft_unit_tests ${TUFT_UNIT_TESTS} LIBS tuft::core OpenMeshCore L
 
 if(TUFT_BUILD_VTK)
   file(GLOB TUFT_VTK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/*.cpp)
+  # Tests that open a render window get their own binary with the Xvfb fixture.
+  list(FILTER TUFT_VTK_TESTS EXCLUDE REGEX "/test_render\\.cpp$")
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_render.cpp)
+    tuft_add_render_gtest(tuft_render_tests vtk/test_render.cpp LIBS tuft::vtk LABELS vtk render)
+    vtk_module_autoinit(TARGETS tuft_render_tests MODULES ${VTK_LIBRARIES})
+  endif()
   if(TUFT_VTK_TESTS)
     tuft_add_gtest(tuft_vtk_tests ${TUFT_VTK_TESTS} LIBS tuft::vtk OpenMeshCore LABELS vtk)
     vtk_module_autoinit(TARGETS tuft_vtk_tests MODULES ${VTK_LIBRARIES})
   endif()
-  foreach(dir cli screenshots)
+  foreach(dir cli screenshots bench)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

@@ -1,2 +1,122 @@
-// placeholder until the CLI lands
-int main() { return 1; }
+//! \file main.cpp
+//! `tuft`: export, render, inspect and bake hairstyle projects from the command line.
+//! Every failure is one line on stderr, "tuft: <message>", and an exit status: 2 for bad
+//! input (a project, an option), 1 for any other failure, 3 when a rendered picture differs
+//! from its baseline. Outputs are written atomically, so a failure leaves no partial file.
+
+#include "commands.h"
+
+#include "tuft/error.h"
+#include "tuft/vtk/render.h"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <new>
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+int fail(int status, const std::string& message) {
+  std::cerr << "tuft: " << message << "\n";
+  return status;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tuft: export, render, inspect and bake hairstyles made of tufts", "tuft"};
+  app.set_version_flag("--version", std::string("tuft ") + TUFT_VERSION);
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "worker threads for the sweep (0 = all)")
+      ->check(CLI::NonNegativeNumber);
+
+  tuft::cli::ExportOptions exportOptions;
+  CLI::App* exportCommand =
+      app.add_subcommand("export", "sweep the hairstyle and write it as a mesh file");
+  exportCommand->add_option("PROJECT", exportOptions.project, "project file (*.tuft.json)")
+      ->required();
+  exportCommand->add_option("-o,--output", exportOptions.output, "OUT.vtp, .ply, .obj or .stl")
+      ->required();
+
+  tuft::cli::RenderCommandOptions renderOptions;
+  CLI::App* renderCommand =
+      app.add_subcommand("render", "render the hairstyle on its head to a PNG picture");
+  renderCommand->add_option("PROJECT", renderOptions.project, "project file (*.tuft.json)")
+      ->required();
+  renderCommand->add_option("-o,--output", renderOptions.output, "OUT.png")->required();
+  renderCommand->add_option("--size", renderOptions.size, "picture size WIDTHxHEIGHT")
+      ->capture_default_str();
+  renderCommand->add_option("--view", renderOptions.view, "camera position")
+      ->check(CLI::IsMember(tuft::vtk::renderViews()))
+      ->capture_default_str();
+  renderCommand->add_option("--style", renderOptions.style, "hair drawing style")
+      ->check(CLI::IsMember(tuft::vtk::renderStyles()))
+      ->capture_default_str();
+  renderCommand->add_flag("--no-head", renderOptions.noHead, "leave the head out");
+  CLI::Option* baseline =
+      renderCommand->add_option("--baseline", renderOptions.baseline,
+                                "compare with this PNG; exit 3 when it differs or does not exist");
+  renderCommand
+      ->add_option("--threshold", renderOptions.threshold,
+                   "largest accepted comparison error (vtkTesting's legacy metric)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(baseline)
+      ->capture_default_str();
+
+  tuft::cli::InfoOptions infoOptions;
+  CLI::App* infoCommand =
+      app.add_subcommand("info", "print the tuft, fill, point and triangle counts");
+  infoCommand->add_option("PROJECT", infoOptions.project, "project file (*.tuft.json)")->required();
+  infoCommand->add_flag("--json", infoOptions.json, "print one JSON object");
+
+  tuft::cli::BakeOptions bakeOptions;
+  CLI::App* bakeCommand =
+      app.add_subcommand("bake", "replace every fill by the tufts it makes, as plain tufts");
+  bakeCommand->add_option("PROJECT", bakeOptions.project, "project file (*.tuft.json)")->required();
+  bakeCommand->add_option("-o,--output", bakeOptions.output, "OUT.tuft.json")->required();
+
+  // CLI11 would report a misspelt command as a missing one; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    const auto known =
+        app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == word; });
+    if (known.empty()) {
+      return fail(kExitBadInput, "unknown command \"" + word +
+                                     "\"; use export, render, info or bake (see tuft --help)");
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(kExitBadInput, std::string(e.what()) + " (see tuft --help)");
+  }
+
+  try {
+    exportOptions.threads = renderOptions.threads = infoOptions.threads = threads;
+    if (*exportCommand) return tuft::cli::runExport(exportOptions);
+    if (*renderCommand) return tuft::cli::runRender(renderOptions);
+    if (*infoCommand) return tuft::cli::runInfo(infoOptions);
+    if (*bakeCommand) return tuft::cli::runBake(bakeOptions);
+    return fail(kExitBadInput, "no command given (see tuft --help)");
+  } catch (const tuft::InvalidInput& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const tuft::Error& e) {
+    return fail(kExitFailure, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(kExitFailure, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(kExitFailure, std::string("unexpected failure: ") + e.what());
+  }
+}

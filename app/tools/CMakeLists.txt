@@ -2,3 +2,8 @@
 add_executable(tuft-make-head make_head.cpp)
 target_link_libraries(tuft-make-head PRIVATE tuft::vtk tuft_warnings)
 vtk_module_autoinit(TARGETS tuft-make-head MODULES ${VTK_LIBRARIES})
+
+# The program that made data/samples/fig9.tuft.json and anime-bob.tuft.json
+# (run `tuft-make-samples data/samples` to remake them).
+add_executable(tuft-make-samples make_samples.cpp)
+target_link_libraries(tuft-make-samples PRIVATE tuft::vtk tuft_warnings)

@@ -1,11 +1,13 @@
 #include "tuft/sweep.h"
 
+#include "bezier.h"
 #include "tuft/error.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <thread>
 
@@ -21,49 +23,174 @@ Vec3 anyPerpendicular(const Vec3& t) {
   return glm::normalize(axis - glm::dot(axis, t) * t);
 }
 
-struct SampleContext {
-  const Stroke& stroke;
-  ProfileShape profile;
-  double maxDiameter, peak, length;
-  double cosMaxAngle, diameterTolerance;
-  int maxDepth;
-  std::vector<StrokeSample>& out;
+// The first frame of a run: `firstNormal` made perpendicular to the unit tangent.
+Frame startFrame(const Vec3& tangent, const Vec3& firstNormal) {
+  Frame f;
+  f.tangent = tangent;
+  const Vec3 n = firstNormal - glm::dot(firstNormal, f.tangent) * f.tangent;
+  f.normal = glm::length(n) > 1e-9 * (1.0 + glm::length(firstNormal)) ? glm::normalize(n)
+                                                                      : anyPerpendicular(f.tangent);
+  f.binormal = glm::cross(f.tangent, f.normal);
+  return f;
+}
+
+// Double reflection (Wang, Juttler, Zheng, Liu 2008): carries `f` from point(0) along
+// point(1..count-1) with unit tangents tangent(i), handing every frame to store(i, frame).
+// Reflect the frame in the bisecting plane of the chord, then in the plane that takes the
+// reflected tangent onto the next one. Accessors instead of arrays, so that the sweep runs it
+// forwards and backwards over its samples without copying them.
+template <class PointAt, class TangentAt, class Store>
+void carryFrames(std::size_t count, const PointAt& point, const TangentAt& tangent, Frame f,
+                 const Store& store) {
+  if (count == 0) return;
+  store(std::size_t(0), f);
+  for (std::size_t i = 0; i + 1 < count; ++i) {
+    const Vec3 v1 = point(i + 1) - point(i);
+    const double c1 = glm::dot(v1, v1);
+    Vec3 r = f.normal, t = f.tangent;
+    if (c1 > 0.0) {
+      r = r - (2.0 / c1) * glm::dot(v1, r) * v1;
+      t = t - (2.0 / c1) * glm::dot(v1, t) * v1;
+    }
+    const Vec3 next = tangent(i + 1);
+    const Vec3 v2 = next - t;
+    const double c2 = glm::dot(v2, v2);
+    if (c2 > 0.0) r = r - (2.0 / c2) * glm::dot(v2, r) * v2;
+    f.tangent = next;
+    // Re-orthonormalise against rounding drift over long curves.
+    f.normal = glm::normalize(r - glm::dot(r, f.tangent) * f.tangent);
+    f.binormal = glm::cross(f.tangent, f.normal);
+    store(i + 1, f);
+  }
+}
+
+// --- adaptive sampling ----------------------------------------------------------------------
+
+// A sample while the sampler runs: s is the arc length from the start (not yet a fraction),
+// and the profile diameter at s is remembered once computed (negative: not yet).
+struct Node {
+  double t = 0, s = 0, diameter = -1;
+  Vec3 point{0.0}, tangent{0.0};
 };
 
-StrokeSample makeSample(const Stroke& stroke, double t) {
-  StrokeSample sample;
-  sample.t = t;
-  sample.point = strokePoint(stroke, t);
-  sample.tangent = strokeTangent(stroke, t);
-  return sample;
-}
+// Bisects the starting intervals of one stroke where the tangent turns too much or the
+// diameter leaves its linear interpolation. Every interval lies inside one Bezier segment,
+// so points, tangents and arc lengths are evaluated on that segment directly, with the same
+// arithmetic as strokePoint, strokeTangent and strokeLength; and the arc length of every
+// piece is integrated once (a piece's end is known from its parent's split).
+class Sampler {
+public:
+  Sampler(const Stroke& stroke, ProfileShape profile, double maxDiameter, double peak,
+          double length, const SweepOptions& options, std::vector<StrokeSample>& out)
+      : stroke_(stroke), profile_(profile), maxDiameter_(maxDiameter), peak_(peak),
+        length_(length), cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
+        diameterTolerance_(options.radiusTolerance * maxDiameter), maxDepth_(options.maxDepth),
+        out_(out) {}
 
-// Depth-first bisection of [a, b]; appends the samples after a, up to and including b.
-// Arc length is accumulated in s (as a length; normalised by the caller).
-void refine(SampleContext& c, const StrokeSample& a, StrokeSample b, int depth) {
-  const double mid = 0.5 * (a.t + b.t);
-  if (depth < c.maxDepth) {
-    const bool bends = glm::dot(a.tangent, b.tangent) < c.cosMaxAngle;
-    bool widthChanges = false;
-    if (!bends) {
-      const double sMid = (a.s + strokeLength(c.stroke, a.t, mid)) / c.length;
-      const double dMid = profileDiameter(c.profile, sMid, c.maxDiameter, c.peak);
-      const double dA = profileDiameter(c.profile, a.s / c.length, c.maxDiameter, c.peak);
-      const double dB = profileDiameter(c.profile, b.s / c.length, c.maxDiameter, c.peak);
-      widthChanges = std::abs(dMid - 0.5 * (dA + dB)) > c.diameterTolerance;
-    }
-    if (bends || widthChanges) {
-      StrokeSample m = makeSample(c.stroke, mid);
-      m.s = a.s + strokeLength(c.stroke, a.t, mid);
-      refine(c, a, m, depth + 1);
-      b.s = m.s + strokeLength(c.stroke, mid, b.t);
-      refine(c, m, b, depth + 1);
-      return;
+  void run(int minSamplesPerSegment) {
+    Node a = knotNode(stroke_.parameterBegin());
+    push(a);
+    for (std::size_t i = 0; i < stroke_.segments.size(); ++i) {
+      segment_ = &stroke_.segments[i];
+      t0_ = stroke_.knots[i];
+      t1_ = stroke_.knots[i + 1];
+      span_ = t1_ - t0_;
+      for (int k = 1; k <= minSamplesPerSegment; ++k) {
+        const double t = k == minSamplesPerSegment ? t1_ : t0_ + span_ * k / minSamplesPerSegment;
+        // Interior starting samples lie inside the segment; the one on the knot is evaluated
+        // the way strokeTangent does there (on the next segment).
+        refine(last_, k == minSamplesPerSegment ? knotNode(t) : node(t), 0);
+      }
     }
   }
-  b.s = a.s + strokeLength(c.stroke, a.t, b.t);
-  c.out.push_back(b);
-}
+
+private:
+  double u(double t) const { return (t - t0_) / span_; }
+
+  // Arc length between t0 <= t1 of the current segment (strokeLength's value).
+  double length(double ta, double tb) const {
+    return detail::segmentLength(*segment_, u(ta), u(tb));
+  }
+
+  Node segmentNode(double t) const {
+    Node n;
+    n.t = t;
+    const double local = u(t);
+    n.point = detail::bezierPoint(*segment_, local);
+    n.tangent = glm::normalize(detail::bezierDerivative(*segment_, local) / span_);
+    return n;
+  }
+
+  // A sample inside the current segment, or on its end knot.
+  Node node(double t) const { return t < t1_ ? segmentNode(t) : knotNode(t); }
+
+  Node knotNode(double t) const {
+    Node n;
+    n.t = t;
+    n.point = strokePoint(stroke_, t);
+    n.tangent = strokeTangent(stroke_, t);
+    return n;
+  }
+
+  double diameter(Node& n) const {
+    if (n.diameter < 0.0) n.diameter = profileDiameter(profile_, n.s / length_, maxDiameter_, peak_);
+    return n.diameter;
+  }
+
+  void push(const Node& n) {
+    last_ = n;
+    StrokeSample sample;
+    sample.t = n.t;
+    sample.s = n.s;
+    sample.point = n.point;
+    sample.tangent = n.tangent;
+    out_.push_back(sample);
+  }
+
+  // Depth-first bisection of [a, b]; appends the samples after a, up to and including b.
+  // A starting sample b (depth 0) enters with s = 0: its arc length is only integrated once
+  // its interval is accepted, so the width test reads its diameter as 0 there. The sampling
+  // has always worked this way; it is kept so that the samples stay exactly the same.
+  void refine(Node a, Node b, int depth) {
+    const double mid = 0.5 * (a.t + b.t);
+    if (depth < maxDepth_) {
+      const bool bends = glm::dot(a.tangent, b.tangent) < cosMaxAngle_;
+      const double toMid = length(a.t, mid);
+      double midDiameter = -1.0;
+      bool widthChanges = false;
+      if (!bends) {
+        midDiameter = profileDiameter(profile_, (a.s + toMid) / length_, maxDiameter_, peak_);
+        widthChanges =
+            std::abs(midDiameter - 0.5 * (diameter(a) + diameter(b))) > diameterTolerance_;
+      }
+      if (bends || widthChanges) {
+        Node m = node(mid);
+        m.s = a.s + toMid;
+        m.diameter = midDiameter;
+        refine(a, m, depth + 1);
+        b.s = m.s + length(mid, b.t);
+        b.diameter = -1.0;
+        refine(m, b, depth + 1);
+        return;
+      }
+    }
+    // Below the top level, b's arc length was integrated when its parent split.
+    if (depth == 0) {
+      b.s = a.s + length(a.t, b.t);
+      b.diameter = -1.0;
+    }
+    push(b);
+  }
+
+  const Stroke& stroke_;
+  ProfileShape profile_;
+  double maxDiameter_, peak_, length_, cosMaxAngle_, diameterTolerance_;
+  int maxDepth_;
+  std::vector<StrokeSample>& out_;
+  const std::array<Vec3, 4>* segment_ = nullptr;
+  double t0_ = 0, t1_ = 0, span_ = 1;
+  Node last_;
+};
 
 void checkOptions(const SweepOptions& o) {
   if (o.sides < 3 || o.sides > 64)
@@ -76,6 +203,31 @@ void checkOptions(const SweepOptions& o) {
     throw InvalidInput("sweep: minSamplesPerSegment must be in 1..64");
   if (o.maxDepth < 0 || o.maxDepth > 12) throw InvalidInput("sweep: maxDepth must be in 0..12");
 }
+
+// sampleStroke without the option check, into `out` (emptied first).
+void sampleInto(const Stroke& stroke, ProfileShape profile, double maxDiameter, double peak,
+                const SweepOptions& options, std::vector<StrokeSample>& out) {
+  const double length = strokeLength(stroke);
+  if (!(length > 0.0) || !std::isfinite(length)) throw InvalidInput("the stroke has no length");
+  out.clear();
+  out.reserve(stroke.segments.size() * options.minSamplesPerSegment * 4 + 2);
+  Sampler(stroke, profile, maxDiameter, peak, length, options, out)
+      .run(options.minSamplesPerSegment);
+  // Arc length fractions from the accumulated lengths (exactly 0 and 1 at the ends), then the
+  // profile at each.
+  const double total = out.back().s;
+  const double slopeScale = 0.5 / total; // d(radius)/dl = (dD/ds) / 2 / L
+  for (StrokeSample& sample : out) {
+    sample.s = sample.s / total;
+    sample.radius = 0.5 * profileDiameter(profile, sample.s, maxDiameter, peak);
+    sample.radiusSlope = slopeScale * profileSlope(profile, sample.s, maxDiameter, peak);
+  }
+  out.front().s = 0.0;
+  out.back().s = 1.0;
+  out.front().radius = out.back().radius = 0.0;
+}
+
+// --- one tuft ------------------------------------------------------------------------------
 
 // What sweeping one tuft needs before anything is written: its samples and frames.
 struct TuftPlan {
@@ -100,7 +252,7 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   } catch (const InvalidInput& e) {
     throw InvalidInput(who + ": " + e.what());
   }
-  plan.samples = sampleStroke(stroke, tuft.profile, tuft.maxDiameter, tuft.peak, options);
+  sampleInto(stroke, tuft.profile, tuft.maxDiameter, tuft.peak, options, plan.samples);
 
   // The frame starts at the root S_1 (the first point of the second segment), its normal the
   // direction away from H made perpendicular to the tangent there, and is carried by
@@ -109,26 +261,26 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   const std::vector<StrokeSample>& s = plan.samples;
   std::size_t root = 0;
   while (root + 1 < s.size() && s[root].t < stroke.knots[1]) ++root;
-  std::vector<Vec3> points(s.size()), tangents(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) points[i] = s[i].point, tangents[i] = s[i].tangent;
+  std::vector<Frame>& frames = plan.frames;
+  frames.resize(s.size());
   const Vec3 away = tuft.controlPoints.front() - headCenter;
-  std::vector<Frame> forward(rotationMinimizingFrames(
-      std::vector<Vec3>(points.begin() + root, points.end()),
-      std::vector<Vec3>(tangents.begin() + root, tangents.end()), away));
-  std::vector<Vec3> backPoints(points.rbegin() + (s.size() - 1 - root), points.rend());
-  std::vector<Vec3> backTangents(tangents.rbegin() + (s.size() - 1 - root), tangents.rend());
-  for (Vec3& t : backTangents) t = -t;
-  const std::vector<Frame> backward =
-      rotationMinimizingFrames(backPoints, backTangents, forward.front().normal);
-  plan.frames.resize(s.size());
-  for (std::size_t i = 0; i < backward.size(); ++i) {
-    // Undo the reversal: tangent back to the curve's direction; binormal = tangent x normal.
-    Frame fr = backward[i];
-    fr.tangent = -fr.tangent;
-    fr.binormal = glm::cross(fr.tangent, fr.normal);
-    plan.frames[root - i] = fr;
-  }
-  for (std::size_t i = 0; i < forward.size(); ++i) plan.frames[root + i] = forward[i];
+  carryFrames(
+      s.size() - root, [&](std::size_t i) -> const Vec3& { return s[root + i].point; },
+      [&](std::size_t i) -> const Vec3& { return s[root + i].tangent; },
+      startFrame(s[root].tangent, away),
+      [&](std::size_t i, const Frame& fr) { frames[root + i] = fr; });
+  // Backwards with reversed tangents; each frame is turned back to the curve's direction
+  // (binormal = tangent x normal) as it is stored. The root's own frame stays the forward one.
+  carryFrames(
+      root + 1, [&](std::size_t i) -> const Vec3& { return s[root - i].point; },
+      [&](std::size_t i) { return -s[root - i].tangent; },
+      startFrame(-s[root].tangent, frames[root].normal), [&](std::size_t i, const Frame& fr) {
+        if (i == 0) return;
+        Frame& out = frames[root - i];
+        out.tangent = -fr.tangent;
+        out.normal = fr.normal;
+        out.binormal = glm::cross(out.tangent, out.normal);
+      });
 
   const auto rings = static_cast<std::uint32_t>(s.size() - 2);
   const auto sides = static_cast<std::uint32_t>(options.sides);
@@ -136,73 +288,102 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   plan.triangleCount = 2 * rings * sides;
 }
 
+// Per ring vertex j: the direction cos/sin of its angle and its texture coordinate u.
+struct RingTables {
+  std::vector<double> cos, sin;
+  std::vector<float> u;
+  explicit RingTables(int sides) : cos(sides), sin(sides), u(sides) {
+    for (int j = 0; j < sides; ++j) {
+      cos[j] = std::cos(2.0 * kPi * j / sides);
+      sin[j] = std::sin(2.0 * kPi * j / sides);
+      u[j] = float(double(j) / sides);
+    }
+  }
+};
+
 // Writes one planned tuft at the given offsets of arrays already sized for it.
-void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const SweepOptions& options,
-               const std::vector<double>& cosTable, const std::vector<double>& sinTable,
+void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables& tables,
                std::uint32_t firstVertex, std::uint32_t firstTriangle, HairMesh& out) {
   const std::vector<StrokeSample>& s = plan.samples;
   const std::size_t last = s.size() - 1;
-  const int sides = options.sides;
-  std::uint32_t v = firstVertex;
-  auto put = [&](const Vec3& position, const Vec3& normal, double u, const StrokeSample& sample) {
-    out.positions[v] = glm::vec3(position);
-    out.normals[v] = glm::vec3(normal);
-    out.texCoords[v] = glm::vec2(float(u), float(sample.s));
-    out.radius[v] = float(sample.radius);
-    out.arcFraction[v] = float(sample.s);
-    out.vertexTuft[v] = tuft.id;
-    ++v;
+  const auto sides = static_cast<std::uint32_t>(tables.cos.size());
+  glm::vec3* position = out.positions.data() + firstVertex;
+  glm::vec3* normal = out.normals.data() + firstVertex;
+  glm::vec2* texCoord = out.texCoords.data() + firstVertex;
+  float* radius = out.radius.data() + firstVertex;
+  float* arcFraction = out.arcFraction.data() + firstVertex;
+  std::int32_t* vertexTuft = out.vertexTuft.data() + firstVertex;
+
+  auto apex = [&](const StrokeSample& sample, const Vec3& direction) {
+    *position++ = glm::vec3(sample.point);
+    *normal++ = glm::vec3(direction);
+    *texCoord++ = glm::vec2(0.5f, float(sample.s));
+    *radius++ = float(sample.radius);
+    *arcFraction++ = float(sample.s);
   };
-  put(s[0].point, -plan.frames[0].tangent, 0.5, s[0]); // root apex
+  apex(s[0], -plan.frames[0].tangent);
   for (std::size_t k = 1; k < last; ++k) {
     const Frame& fr = plan.frames[k];
-    for (int j = 0; j < sides; ++j) {
-      const Vec3 radial = cosTable[j] * fr.normal + sinTable[j] * fr.binormal;
+    const StrokeSample& sample = s[k];
+    const float v = float(sample.s), r = float(sample.radius);
+    for (std::uint32_t j = 0; j < sides; ++j) {
+      const Vec3 radial = tables.cos[j] * fr.normal + tables.sin[j] * fr.binormal;
       // Outward normal of a tube whose radius changes along it: tilted against the tangent
       // by the slope dr/dl.
-      const Vec3 normal = glm::normalize(radial - s[k].radiusSlope * fr.tangent);
-      put(s[k].point + s[k].radius * radial, normal, double(j) / sides, s[k]);
+      position[j] = glm::vec3(sample.point + sample.radius * radial);
+      normal[j] = glm::vec3(glm::normalize(radial - sample.radiusSlope * fr.tangent));
+      texCoord[j] = glm::vec2(tables.u[j], v);
+      radius[j] = r;
+      arcFraction[j] = v;
     }
+    position += sides, normal += sides, texCoord += sides, radius += sides, arcFraction += sides;
   }
-  put(s[last].point, plan.frames[last].tangent, 0.5, s[last]); // tip apex
+  apex(s[last], plan.frames[last].tangent);
+  std::fill_n(vertexTuft, plan.vertexCount, tuft.id);
 
-  const auto M = static_cast<std::uint32_t>(sides);
+  // Rings k = 0..rings-1 start at firstVertex + 1 + k M; the index after j wraps to 0.
+  const std::uint32_t M = sides;
   const auto rings = static_cast<std::uint32_t>(last - 1);
   const std::uint32_t rootApex = firstVertex, tipApex = firstVertex + 1 + rings * M;
-  auto ring = [&](std::uint32_t k, std::uint32_t j) { return firstVertex + 1 + k * M + (j % M); };
   std::uint32_t* tri = out.triangles.data() + 3 * std::size_t(firstTriangle);
-  auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  auto emit = [&tri](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     tri[0] = a, tri[1] = b, tri[2] = c;
     tri += 3;
   };
-  for (std::uint32_t j = 0; j < M; ++j) emit(rootApex, ring(0, j + 1), ring(0, j));
-  for (std::uint32_t k = 0; k + 1 < rings; ++k)
+  const std::uint32_t firstRing = firstVertex + 1;
+  for (std::uint32_t j = 0; j < M; ++j)
+    emit(rootApex, firstRing + (j + 1 == M ? 0 : j + 1), firstRing + j);
+  for (std::uint32_t k = 0; k + 1 < rings; ++k) {
+    const std::uint32_t here = firstRing + k * M, next = here + M;
     for (std::uint32_t j = 0; j < M; ++j) {
-      emit(ring(k, j), ring(k, j + 1), ring(k + 1, j + 1));
-      emit(ring(k, j), ring(k + 1, j + 1), ring(k + 1, j));
+      const std::uint32_t j1 = j + 1 == M ? 0 : j + 1;
+      emit(here + j, here + j1, next + j1);
+      emit(here + j, next + j1, next + j);
     }
-  for (std::uint32_t j = 0; j < M; ++j) emit(ring(rings - 1, j), ring(rings - 1, j + 1), tipApex);
+  }
+  const std::uint32_t lastRing = firstRing + (rings - 1) * M;
+  for (std::uint32_t j = 0; j < M; ++j)
+    emit(lastRing + j, lastRing + (j + 1 == M ? 0 : j + 1), tipApex);
   std::fill_n(out.triangleTuft.begin() + firstTriangle, plan.triangleCount, tuft.id);
 }
 
-void resizeMesh(HairMesh& out, std::size_t vertices, std::size_t triangles) {
-  out.positions.resize(vertices);
-  out.normals.resize(vertices);
-  out.texCoords.resize(vertices);
-  out.radius.resize(vertices);
-  out.arcFraction.resize(vertices);
-  out.vertexTuft.resize(vertices);
-  out.triangles.resize(3 * triangles);
-  out.triangleTuft.resize(triangles);
+// Resizes an array whose every element is about to be overwritten. Growing past the capacity
+// drops the old content first, so that it is not copied into the new allocation; within the
+// capacity only the added tail is value-initialised.
+template <class T> void resizeForOverwrite(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) v.clear();
+  v.resize(n);
 }
 
-void angleTables(int sides, std::vector<double>& c, std::vector<double>& s) {
-  c.resize(sides);
-  s.resize(sides);
-  for (int j = 0; j < sides; ++j) {
-    c[j] = std::cos(2.0 * kPi * j / sides);
-    s[j] = std::sin(2.0 * kPi * j / sides);
-  }
+void resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangles) {
+  resizeForOverwrite(out.positions, vertices);
+  resizeForOverwrite(out.normals, vertices);
+  resizeForOverwrite(out.texCoords, vertices);
+  resizeForOverwrite(out.radius, vertices);
+  resizeForOverwrite(out.arcFraction, vertices);
+  resizeForOverwrite(out.vertexTuft, vertices);
+  resizeForOverwrite(out.triangles, 3 * triangles);
+  resizeForOverwrite(out.triangleTuft, triangles);
 }
 
 // Runs body(begin, end) over [0, count) split into contiguous chunks, one per thread.
@@ -234,43 +415,8 @@ std::vector<StrokeSample> sampleStroke(const Stroke& stroke, ProfileShape profil
                                        double maxDiameter, double peak,
                                        const SweepOptions& options) {
   checkOptions(options);
-  const double length = strokeLength(stroke);
-  if (!(length > 0.0) || !std::isfinite(length))
-    throw InvalidInput("the stroke has no length");
   std::vector<StrokeSample> out;
-  out.reserve(stroke.segments.size() * options.minSamplesPerSegment * 4 + 2);
-  SampleContext c{stroke,
-                  profile,
-                  maxDiameter,
-                  peak,
-                  length,
-                  std::cos(options.maxAngleDegrees * kPi / 180.0),
-                  options.radiusTolerance * maxDiameter,
-                  options.maxDepth,
-                  out};
-  StrokeSample a = makeSample(stroke, stroke.parameterBegin());
-  out.push_back(a);
-  for (std::size_t i = 0; i < stroke.segments.size(); ++i) {
-    const double t0 = stroke.knots[i], t1 = stroke.knots[i + 1];
-    for (int k = 1; k <= options.minSamplesPerSegment; ++k) {
-      const double t = k == options.minSamplesPerSegment
-                           ? t1
-                           : t0 + (t1 - t0) * k / options.minSamplesPerSegment;
-      refine(c, out.back(), makeSample(stroke, t), 0);
-    }
-  }
-  // Arc length fractions from the accumulated lengths (exactly 0 and 1 at the ends), then the
-  // profile at each.
-  const double total = out.back().s;
-  const double slopeScale = 0.5 / total; // d(radius)/dl = (dD/ds) / 2 / L
-  for (StrokeSample& sample : out) {
-    sample.s = sample.s / total;
-    sample.radius = 0.5 * profileDiameter(profile, sample.s, maxDiameter, peak);
-    sample.radiusSlope = slopeScale * profileSlope(profile, sample.s, maxDiameter, peak);
-  }
-  out.front().s = 0.0;
-  out.back().s = 1.0;
-  out.front().radius = out.back().radius = 0.0;
+  sampleInto(stroke, profile, maxDiameter, peak, options, out);
   return out;
 }
 
@@ -279,34 +425,11 @@ std::vector<Frame> rotationMinimizingFrames(const std::vector<Vec3>& points,
                                             const Vec3& firstNormal) {
   std::vector<Frame> frames(points.size());
   if (points.empty()) return frames;
-  Frame f;
-  f.tangent = tangents[0];
-  Vec3 n = firstNormal - glm::dot(firstNormal, f.tangent) * f.tangent;
-  f.normal = glm::length(n) > 1e-9 * (1.0 + glm::length(firstNormal)) ? glm::normalize(n)
-                                                                      : anyPerpendicular(f.tangent);
-  f.binormal = glm::cross(f.tangent, f.normal);
-  frames[0] = f;
-  // Double reflection (Wang, Juttler, Zheng, Liu 2008): reflect the frame in the bisecting
-  // plane of the chord, then in the plane that takes the reflected tangent onto the next one.
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Frame& a = frames[i];
-    const Vec3 v1 = points[i + 1] - points[i];
-    const double c1 = glm::dot(v1, v1);
-    Vec3 r = a.normal, t = a.tangent;
-    if (c1 > 0.0) {
-      r = r - (2.0 / c1) * glm::dot(v1, r) * v1;
-      t = t - (2.0 / c1) * glm::dot(v1, t) * v1;
-    }
-    const Vec3 v2 = tangents[i + 1] - t;
-    const double c2 = glm::dot(v2, v2);
-    if (c2 > 0.0) r = r - (2.0 / c2) * glm::dot(v2, r) * v2;
-    Frame b;
-    b.tangent = tangents[i + 1];
-    // Re-orthonormalise against rounding drift over long curves.
-    b.normal = glm::normalize(r - glm::dot(r, b.tangent) * b.tangent);
-    b.binormal = glm::cross(b.tangent, b.normal);
-    frames[i + 1] = b;
-  }
+  carryFrames(
+      points.size(), [&](std::size_t i) -> const Vec3& { return points[i]; },
+      [&](std::size_t i) -> const Vec3& { return tangents[i]; },
+      startFrame(tangents[0], firstNormal),
+      [&](std::size_t i, const Frame& f) { frames[i] = f; });
   return frames;
 }
 
@@ -315,12 +438,19 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   checkOptions(options);
   TuftPlan plan;
   planTuft(tuft, headCenter, f, options, plan);
-  std::vector<double> cosTable, sinTable;
-  angleTables(options.sides, cosTable, sinTable);
   const auto firstVertex = static_cast<std::uint32_t>(out.vertexCount());
   const auto firstTriangle = static_cast<std::uint32_t>(out.triangleCount());
-  resizeMesh(out, out.vertexCount() + plan.vertexCount, out.triangleCount() + plan.triangleCount);
-  writeTuft(tuft, plan, options, cosTable, sinTable, firstVertex, firstTriangle, out);
+  const std::size_t vertices = out.vertexCount() + plan.vertexCount;
+  const std::size_t triangles = out.triangleCount() + plan.triangleCount;
+  out.positions.resize(vertices);
+  out.normals.resize(vertices);
+  out.texCoords.resize(vertices);
+  out.radius.resize(vertices);
+  out.arcFraction.resize(vertices);
+  out.vertexTuft.resize(vertices);
+  out.triangles.resize(3 * triangles);
+  out.triangleTuft.resize(triangles);
+  writeTuft(tuft, plan, RingTables(options.sides), firstVertex, firstTriangle, out);
   out.tufts.push_back({tuft.id, firstVertex, plan.vertexCount, firstTriangle, plan.triangleCount,
                        tuft.color});
 }
@@ -328,11 +458,17 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
 void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
                     const SweepOptions& options, HairMesh& out) {
   checkOptions(options);
-  out.clear();
+  // `out` is not cleared before the work: every element is overwritten, so arrays that keep
+  // their size are not written twice. On an error it is left empty, as if it had been.
   std::vector<TuftPlan> plans(tufts.size());
-  parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) planTuft(tufts[i], headCenter, f, options, plans[i]);
-  });
+  try {
+    parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) planTuft(tufts[i], headCenter, f, options, plans[i]);
+    });
+  } catch (...) {
+    out.clear();
+    throw;
+  }
   std::size_t vertices = 0, triangles = 0;
   out.tufts.resize(tufts.size());
   for (std::size_t i = 0; i < tufts.size(); ++i) {
@@ -341,15 +477,16 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
     vertices += plans[i].vertexCount;
     triangles += plans[i].triangleCount;
   }
-  if (vertices > 0xffffffffu / 2 || 3 * triangles > 0xffffffffu)
+  if (vertices > 0xffffffffu / 2 || 3 * triangles > 0xffffffffu) {
+    out.clear();
     throw InvalidInput("the hairstyle is too large for 32-bit indices");
-  resizeMesh(out, vertices, triangles);
-  std::vector<double> cosTable, sinTable;
-  angleTables(options.sides, cosTable, sinTable);
+  }
+  resizeForOverwrite(out, vertices, triangles);
+  const RingTables tables(options.sides);
   parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      writeTuft(tufts[i], plans[i], options, cosTable, sinTable, out.tufts[i].firstVertex,
-                out.tufts[i].firstTriangle, out);
+      writeTuft(tufts[i], plans[i], tables, out.tufts[i].firstVertex, out.tufts[i].firstTriangle,
+                out);
   });
 }
 

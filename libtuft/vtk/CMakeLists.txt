@@ -9,3 +9,8 @@ target_include_directories(tuft_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tuft_vtk PUBLIC tuft::core ${VTK_LIBRARIES} PRIVATE tuft_warnings)
 target_compile_definitions(tuft_vtk PRIVATE TUFT_DEFAULT_DATA_DIR="${TUFT_DATA_DIR}")
 vtk_module_autoinit(TARGETS tuft_vtk MODULES ${VTK_LIBRARIES})
+# The bundled heads' metadata (data/heads/<name>.json) is read in head_io.cpp.
+target_link_libraries(tuft_vtk PRIVATE nlohmann_json::nlohmann_json)
+# render.cpp opens the X display itself before VTK would abort without one.
+find_package(X11 REQUIRED)
+target_link_libraries(tuft_vtk PRIVATE X11::X11)

@@ -44,6 +44,11 @@ double elevationStep(int density);
 //! (phi <= 0 with -5/6 pi < theta < -1/6 pi), not below the nape (phi <= -pi/3).
 bool hairGrows(double theta, double phi);
 
+//! `count` points (>= 2) spaced evenly by arc length along the polygon through `points`
+//! (>= 2), its first and last points kept: how T_A and T_B are brought to one point count
+//! when Fill::resample is set.
+std::vector<Vec3> resampleByArcLength(const std::vector<Vec3>& points, std::size_t count);
+
 //! What one fill makes. Generated tufts have ids 0 (numbered by the caller) and `fill` set.
 struct FillResult {
   std::vector<Tuft> around; //!< W_1..W_N (4.1)

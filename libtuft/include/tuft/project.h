@@ -97,11 +97,16 @@ Project loadProject(const std::string& path);
 std::string serializeProject(const Project& project);
 
 //! Writes the project atomically: a temporary file in the same folder, flushed, then
-//! renamed over `path`. On failure (IoError) the old file is untouched.
+//! renamed over `path`. On failure (IoError) the old file is untouched. The project is
+//! validated first (validateProject without file checks): InvalidInput, and nothing written,
+//! when it would not load again.
 void saveProject(const Project& project, const std::string& path);
 
-//! Checks every rule that parseProject checks, on an in-memory project (for editors).
-void validateProject(const Project& project, const std::string& source = "project");
+//! Checks every rule that parseProject checks, on an in-memory project (for editors), with
+//! the same messages. `baseDir` as for parseProject (empty: head.path is checked only
+//! lexically).
+void validateProject(const Project& project, const std::string& source = "project",
+                     const std::string& baseDir = "");
 
 //! The sweep input of one user tuft under the project's settings.
 TuftGeometry tuftGeometry(const Tuft& tuft, const ProjectSettings& settings);

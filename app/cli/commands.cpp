@@ -1,0 +1,229 @@
+#include "commands.h"
+
+#include "tuft/error.h"
+#include "tuft/hairstyle.h"
+#include "tuft/project.h"
+#include "tuft/vtk/head_io.h"
+#include "tuft/vtk/render.h"
+#include "tuft/vtk/scene.h"
+#include "tuft/vtk/writers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace tuft::cli {
+
+namespace {
+
+// Fails before any work is done when the output could not be written anyway.
+void checkOutputFolder(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder =
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw IoError("cannot write " + path + ": folder " + folder.string() + " does not exist");
+  }
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::string formatNumber(double value, int precision) {
+  std::ostringstream out;
+  out << std::setprecision(precision) << value;
+  return out.str();
+}
+
+std::string headDescription(const HeadReference& head) {
+  return head.builtin.empty() ? "file " + head.path : "builtin " + head.builtin;
+}
+
+} // namespace
+
+void parseSize(const std::string& text, const std::string& what, int& width, int& height) {
+  const std::size_t x = text.find_first_of("xX");
+  auto isNumber = [](const std::string& s) {
+    return !s.empty() && s.size() <= 6 &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  if (x == std::string::npos || !isNumber(text.substr(0, x)) || !isNumber(text.substr(x + 1))) {
+    throw InvalidInput(what + " \"" + text + "\": expected WIDTHxHEIGHT in pixels, e.g. 800x600");
+  }
+  width = std::stoi(text.substr(0, x));
+  height = std::stoi(text.substr(x + 1));
+  if (width < 1 || height < 1 || width > 8192 || height > 8192) {
+    throw InvalidInput(what + " \"" + text + "\": each side must be 1..8192 pixels");
+  }
+}
+
+ExitStatus runExport(const ExportOptions& options) {
+  // Check what costs nothing before sweeping the whole hairstyle.
+  const std::vector<std::string> formats = vtk::hairFormats();
+  if (std::find(formats.begin(), formats.end(), lowerExtension(options.output)) == formats.end()) {
+    std::string list;
+    for (const std::string& f : formats) list += (list.empty() ? "" : ", ") + f;
+    throw InvalidInput(options.output + ": unknown file type \"" + lowerExtension(options.output) +
+                       "\"; supported: " + list);
+  }
+  checkOutputFolder(options.output);
+  const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
+  vtk::writeHair(scene.mesh, options.output, scene.project.name);
+  std::cout << "wrote " << options.output << ": " << scene.hairstyle.tufts.size() << " tufts, "
+            << scene.mesh.vertexCount() << " points, " << scene.mesh.triangleCount()
+            << " triangles\n";
+  return 0;
+}
+
+ExitStatus runRender(const RenderCommandOptions& options) {
+  vtk::RenderOptions render;
+  parseSize(options.size, "--size", render.width, render.height);
+  render.view = options.view;
+  render.style = options.style;
+  render.showHead = !options.noHead;
+  checkOutputFolder(options.output);
+
+  const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
+  std::string why;
+  if (!vtk::displayAvailable(&why)) throw IoError("cannot render " + options.project + ": " + why);
+  vtkSmartPointer<vtkImageData> image = vtk::renderHairstyle(scene.head, scene.mesh, render);
+  vtk::writePng(image, options.output);
+  std::cout << "wrote " << options.output << " (" << render.width << "x" << render.height << ", "
+            << render.view << ")\n";
+  if (options.baseline.empty()) return 0;
+
+  std::error_code ec;
+  if (!std::filesystem::exists(options.baseline, ec)) {
+    std::cerr << "tuft: no baseline " << options.baseline << "; the rendered picture is at "
+              << options.output << "\n";
+    return 3;
+  }
+  const vtk::ImageComparison comparison =
+      vtk::compareImages(image, options.baseline, options.threshold);
+  const std::string sizes = "picture " + std::to_string(comparison.width) + "x" +
+                            std::to_string(comparison.height) + ", baseline " +
+                            std::to_string(comparison.baselineWidth) + "x" +
+                            std::to_string(comparison.baselineHeight);
+  const bool sameSize = comparison.width == comparison.baselineWidth &&
+                        comparison.height == comparison.baselineHeight;
+  std::cout << "compared with " << options.baseline << ": error "
+            << (sameSize ? formatNumber(comparison.error, 6) : std::string("n/a")) << ", threshold "
+            << formatNumber(comparison.threshold, 6) << ", " << sizes << ": "
+            << (comparison.passed ? "passed" : "FAILED") << "\n";
+  if (comparison.passed) return 0;
+  if (!sameSize) {
+    std::cerr << "tuft: " << options.output << " and baseline " << options.baseline
+              << " differ in size (" << sizes << ")\n";
+  } else {
+    std::cerr << "tuft: " << options.output << " differs from baseline " << options.baseline
+              << ": error " << formatNumber(comparison.error, 6) << " > threshold "
+              << formatNumber(comparison.threshold, 6) << " (" << sizes << ")\n";
+  }
+  return 3;
+}
+
+ExitStatus runInfo(const InfoOptions& options) {
+  const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
+  const Project& project = scene.project;
+  const Bounds bounds = scene.mesh.bounds();
+
+  if (options.json) {
+    nlohmann::ordered_json out;
+    out["file"] = options.project;
+    out["name"] = project.name;
+    out["head"] = {{"builtin", project.head.builtin},
+                   {"path", project.head.path},
+                   {"name", scene.head.name},
+                   {"center", {scene.head.center.x, scene.head.center.y, scene.head.center.z}}};
+    out["userTufts"] = project.tufts.size();
+    nlohmann::ordered_json fills = nlohmann::ordered_json::array();
+    for (const FillSummary& fill : scene.hairstyle.fills) {
+      const Fill* source = project.findFill(fill.fillId);
+      fills.push_back({{"id", fill.fillId},
+                       {"name", source ? source->name : std::string()},
+                       {"around", fill.around},
+                       {"crown", fill.crown},
+                       {"neck", fill.neck}});
+    }
+    out["fills"] = fills;
+    out["totalTufts"] = scene.hairstyle.tufts.size();
+    out["points"] = scene.mesh.vertexCount();
+    out["triangles"] = scene.mesh.triangleCount();
+    if (bounds.empty()) {
+      out["bounds"] = nullptr;
+    } else {
+      out["bounds"] = {{"min", {bounds.min.x, bounds.min.y, bounds.min.z}},
+                       {"max", {bounds.max.x, bounds.max.y, bounds.max.z}}};
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+
+  std::cout << "project:     " << project.name << " (" << options.project << ")\n";
+  std::cout << "head:        " << headDescription(project.head) << "\n";
+  std::cout << "user tufts:  " << project.tufts.size() << "\n";
+  std::cout << "fills:       " << scene.hairstyle.fills.size() << "\n";
+  for (const FillSummary& fill : scene.hairstyle.fills) {
+    const Fill* source = project.findFill(fill.fillId);
+    std::cout << "  fill " << fill.fillId;
+    if (source && !source->name.empty()) std::cout << " \"" << source->name << "\"";
+    std::cout << ": N=" << fill.around << " crown=" << fill.crown << " neck=" << fill.neck << "\n";
+  }
+  std::cout << "total tufts: " << scene.hairstyle.tufts.size() << "\n";
+  std::cout << "points:      " << scene.mesh.vertexCount() << "\n";
+  std::cout << "triangles:   " << scene.mesh.triangleCount() << "\n";
+  if (bounds.empty()) {
+    std::cout << "bounds:      empty\n";
+  } else {
+    std::cout << "bounds:      x " << formatNumber(bounds.min.x, 6) << " .. "
+              << formatNumber(bounds.max.x, 6) << ", y " << formatNumber(bounds.min.y, 6) << " .. "
+              << formatNumber(bounds.max.y, 6) << ", z " << formatNumber(bounds.min.z, 6) << " .. "
+              << formatNumber(bounds.max.z, 6) << "\n";
+  }
+  return 0;
+}
+
+ExitStatus runBake(const BakeOptions& options) {
+  checkOutputFolder(options.output);
+  const Project project = loadProject(options.project);
+  const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
+
+  // A head file is named relative to the project file and must lie inside its folder: keep
+  // it findable from the new place, or say why the baked project cannot go there.
+  std::string headPath = project.head.path;
+  if (!headPath.empty()) {
+    const std::filesystem::path absoluteHead =
+        (std::filesystem::absolute(folder.empty() ? "." : folder) / headPath).lexically_normal();
+    const std::filesystem::path outFolder =
+        std::filesystem::absolute(std::filesystem::path(options.output)).parent_path();
+    const std::filesystem::path relative = absoluteHead.lexically_relative(outFolder);
+    if (relative.empty() || *relative.begin() == "..") {
+      throw InvalidInput(options.output + ": the head file " + absoluteHead.string() +
+                         " would lie outside the baked project's folder (head paths stay "
+                         "inside it); write the baked project into " +
+                         absoluteHead.parent_path().string() + " or a folder above it");
+    }
+    headPath = relative.string();
+  }
+
+  const HeadMesh head = vtk::loadHead(project.head, folder.empty() ? "." : folder.string());
+  const HeadSurface surface(head);
+  Project baked = bakeFills(project, surface);
+  baked.head.path = headPath;
+  saveProject(baked, options.output);
+  std::cout << "wrote " << options.output << ": " << baked.tufts.size() << " tufts, "
+            << project.fills.size() << " fills baked\n";
+  return 0;
+}
+
+} // namespace tuft::cli

@@ -1,0 +1,55 @@
+#pragma once
+//! \file commands.h
+//! The subcommands of the `tuft` command-line tool, each a function of a plain options
+//! struct. They throw tuft::InvalidInput for bad input and tuft::IoError for failures outside
+//! the input; main() turns those into one line on stderr and an exit status.
+
+#include <string>
+
+namespace tuft::cli {
+
+//! Exit status of a finished command: 0 = success, 3 = the picture differs from its
+//! baseline (or there is no baseline).
+using ExitStatus = int;
+
+//! `tuft export PROJECT -o OUT.vtp|.ply|.obj|.stl`
+struct ExportOptions {
+  std::string project; //!< project file
+  std::string output;  //!< mesh file; its extension picks the format
+  int threads = 0;     //!< sweep threads, 0 = all
+};
+ExitStatus runExport(const ExportOptions& options);
+
+//! `tuft render PROJECT -o OUT.png [--size WxH] [--view V] [--no-head] [--baseline B.png]`
+struct RenderCommandOptions {
+  std::string project;                //!< project file
+  std::string output;                 //!< picture to write (always written, also when comparing)
+  std::string size = "800x800";       //!< WIDTHxHEIGHT in pixels
+  std::string view = "three-quarter"; //!< camera position (tuft::vtk::renderViews)
+  std::string style = "shaded";       //!< hair drawing style (tuft::vtk::renderStyles)
+  bool noHead = false;                //!< leave the head out
+  std::string baseline;               //!< PNG to compare with; empty = no comparison
+  double threshold = 0.15;            //!< largest accepted error (vtkTesting's default)
+  int threads = 0;                    //!< sweep threads, 0 = all
+};
+ExitStatus runRender(const RenderCommandOptions& options);
+
+//! `tuft info PROJECT [--json]`
+struct InfoOptions {
+  std::string project; //!< project file
+  bool json = false;   //!< print one JSON object instead of text
+  int threads = 0;     //!< sweep threads, 0 = all
+};
+ExitStatus runInfo(const InfoOptions& options);
+
+//! `tuft bake PROJECT -o OUT.tuft.json`
+struct BakeOptions {
+  std::string project; //!< project file
+  std::string output;  //!< project file to write, every fill replaced by its tufts
+};
+ExitStatus runBake(const BakeOptions& options);
+
+//! Parses "WIDTHxHEIGHT" (e.g. "800x600"); throws InvalidInput naming `what`.
+void parseSize(const std::string& text, const std::string& what, int& width, int& height);
+
+} // namespace tuft::cli

@@ -1,0 +1,663 @@
+#include "hairview.h"
+
+#include "tuft/vtk/polydata.h"
+
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QMouseEvent>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkImplicitPlaneRepresentation.h>
+#include <vtkImplicitPlaneWidget2.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLightKit.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkStaticCellLocator.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace tuft::modeler {
+
+namespace {
+
+// A press and release closer than this (in pixels) is a click, not a drag.
+constexpr int kClickSlop = 3;
+
+constexpr std::array<double, 3> kSkinColor{1.0, 0.89, 0.80};
+constexpr std::array<double, 3> kHairColor{0x4a / 255.0, 0x3b / 255.0, 0x8c / 255.0};
+constexpr std::array<double, 3> kHighlightColor{1.0, 0.62, 0.15};
+constexpr std::array<double, 3> kPreviewColor{0.45, 0.75, 1.0};
+constexpr std::array<unsigned char, 3> kRootHandle{230, 50, 50};
+constexpr std::array<unsigned char, 3> kPointHandle{255, 215, 60};
+constexpr std::array<unsigned char, 3> kActiveHandle{255, 255, 255};
+constexpr std::array<unsigned char, 3> kDraftPoint{60, 200, 255};
+constexpr std::array<double, 3> kBackgroundTop{1.0, 1.0, 1.0};
+constexpr std::array<double, 3> kBackgroundBottom{0.84, 0.86, 0.89};
+
+// The trackball camera without VTK's one-letter keys ('e' and 'q' would quit the whole
+// application, 'w' and 's' would change every actor, 'p' would pick): the modeler's keys
+// are its own.
+class CameraStyle : public vtkInteractorStyleTrackballCamera {
+public:
+  static CameraStyle* New();
+  vtkTypeMacro(CameraStyle, vtkInteractorStyleTrackballCamera);
+  void OnChar() override {}
+  void OnKeyPress() override {}
+  void OnKeyRelease() override {}
+};
+vtkStandardNewMacro(CameraStyle);
+
+struct ViewDirection {
+  std::array<double, 3> towardsCamera;
+  std::array<double, 3> up;
+};
+
+// The same camera directions as `tuft render --view` (libtuft/vtk/src/render.cpp).
+std::optional<ViewDirection> viewDirection(const std::string& view) {
+  if (view == "front") return ViewDirection{{0, -1, 0}, {0, 0, 1}};
+  if (view == "back") return ViewDirection{{0, 1, 0}, {0, 0, 1}};
+  if (view == "left") return ViewDirection{{1, 0, 0}, {0, 0, 1}};
+  if (view == "right") return ViewDirection{{-1, 0, 0}, {0, 0, 1}};
+  if (view == "top") return ViewDirection{{0, 0, 1}, {0, 1, 0}};
+  if (view == "three-quarter")
+    return ViewDirection{{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
+  return std::nullopt;
+}
+
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const std::array<double, 3>& color) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  return actor;
+}
+
+// Spheres at points, coloured per point.
+vtkSmartPointer<vtkActor> makeGlyphActor() {
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+  mapper->SetSourceConnection(sphere->GetOutputPort());
+  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  mapper->ScalingOff();
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Colors");
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->PickableOff();
+  actor->GetProperty()->SetAmbient(0.3);
+  return actor;
+}
+
+vtkSmartPointer<vtkPolyData> pointsData(const std::vector<Vec3>& points,
+                                        const std::vector<std::array<unsigned char, 3>>& colors) {
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  auto coordinates = vtkSmartPointer<vtkPoints>::New();
+  coordinates->SetDataTypeToDouble();
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetName("Colors");
+  rgb->SetNumberOfComponents(3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    coordinates->InsertNextPoint(points[i].x, points[i].y, points[i].z);
+    rgb->InsertNextTypedTuple(colors[i].data());
+  }
+  data->SetPoints(coordinates);
+  data->GetPointData()->AddArray(rgb);
+  return data;
+}
+
+vtkSmartPointer<vtkPolyData> polylineData(const std::vector<Vec3>& points) {
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  auto coordinates = vtkSmartPointer<vtkPoints>::New();
+  coordinates->SetDataTypeToDouble();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  if (points.size() >= 2) {
+    lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      coordinates->InsertNextPoint(points[i].x, points[i].y, points[i].z);
+      lines->InsertCellPoint(static_cast<vtkIdType>(i));
+    }
+  }
+  data->SetPoints(coordinates);
+  data->SetLines(lines);
+  return data;
+}
+
+// Several tufts' meshes as one, for the highlight.
+HairMesh mergeMeshes(const std::vector<const HairMesh*>& tufts) {
+  HairMesh merged;
+  for (const HairMesh* t : tufts) {
+    if (!t) continue;
+    const auto offset = static_cast<std::uint32_t>(merged.positions.size());
+    merged.positions.insert(merged.positions.end(), t->positions.begin(), t->positions.end());
+    merged.normals.insert(merged.normals.end(), t->normals.begin(), t->normals.end());
+    merged.texCoords.insert(merged.texCoords.end(), t->texCoords.begin(), t->texCoords.end());
+    merged.radius.insert(merged.radius.end(), t->radius.begin(), t->radius.end());
+    merged.arcFraction.insert(merged.arcFraction.end(), t->arcFraction.begin(),
+                              t->arcFraction.end());
+    merged.vertexTuft.insert(merged.vertexTuft.end(), t->vertexTuft.begin(), t->vertexTuft.end());
+    for (std::uint32_t index : t->triangles) merged.triangles.push_back(index + offset);
+    merged.triangleTuft.insert(merged.triangleTuft.end(), t->triangleTuft.begin(),
+                               t->triangleTuft.end());
+  }
+  return merged;
+}
+
+} // namespace
+
+HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(320, 240);
+
+  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // Exact pictures for the screenshot tests: multisampling differs between drivers.
+  window->SetMultiSamples(0);
+  window->SetNumberOfLayers(2);
+  setRenderWindow(window);
+
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  renderer_->GradientBackgroundOn();
+  renderer_->SetBackground(kBackgroundBottom[0], kBackgroundBottom[1], kBackgroundBottom[2]);
+  renderer_->SetBackground2(kBackgroundTop[0], kBackgroundTop[1], kBackgroundTop[2]);
+  // The light kit of `tuft render`, moving with the camera: the view looks like the CLI's
+  // pictures.
+  renderer_->AutomaticLightCreationOff();
+  auto lights = vtkSmartPointer<vtkLightKit>::New();
+  lights->AddLightsToRenderer(renderer_);
+  window->AddRenderer(renderer_);
+
+  // Handles and the control polygon are drawn over everything, so that they can be grabbed
+  // wherever the tuft is.
+  overlay_ = vtkSmartPointer<vtkRenderer>::New();
+  overlay_->SetLayer(1);
+  overlay_->InteractiveOff();
+  overlay_->SetActiveCamera(renderer_->GetActiveCamera());
+  overlay_->AutomaticLightCreationOff();
+  auto overlayLights = vtkSmartPointer<vtkLightKit>::New();
+  overlayLights->AddLightsToRenderer(overlay_);
+  window->AddRenderer(overlay_);
+
+  auto style = vtkSmartPointer<CameraStyle>::New();
+  style->SetDefaultRenderer(renderer_);
+  interactor()->SetInteractorStyle(style);
+
+  headData_ = vtkSmartPointer<vtkPolyData>::New();
+  headActor_ = makeActor(headData_, kSkinColor);
+  headActor_->GetProperty()->SetAmbient(0.1);
+  headActor_->GetProperty()->SetDiffuse(0.9);
+  headActor_->GetProperty()->SetSpecular(0.05);
+  renderer_->AddActor(headActor_);
+
+  hairData_ = vtkSmartPointer<vtkPolyData>::New();
+  hairActor_ = makeActor(hairData_, kHairColor);
+  {
+    auto* mapper = static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper());
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(tuft::vtk::arrays::kColors);
+    mapper->SetColorModeToDirectScalars();
+    vtkProperty* property = hairActor_->GetProperty();
+    property->SetAmbient(0.15);
+    property->SetDiffuse(0.8);
+    property->SetSpecular(0.25);
+    property->SetSpecularPower(30);
+  }
+  renderer_->AddActor(hairActor_);
+
+  highlightActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kHighlightColor);
+  highlightActor_->PickableOff();
+  highlightActor_->GetProperty()->SetAmbient(0.35);
+  // Drawn over the same triangles of the hair actor: pulled towards the viewer.
+  static_cast<vtkPolyDataMapper*>(highlightActor_->GetMapper())
+      ->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -40);
+  renderer_->AddActor(highlightActor_);
+
+  previewActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kPreviewColor);
+  previewActor_->PickableOff();
+  renderer_->AddActor(previewActor_);
+
+  handleActor_ = makeGlyphActor();
+  overlay_->AddActor(handleActor_);
+  polygonActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), {1.0, 0.85, 0.25});
+  polygonActor_->PickableOff();
+  polygonActor_->GetProperty()->SetLineWidth(2);
+  polygonActor_->GetProperty()->LightingOff();
+  overlay_->AddActor(polygonActor_);
+
+  draftPointsActor_ = makeGlyphActor();
+  overlay_->AddActor(draftPointsActor_);
+  draftLineActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), {0.25, 0.8, 1.0});
+  draftLineActor_->PickableOff();
+  draftLineActor_->GetProperty()->SetLineWidth(2);
+  draftLineActor_->GetProperty()->LightingOff();
+  overlay_->AddActor(draftLineActor_);
+
+  headLocator_ = vtkSmartPointer<vtkStaticCellLocator>::New();
+  hairLocator_ = vtkSmartPointer<vtkStaticCellLocator>::New();
+  headPicker_ = vtkSmartPointer<vtkCellPicker>::New();
+  headPicker_->PickFromListOn();
+  headPicker_->AddPickList(headActor_);
+  headPicker_->SetTolerance(0.0);
+  headPicker_->AddLocator(headLocator_);
+  tuftPicker_ = vtkSmartPointer<vtkCellPicker>::New();
+  tuftPicker_->PickFromListOn();
+  tuftPicker_->AddPickList(headActor_);
+  tuftPicker_->AddPickList(hairActor_);
+  tuftPicker_->SetTolerance(0.0);
+  tuftPicker_->AddLocator(headLocator_);
+  tuftPicker_->AddLocator(hairLocator_);
+
+  planeRepresentation_ = vtkSmartPointer<vtkImplicitPlaneRepresentation>::New();
+  // The plane alone: no outline box to grab or translate, free to turn past any bounds.
+  planeRepresentation_->SetDrawOutline(0);
+  planeRepresentation_->SetOutlineTranslation(0);
+  planeRepresentation_->SetScaleEnabled(0);
+  planeRepresentation_->SetOutsideBounds(1);
+  planeRepresentation_->SetConstrainToWidgetBounds(0);
+  planeRepresentation_->SetTubing(0);
+  planeRepresentation_->SetPlaceFactor(1.0);
+  planeRepresentation_->GetPlaneProperty()->SetOpacity(0.22);
+  planeRepresentation_->GetPlaneProperty()->SetColor(0.3, 0.6, 1.0);
+  planeRepresentation_->GetSelectedPlaneProperty()->SetOpacity(0.32);
+  planeRepresentation_->SetCropPlaneToBoundingBox(true);
+  planeWidget_ = vtkSmartPointer<vtkImplicitPlaneWidget2>::New();
+  planeWidget_->SetInteractor(interactor());
+  planeWidget_->SetRepresentation(planeRepresentation_);
+  planeWidget_->SetDefaultRenderer(renderer_);
+  planeWidget_->SetCurrentRenderer(renderer_);
+  auto turned = vtkSmartPointer<vtkCallbackCommand>::New();
+  turned->SetClientData(this);
+  turned->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* view = static_cast<HairView*>(client);
+    // The plane always passes through the root: pushing or moving it only turns it.
+    double normal[3];
+    view->planeRepresentation_->GetNormal(normal);
+    view->planeNormal_ = glm::normalize(Vec3(normal[0], normal[1], normal[2]));
+    view->planeRepresentation_->SetOrigin(view->planeOrigin_.x, view->planeOrigin_.y,
+                                          view->planeOrigin_.z);
+    emit view->planeTurned(view->planeNormal_);
+  });
+  planeWidget_->AddObserver(vtkCommand::InteractionEvent, turned);
+  planeWidget_->AddObserver(vtkCommand::EndInteractionEvent, turned);
+
+  auto start = vtkSmartPointer<vtkCallbackCommand>::New();
+  start->SetClientData(this);
+  start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<HairView*>(client)->updateToonViewport();
+  });
+  renderer_->AddObserver(vtkCommand::StartEvent, start);
+  auto end = vtkSmartPointer<vtkCallbackCommand>::New();
+  end->SetClientData(this);
+  end->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<HairView*>(client)->frameFinished();
+  });
+  window->AddObserver(vtkCommand::EndEvent, end);
+
+  setStandardView("three-quarter");
+}
+
+HairView::~HairView() {
+  planeWidget_->Off();
+  planeWidget_->SetInteractor(nullptr);
+}
+
+void HairView::frameFinished() {
+  if (firstFrame_ >= 0) return;
+  // Only frames with something in them count (the first paint can come before the head).
+  if (headData_->GetNumberOfCells() == 0 && hairData_->GetNumberOfCells() == 0) return;
+  QElapsedTimer now;
+  now.start();
+  firstFrame_ = now.msecsSinceReference() - startTime_;
+  emit firstFrame();
+}
+
+void HairView::setHead(vtkPolyData* head) {
+  headData_->ShallowCopy(head);
+  headData_->Modified();
+  headLocator_->SetDataSet(headData_);
+  headLocator_->BuildLocator();
+  const double* b = headData_->GetBounds();
+  const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                                    (b[5] - b[4]) * (b[5] - b[4]));
+  handleRadius_ = std::max(1e-6, 0.008 * diagonal);
+  static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetScaleFactor(handleRadius_);
+  static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())->SetScaleFactor(handleRadius_);
+}
+
+void HairView::setHair(vtkPolyData* hair) {
+  hairData_ = hair;
+  static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper())->SetInputData(hairData_);
+  if (hairOutline_) static_cast<vtkPolyDataMapper*>(hairOutline_->GetMapper())->SetInputData(hair);
+  hairChanged();
+}
+
+void HairView::hairChanged() { hairLocatorStale_ = true; }
+
+void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
+  auto* mapper = static_cast<vtkPolyDataMapper*>(highlightActor_->GetMapper());
+  if (tufts.empty()) {
+    mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+    return;
+  }
+  mapper->SetInputData(tuft::vtk::hairToPolyData(mergeMeshes(tufts), ""));
+}
+
+void HairView::setHandles(const std::vector<Vec3>& points, int active) {
+  std::vector<std::array<unsigned char, 3>> colors(points.size(), kPointHandle);
+  if (!colors.empty()) colors.front() = kRootHandle;
+  if (active >= 0 && static_cast<std::size_t>(active) < colors.size()) colors[active] = kActiveHandle;
+  static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetInputData(pointsData(points, colors));
+  static_cast<vtkPolyDataMapper*>(polygonActor_->GetMapper())->SetInputData(polylineData(points));
+  updateVisibility();
+}
+
+void HairView::setDraft(const std::vector<Vec3>& points, const HairMesh* preview) {
+  std::vector<std::array<unsigned char, 3>> colors(points.size(), kDraftPoint);
+  if (!colors.empty()) colors.front() = kRootHandle;
+  static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())
+      ->SetInputData(pointsData(points, colors));
+  static_cast<vtkPolyDataMapper*>(draftLineActor_->GetMapper())
+      ->SetInputData(polylineData(points));
+  auto* mapper = static_cast<vtkPolyDataMapper*>(previewActor_->GetMapper());
+  if (preview && preview->triangleCount() > 0)
+    mapper->SetInputData(tuft::vtk::hairToPolyData(*preview, ""));
+  else
+    mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+}
+
+void HairView::placePlane() {
+  const double h = planeSize_ / 2;
+  double bounds[6] = {planeOrigin_.x - h, planeOrigin_.x + h, planeOrigin_.y - h,
+                      planeOrigin_.y + h, planeOrigin_.z - h, planeOrigin_.z + h};
+  planeRepresentation_->PlaceWidget(bounds);
+  planeRepresentation_->SetOrigin(planeOrigin_.x, planeOrigin_.y, planeOrigin_.z);
+  planeRepresentation_->SetNormal(planeNormal_.x, planeNormal_.y, planeNormal_.z);
+}
+
+void HairView::showPlane(const Vec3& origin, const Vec3& normal, double size) {
+  planeOrigin_ = origin;
+  planeNormal_ = glm::normalize(normal);
+  planeSize_ = size;
+  planeShown_ = true;
+  placePlane();
+  updateVisibility();
+}
+
+void HairView::hidePlane() {
+  planeShown_ = false;
+  updateVisibility();
+}
+
+Vec3 HairView::planeNormal() const { return planeNormal_; }
+
+void HairView::setPlaneNormal(const Vec3& normal) {
+  if (glm::length(normal) == 0) return;
+  planeNormal_ = glm::normalize(normal);
+  planeRepresentation_->SetNormal(planeNormal_.x, planeNormal_.y, planeNormal_.z);
+  planeRepresentation_->SetOrigin(planeOrigin_.x, planeOrigin_.y, planeOrigin_.z);
+}
+
+void HairView::updateVisibility() {
+  headActor_->SetVisibility(headVisible_);
+  if (headOutline_) headOutline_->SetVisibility(headVisible_);
+  handleActor_->SetVisibility(handlesVisible_);
+  polygonActor_->SetVisibility(handlesVisible_);
+  // The widget's On/Off also connects and disconnects its event observers, so a hidden
+  // plane cannot be grabbed.
+  const bool plane = planeShown_ && planeVisible_;
+  if (plane && !planeWidget_->GetEnabled()) planeWidget_->On();
+  if (!plane && planeWidget_->GetEnabled()) planeWidget_->Off();
+}
+
+void HairView::setHeadVisible(bool visible) {
+  headVisible_ = visible;
+  updateVisibility();
+}
+
+void HairView::setHandlesVisible(bool visible) {
+  handlesVisible_ = visible;
+  updateVisibility();
+}
+
+void HairView::setPlaneVisible(bool visible) {
+  planeVisible_ = visible;
+  updateVisibility();
+}
+
+void HairView::setToon(bool toon) {
+  if (toon == toon_) return;
+  toon_ = toon;
+  const int* size = renderWindow()->GetSize();
+  if (toon_) {
+    applyToonShading(headActor_, toonOptions_);
+    applyToonShading(hairActor_, toonOptions_);
+    headOutline_ = makeOutlineActor(headData_, size[0], size[1], toonOptions_);
+    hairOutline_ = makeOutlineActor(hairData_, size[0], size[1], toonOptions_);
+    renderer_->AddActor(headOutline_);
+    renderer_->AddActor(hairOutline_);
+  } else {
+    removeToonShading(headActor_);
+    removeToonShading(hairActor_);
+    renderer_->RemoveActor(headOutline_);
+    renderer_->RemoveActor(hairOutline_);
+    headOutline_ = nullptr;
+    hairOutline_ = nullptr;
+  }
+  updateVisibility();
+}
+
+void HairView::updateToonViewport() {
+  if (!toon_) return;
+  const int* size = renderer_->GetSize();
+  setOutlineViewport(headOutline_, size[0], size[1], toonOptions_);
+  setOutlineViewport(hairOutline_, size[0], size[1], toonOptions_);
+}
+
+void HairView::setStandardView(const std::string& view) {
+  const std::optional<ViewDirection> direction = viewDirection(view);
+  if (!direction) return;
+  double bounds[6] = {-1, 1, -1, 1, -1, 1};
+  bool any = false;
+  for (vtkPolyData* data : {headData_.Get(), hairData_.Get()}) {
+    if (!data || data->GetNumberOfPoints() == 0) continue;
+    const double* b = data->GetBounds();
+    for (int axis = 0; axis < 3; ++axis) {
+      bounds[2 * axis] = any ? std::min(bounds[2 * axis], b[2 * axis]) : b[2 * axis];
+      bounds[2 * axis + 1] = any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];
+    }
+    any = true;
+  }
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+                            (bounds[4] + bounds[5]) / 2};
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0] + direction->towardsCamera[0],
+                      center[1] + direction->towardsCamera[1],
+                      center[2] + direction->towardsCamera[2]);
+  camera->SetViewUp(direction->up.data());
+  camera->SetViewAngle(30);
+  renderer_->ResetCamera(bounds);
+  camera->Zoom(1.15);
+  renderer_->ResetCameraClippingRange();
+}
+
+void HairView::resetView() { setStandardView("three-quarter"); }
+
+Ray HairView::ray(const QPoint& position) const {
+  const double ratio = devicePixelRatioF();
+  const int* size = const_cast<HairView*>(this)->renderWindow()->GetSize();
+  const double x = position.x() * ratio;
+  const double y = size[1] - position.y() * ratio - 1;
+  std::array<Vec3, 2> ends;
+  for (int i = 0; i < 2; ++i) {
+    renderer_->SetDisplayPoint(x, y, i);
+    renderer_->DisplayToWorld();
+    const double* w = renderer_->GetWorldPoint();
+    ends[i] = Vec3(w[0], w[1], w[2]) / (w[3] != 0 ? w[3] : 1.0);
+  }
+  Ray result;
+  result.origin = ends[0];
+  result.direction = glm::normalize(ends[1] - ends[0]);
+  return result;
+}
+
+Vec3 HairView::towardsCamera() const {
+  double direction[3];
+  renderer_->GetActiveCamera()->GetDirectionOfProjection(direction);
+  return -glm::normalize(Vec3(direction[0], direction[1], direction[2]));
+}
+
+std::optional<Vec3> HairView::pickHead(const QPoint& position) {
+  if (headData_->GetNumberOfCells() == 0) return std::nullopt;
+  const double ratio = devicePixelRatioF();
+  const int* size = renderWindow()->GetSize();
+  // Roots go on the head even while it is hidden.
+  const vtkTypeBool visible = headActor_->GetVisibility();
+  headActor_->VisibilityOn();
+  const int hit =
+      headPicker_->Pick(position.x() * ratio, size[1] - position.y() * ratio - 1, 0, renderer_);
+  headActor_->SetVisibility(visible);
+  if (!hit || headPicker_->GetCellId() < 0) return std::nullopt;
+  const double* p = headPicker_->GetPickPosition();
+  return Vec3(p[0], p[1], p[2]);
+}
+
+std::optional<std::int32_t> HairView::pickTuft(const QPoint& position) {
+  if (hairData_->GetNumberOfCells() == 0) return std::nullopt;
+  if (hairLocatorStale_) {
+    hairLocator_->SetDataSet(hairData_);
+    hairLocator_->Modified();
+    hairLocator_->BuildLocator();
+    hairLocatorStale_ = false;
+  }
+  const double ratio = devicePixelRatioF();
+  const int* size = renderWindow()->GetSize();
+  const int hit =
+      tuftPicker_->Pick(position.x() * ratio, size[1] - position.y() * ratio - 1, 0, renderer_);
+  if (!hit || tuftPicker_->GetActor() != hairActor_ || tuftPicker_->GetCellId() < 0)
+    return std::nullopt;
+  vtkDataArray* ids = hairData_->GetCellData()->GetArray(tuft::vtk::arrays::kTuftId);
+  if (!ids) return std::nullopt;
+  return static_cast<std::int32_t>(ids->GetTuple1(tuftPicker_->GetCellId()));
+}
+
+QPointF HairView::widgetPosition(const Vec3& world) const {
+  renderer_->SetWorldPoint(world.x, world.y, world.z, 1.0);
+  renderer_->WorldToDisplay();
+  const double* d = renderer_->GetDisplayPoint();
+  const double ratio = devicePixelRatioF();
+  const int* size = const_cast<HairView*>(this)->renderWindow()->GetSize();
+  return QPointF(d[0] / ratio, (size[1] - 1 - d[1]) / ratio);
+}
+
+vtkSmartPointer<vtkImageData> HairView::capture() {
+  render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(renderWindow());
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOn();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+void HairView::render() {
+  renderer_->ResetCameraClippingRange();
+  renderWindow()->Render();
+}
+
+bool HairView::event(QEvent* event) {
+  switch (event->type()) {
+  case QEvent::MouseButtonPress: {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    setFocus(Qt::MouseFocusReason);
+    if (mouse->button() == Qt::LeftButton) {
+      leftDown_ = true;
+      moved_ = false;
+      afterDoubleClick_ = false;
+      pressPosition_ = mouse->pos();
+      if (input_ && input_->pressed(mouse->pos(), mouse->modifiers())) {
+        captured_ = true;
+        return true;
+      }
+    }
+    break;
+  }
+  case QEvent::MouseMove: {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    if (leftDown_ && (mouse->pos() - pressPosition_).manhattanLength() > kClickSlop) moved_ = true;
+    if (captured_) {
+      if (input_) input_->moved(mouse->pos(), true, mouse->buttons());
+      return true;
+    }
+    if (input_) input_->moved(mouse->pos(), false, mouse->buttons());
+    break;
+  }
+  case QEvent::MouseButtonRelease: {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    if (mouse->button() != Qt::LeftButton) break;
+    const bool click = leftDown_ && !moved_ && !afterDoubleClick_;
+    leftDown_ = false;
+    if (captured_) {
+      captured_ = false;
+      if (input_) input_->released(mouse->pos());
+      return true;
+    }
+    const bool handled = QVTKOpenGLNativeWidget::event(event);
+    if (click && input_) input_->clicked(mouse->pos(), mouse->modifiers());
+    return handled;
+  }
+  case QEvent::MouseButtonDblClick: {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    if (mouse->button() == Qt::LeftButton) {
+      // Qt sends press, release, double click, release: the first click has been reported.
+      afterDoubleClick_ = true;
+      leftDown_ = true;
+      moved_ = false;
+      pressPosition_ = mouse->pos();
+      if (input_) input_->doubleClicked(mouse->pos());
+    }
+    break;
+  }
+  case QEvent::KeyPress: {
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (input_ && input_->keyPressed(key)) return true;
+    break;
+  }
+  default:
+    break;
+  }
+  return QVTKOpenGLNativeWidget::event(event);
+}
+
+} // namespace tuft::modeler

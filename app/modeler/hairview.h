@@ -1,0 +1,197 @@
+#pragma once
+//! \file hairview.h
+//! The 3D view of the modeler: a QVTKOpenGLNativeWidget that shows the head and the hair
+//! (one actor each), the selection highlight, control-point handles, the tuft being drawn and
+//! its projection plane (vtkImplicitPlaneWidget2); answers picking and ray queries; and
+//! hands mouse and key input to the current tool before VTK's trackball camera gets it.
+
+#include "toon.h"
+
+#include "tuft/mesh.h"
+#include "tuft/types.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkActor.h>
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+class QKeyEvent;
+class vtkCellPicker;
+class vtkImplicitPlaneRepresentation;
+class vtkImplicitPlaneWidget2;
+class vtkRenderer;
+class vtkStaticCellLocator;
+
+namespace tuft::modeler {
+
+//! What the current tool does with the view's input. The view asks the tool first; what the
+//! tool leaves goes to the trackball camera (left drag rotates, middle drag or shift+left
+//! pans, right drag or the wheel zooms) and to the plane widget.
+class ViewInput {
+public:
+  virtual ~ViewInput() = default;
+  //! A left button press. Return true to take the whole drag (the camera does not move).
+  virtual bool pressed(const QPoint& position, Qt::KeyboardModifiers modifiers) = 0;
+  //! The mouse moved; `captured` during a drag the tool took, otherwise hovering or a
+  //! camera drag (`buttons` says which).
+  virtual void moved(const QPoint& position, bool captured, Qt::MouseButtons buttons) = 0;
+  //! The end of a drag the tool took.
+  virtual void released(const QPoint& position) = 0;
+  //! A left click: press and release without moving in between.
+  virtual void clicked(const QPoint& position, Qt::KeyboardModifiers modifiers) = 0;
+  //! A left double click (the first click of it was reported by clicked).
+  virtual void doubleClicked(const QPoint& position) = 0;
+  //! A key press while the view has the focus. Return true when the tool used it.
+  virtual bool keyPressed(QKeyEvent* event) = 0;
+};
+
+//! A ray in world coordinates.
+struct Ray {
+  tuft::Vec3 origin{0.0};    //!< on the near clipping plane
+  tuft::Vec3 direction{0.0}; //!< unit, into the scene
+};
+
+//! The modeler's 3D view.
+class HairView : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+public:
+  explicit HairView(QWidget* parent = nullptr);
+  ~HairView() override;
+
+  //! Who receives the input first (null: the camera gets everything).
+  void setInput(ViewInput* input) { input_ = input; }
+
+  //! The head to show and to pick roots on.
+  void setHead(vtkPolyData* head);
+  //! The hair polydata to show (the document's; kept, followed when it changes); call
+  //! hairChanged after its content changes.
+  void setHair(vtkPolyData* hair);
+  //! The hair's content changed: picking rebuilds its locator on the next pick.
+  void hairChanged();
+
+  //! Tufts drawn highlighted on top of the hair (their swept meshes); empty for none.
+  void setHighlight(const std::vector<const tuft::HairMesh*>& tufts);
+  //! Control-point handles (the first is the root, drawn red) joined by the control polygon;
+  //! `active` (-1 for none) is drawn larger. Empty hides them.
+  void setHandles(const std::vector<tuft::Vec3>& points, int active = -1);
+  //! The tuft being drawn: its points so far and a preview of its sweep (may be null).
+  void setDraft(const std::vector<tuft::Vec3>& points, const tuft::HairMesh* preview);
+
+  //! Shows the projection plane through `origin` with `normal`, `size` across.
+  void showPlane(const tuft::Vec3& origin, const tuft::Vec3& normal, double size);
+  //! Hides the projection plane.
+  void hidePlane();
+  //! Whether the projection plane is shown (by the draw tool; see setPlaneVisible).
+  bool planeShown() const { return planeShown_; }
+  //! The plane's unit normal.
+  tuft::Vec3 planeNormal() const;
+  //! Turns the plane, keeping it through its origin.
+  void setPlaneNormal(const tuft::Vec3& normal);
+
+  //! View options.
+  void setHeadVisible(bool visible);
+  void setHandlesVisible(bool visible);
+  void setPlaneVisible(bool visible);
+  void setToon(bool toon);
+  bool headVisible() const { return headVisible_; }
+  bool handlesVisible() const { return handlesVisible_; }
+  bool planeVisible() const { return planeVisible_; }
+  bool toon() const { return toon_; }
+
+  //! One of tuft::vtk::renderViews(): "front", "back", "left", "right", "top",
+  //! "three-quarter"; fits head and hair. Unknown names are ignored.
+  void setStandardView(const std::string& view);
+  //! The three-quarter view.
+  void resetView();
+
+  //! The view ray through a widget position.
+  Ray ray(const QPoint& position) const;
+  //! Unit vector from the focal point towards the camera.
+  tuft::Vec3 towardsCamera() const;
+  //! The head point under a widget position (vtkCellPicker on the head alone, through a
+  //! vtkStaticCellLocator), or nullopt when the ray misses the head.
+  std::optional<tuft::Vec3> pickHead(const QPoint& position);
+  //! The id of the tuft under a widget position (the hair's TuftId cell array), or nullopt
+  //! when the head or nothing is nearer.
+  std::optional<std::int32_t> pickTuft(const QPoint& position);
+  //! The widget position (device-independent pixels) where a world point is drawn.
+  QPointF widgetPosition(const tuft::Vec3& world) const;
+
+  //! The picture of the 3D view as last rendered (RGB), read with vtkWindowToImageFilter.
+  vtkSmartPointer<vtkImageData> capture();
+  //! Renders now.
+  void render();
+  //! The renderer of the scene.
+  vtkRenderer* renderer() const { return renderer_; }
+  //! Milliseconds from `since` (a QElapsedTimer's msecsSinceReference) to the first frame,
+  //! or -1 before it.
+  qint64 firstFrameTime() const { return firstFrame_; }
+  //! Sets the clock start for firstFrameTime.
+  void setStartTime(qint64 msecsSinceReference) { startTime_ = msecsSinceReference; }
+
+signals:
+  //! The user turned the projection plane (its new unit normal).
+  void planeTurned(const tuft::Vec3& normal);
+  //! The first frame was drawn.
+  void firstFrame();
+
+protected:
+  bool event(QEvent* event) override;
+
+private:
+  void updateToonViewport();
+  void updateVisibility();
+  void placePlane();
+  void frameFinished();
+
+  ViewInput* input_ = nullptr;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkRenderer> overlay_;
+  vtkSmartPointer<vtkActor> headActor_;
+  vtkSmartPointer<vtkActor> hairActor_;
+  vtkSmartPointer<vtkActor> headOutline_;
+  vtkSmartPointer<vtkActor> hairOutline_;
+  vtkSmartPointer<vtkActor> highlightActor_;
+  vtkSmartPointer<vtkActor> handleActor_;
+  vtkSmartPointer<vtkActor> polygonActor_;
+  vtkSmartPointer<vtkActor> draftPointsActor_;
+  vtkSmartPointer<vtkActor> draftLineActor_;
+  vtkSmartPointer<vtkActor> previewActor_;
+  vtkSmartPointer<vtkPolyData> headData_;
+  vtkSmartPointer<vtkPolyData> hairData_;
+  vtkSmartPointer<vtkCellPicker> headPicker_;
+  vtkSmartPointer<vtkCellPicker> tuftPicker_;
+  vtkSmartPointer<vtkStaticCellLocator> headLocator_;
+  vtkSmartPointer<vtkStaticCellLocator> hairLocator_;
+  vtkSmartPointer<vtkImplicitPlaneWidget2> planeWidget_;
+  vtkSmartPointer<vtkImplicitPlaneRepresentation> planeRepresentation_;
+  tuft::Vec3 planeOrigin_{0.0};
+  tuft::Vec3 planeNormal_{0, 0, 1};
+  double planeSize_ = 1.0;
+  bool planeShown_ = false;
+  bool hairLocatorStale_ = true;
+  bool headVisible_ = true;
+  bool handlesVisible_ = true;
+  bool planeVisible_ = true;
+  bool toon_ = false;
+  ToonOptions toonOptions_;
+  double handleRadius_ = 0.1;
+
+  // Click detection: a press and release with no movement in between.
+  QPoint pressPosition_;
+  bool leftDown_ = false;
+  bool moved_ = false;
+  bool captured_ = false;
+  bool afterDoubleClick_ = false;
+
+  qint64 startTime_ = 0;
+  qint64 firstFrame_ = -1;
+};
+
+} // namespace tuft::modeler

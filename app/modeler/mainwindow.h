@@ -1,0 +1,141 @@
+#pragma once
+//! \file mainwindow.h
+//! The modeler's main window: the 3D view in the middle, the tuft list on the left, the
+//! panels on the right, the File/Edit/View/Tools menus, and the status bar that says what the
+//! current tool expects next.
+
+#include "tools.h"
+
+#include "tuft/project.h"
+
+#include <QMainWindow>
+#include <QString>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTimer;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace tuft::modeler {
+
+class DefaultsPanel;
+class Document;
+class FillPanel;
+class HairView;
+class Recovery;
+class TuftPanel;
+
+//! How a main window behaves outside the user's control.
+struct MainWindowOptions {
+  bool autosave = true;        //!< write a recovery file every 30 s and after each burst of changes
+  QString recoveryFolder;      //!< where (empty: the application data folder)
+  bool interactive = true;     //!< errors and questions in message boxes; false: errors go to lastError() and the status bar, questions get their default answer
+  bool timing = false;         //!< print timings (first frame, each rebuild) to stderr
+};
+
+//! The main window.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document* document() const { return document_; }
+  HairView* view() const { return view_; }
+  ToolController* tools() const { return tools_; }
+  TuftPanel* tuftPanel() const { return tuftPanel_; }
+  FillPanel* fillPanel() const { return fillPanel_; }
+  DefaultsPanel* defaultsPanel() const { return defaultsPanel_; }
+  QTreeWidget* tuftTree() const { return tree_; }
+  //! A menu action by its object name (e.g. "undo", "draw", "view-front").
+  QAction* action(const QString& name) const;
+  //! What the status bar says about the current tool.
+  QString statusText() const;
+  //! The last error shown.
+  const QString& lastError() const { return lastError_; }
+
+  //! A new, empty project on the builtin head. Returns false when the head cannot be loaded.
+  bool newProject();
+  //! Opens a project file; on failure the current project stays and false is returned.
+  bool openProject(const QString& path);
+  //! Saves to `path` (the project's file from then on).
+  bool saveProjectAs(const QString& path);
+  //! Saves to the project's file, or asks for one.
+  bool save();
+  //! Puts the hairstyle on a head read from `path` (OBJ, PLY, STL, VTP) with its axes.
+  bool importHead(const QString& path, const QString& up = "+z", const QString& front = "-y");
+  //! Writes the hair in the format of the extension (see tuft::vtk::hairFormats).
+  bool exportHair(const QString& path);
+  //! Writes the 3D view as a PNG.
+  bool saveScreenshot(const QString& path);
+  //! Offers the newest recovery file left by a modeler that did not exit cleanly.
+  void offerRecovery();
+
+  //! Edits of the selection; each is one undo step. They return false (and report why)
+  //! when the edit is refused.
+  bool createFill(const tuft::Fill& values);
+  bool deleteSelection();
+  bool duplicateSelection();
+  bool mirrorSelection();
+  bool bakeSelectedFill();
+  bool bakeAllFills();
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  void buildActions();
+  void buildMenus();
+  void buildDocks();
+  void connectDocument();
+  void projectChanged();
+  void selectionChanged();
+  void rebuildTree();
+  void updatePanels();
+  void updateTitle();
+  void updateCounts();
+  void treeSelectionChanged();
+  bool maybeDiscard();
+  void reportError(const QString& title, const QString& message);
+  bool applyChange(const QString& text, const tuft::Project& after, const QString& mergeKey = {});
+  void editSelectedTuft(const QString& text, const QString& property,
+                        const std::function<void(tuft::Tuft&)>& edit);
+  void editSelectedFill();
+  std::int32_t selectedFillId() const;
+  void addRecent(const QString& path);
+  void updateRecentMenu();
+  void writeRecovery();
+  void openDialog();
+  void saveAsDialog();
+  void importHeadDialog();
+  void exportDialog();
+  void screenshotDialog();
+
+  MainWindowOptions options_;
+  Document* document_;
+  HairView* view_;
+  ToolController* tools_;
+  QTreeWidget* tree_;
+  DefaultsPanel* defaultsPanel_;
+  TuftPanel* tuftPanel_;
+  FillPanel* fillPanel_;
+  QLabel* statusLabel_;
+  QLabel* countLabel_;
+  QMenu* recentMenu_ = nullptr;
+  std::vector<QAction*> actions_;
+  std::unique_ptr<Recovery> recovery_;
+  QTimer* autosaveTimer_ = nullptr;
+  QTimer* burstTimer_ = nullptr;
+  bool recoveryDirty_ = false;
+  int editSession_ = 0;
+  QString lastError_;
+  std::vector<std::pair<int, std::int32_t>> treeRows_;
+};
+
+} // namespace tuft::modeler

@@ -1,0 +1,286 @@
+#include "panels.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <limits>
+
+namespace tuft::modeler {
+
+namespace {
+
+QColor toQColor(const Color& c) { return QColor(c.r, c.g, c.b); }
+
+Color fromQColor(const QColor& c) {
+  Color color;
+  color.r = static_cast<std::uint8_t>(c.red());
+  color.g = static_cast<std::uint8_t>(c.green());
+  color.b = static_cast<std::uint8_t>(c.blue());
+  return color;
+}
+
+} // namespace
+
+SliderSpin::SliderSpin(int minimum, int maximum, QWidget* parent)
+    : QWidget(parent), slider_(new QSlider(Qt::Horizontal, this)), spin_(new QSpinBox(this)) {
+  slider_->setRange(minimum, maximum);
+  spin_->setRange(minimum, maximum);
+  slider_->setPageStep(10);
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(slider_, 1);
+  layout->addWidget(spin_);
+  connect(slider_, &QSlider::valueChanged, this, [this](int value) {
+    const QSignalBlocker block(spin_);
+    spin_->setValue(value);
+    emit valueChanged(value);
+  });
+  connect(spin_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int value) {
+    const QSignalBlocker block(slider_);
+    slider_->setValue(value);
+    emit valueChanged(value);
+  });
+  connect(slider_, &QSlider::sliderReleased, this, &SliderSpin::editingFinished);
+  connect(spin_, &QSpinBox::editingFinished, this, &SliderSpin::editingFinished);
+}
+
+int SliderSpin::value() const { return spin_->value(); }
+
+void SliderSpin::setValue(int value) {
+  const QSignalBlocker blockSlider(slider_);
+  const QSignalBlocker blockSpin(spin_);
+  slider_->setValue(value);
+  spin_->setValue(value);
+}
+
+ColorButton::ColorButton(QWidget* parent) : QPushButton(parent) {
+  setColor(color_);
+  connect(this, &QPushButton::clicked, this, [this] {
+    const QColor chosen = QColorDialog::getColor(toQColor(color_), this, tr("Tuft colour"));
+    if (!chosen.isValid()) return;
+    setColor(fromQColor(chosen));
+    emit colorChosen(color_);
+  });
+}
+
+void ColorButton::setColor(const Color& color) {
+  color_ = color;
+  const QColor c = toQColor(color);
+  setText(c.name());
+  // Readable text on any swatch.
+  const QString text = c.lightness() > 140 ? "#000000" : "#ffffff";
+  setStyleSheet(QString("QPushButton { background-color: %1; color: %2; }").arg(c.name(), text));
+}
+
+DefaultsPanel::DefaultsPanel(QWidget* parent)
+    : QGroupBox(tr("New tufts"), parent), d_(new SliderSpin), p_(new SliderSpin),
+      color_(new ColorButton) {
+  d_->setValue(50);
+  p_->setValue(50);
+  d_->setToolTip(tr("Maximum diameter d of the tufts the draw tool makes"));
+  p_->setToolTip(tr("Position p of the maximum diameter (small: near the root)"));
+  auto* form = new QFormLayout(this);
+  form->addRow(tr("d"), d_);
+  form->addRow(tr("p"), p_);
+  form->addRow(tr("Colour"), color_);
+  auto* snaps = new QHBoxLayout;
+  const QStringList labels = {tr("Camera"), tr("X"), tr("Y"), tr("Z")};
+  const QStringList tips = {tr("Plane facing the camera (C)"), tr("Plane normal along X (X)"),
+                            tr("Plane normal along Y (Y)"), tr("Plane normal along Z (Z)")};
+  for (int i = 0; i < labels.size(); ++i) {
+    auto* button = new QPushButton(labels[i]);
+    button->setToolTip(tips[i]);
+    button->setFocusPolicy(Qt::NoFocus);
+    connect(button, &QPushButton::clicked, this, [this, i] { emit snapRequested(i); });
+    snaps->addWidget(button);
+  }
+  form->addRow(tr("Plane"), snaps);
+  connect(d_, &SliderSpin::valueChanged, this, &DefaultsPanel::changed);
+  connect(p_, &SliderSpin::valueChanged, this, &DefaultsPanel::changed);
+  connect(color_, &ColorButton::colorChosen, this, &DefaultsPanel::changed);
+}
+
+int DefaultsPanel::d() const { return d_->value(); }
+int DefaultsPanel::p() const { return p_->value(); }
+Color DefaultsPanel::color() const { return color_->color(); }
+
+TuftPanel::TuftPanel(QWidget* parent)
+    : QGroupBox(tr("Tuft"), parent), info_(new QLabel), name_(new QLineEdit),
+      d_(new SliderSpin), p_(new SliderSpin), profile_(new QComboBox), color_(new ColorButton) {
+  info_->setWordWrap(true);
+  profile_->addItem(tr("Smooth"), static_cast<int>(ProfileShape::Smooth));
+  profile_->addItem(tr("Linear"), static_cast<int>(ProfileShape::Linear));
+  d_->setToolTip(tr("Maximum diameter d (1..100)"));
+  p_->setToolTip(tr("Position p of the maximum diameter (1..100; small: near the root)"));
+  auto* form = new QFormLayout(this);
+  form->addRow(info_);
+  form->addRow(tr("Name"), name_);
+  form->addRow(tr("d"), d_);
+  form->addRow(tr("p"), p_);
+  form->addRow(tr("Profile"), profile_);
+  form->addRow(tr("Colour"), color_);
+  connect(name_, &QLineEdit::editingFinished, this, [this] {
+    if (name_->isModified()) {
+      name_->setModified(false);
+      emit nameEdited(name_->text());
+    }
+  });
+  connect(d_, &SliderSpin::valueChanged, this, &TuftPanel::dChanged);
+  connect(p_, &SliderSpin::valueChanged, this, &TuftPanel::pChanged);
+  connect(d_, &SliderSpin::editingFinished, this, &TuftPanel::editingFinished);
+  connect(p_, &SliderSpin::editingFinished, this, &TuftPanel::editingFinished);
+  connect(profile_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    emit profileChanged(static_cast<ProfileShape>(profile_->itemData(index).toInt()));
+  });
+  connect(color_, &ColorButton::colorChosen, this, &TuftPanel::colorChosen);
+  setTuft(nullptr, false);
+}
+
+void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
+  const QSignalBlocker blockName(name_);
+  const QSignalBlocker blockProfile(profile_);
+  for (QWidget* w : std::initializer_list<QWidget*>{name_, d_, p_, profile_, color_})
+    w->setEnabled(tuft && editable);
+  if (!tuft) {
+    info_->setText(tr("No tuft selected. Click a tuft in the view or the list."));
+    name_->clear();
+    return;
+  }
+  QString text = tr("Tuft %1: %2 control points").arg(tuft->id).arg(tuft->points.size());
+  if (!note.isEmpty()) text += "\n" + note;
+  info_->setText(text);
+  if (!name_->hasFocus() || !editable) name_->setText(QString::fromStdString(tuft->name));
+  name_->setModified(false);
+  d_->setValue(tuft->d);
+  p_->setValue(tuft->p);
+  profile_->setCurrentIndex(tuft->profile == ProfileShape::Linear ? 1 : 0);
+  color_->setColor(tuft->color);
+}
+
+FillPanel::FillPanel(QWidget* parent)
+    : QGroupBox(tr("Fill"), parent), info_(new QLabel), start_(new QComboBox),
+      end_(new QComboBox), mW_(new SliderSpin), mU_(new SliderSpin), mD_(new SliderSpin),
+      random_(new QCheckBox(tr("Random placement"))), seed_(new QSpinBox),
+      resample_(new QCheckBox(tr("Resample to one point count"))),
+      create_(new QPushButton(tr("New fill"))), delete_(new QPushButton(tr("Delete"))),
+      bake_(new QPushButton(tr("Bake"))) {
+  info_->setWordWrap(true);
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  mW_->setToolTip(tr("m_W: density around the head, between the two tufts"));
+  mU_->setToolTip(tr("m_U: density towards the crown"));
+  mD_->setToolTip(tr("m_D: density towards the neck"));
+  resample_->setToolTip(tr("Resample both tufts to the same number of points by arc length "
+                           "when their point counts differ"));
+  create_->setToolTip(tr("Make a new fill between the chosen tufts"));
+  bake_->setToolTip(tr("Turn this fill's tufts into ordinary, editable tufts"));
+  mW_->setValue(50);
+  mU_->setValue(1);
+  mD_->setValue(1);
+  seed_->setValue(1);
+  auto* form = new QFormLayout(this);
+  form->addRow(info_);
+  form->addRow(tr("Start tuft"), start_);
+  form->addRow(tr("End tuft"), end_);
+  form->addRow(tr("m_W"), mW_);
+  form->addRow(tr("m_U"), mU_);
+  form->addRow(tr("m_D"), mD_);
+  auto* randomRow = new QHBoxLayout;
+  randomRow->addWidget(random_);
+  randomRow->addWidget(new QLabel(tr("Seed")));
+  randomRow->addWidget(seed_, 1);
+  form->addRow(randomRow);
+  form->addRow(resample_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(create_);
+  buttons->addWidget(delete_);
+  buttons->addWidget(bake_);
+  form->addRow(buttons);
+
+  for (SliderSpin* s : {mW_, mU_, mD_}) {
+    connect(s, &SliderSpin::valueChanged, this, &FillPanel::edited);
+    connect(s, &SliderSpin::editingFinished, this, &FillPanel::editingFinished);
+  }
+  connect(start_, qOverload<int>(&QComboBox::activated), this, &FillPanel::edited);
+  connect(end_, qOverload<int>(&QComboBox::activated), this, &FillPanel::edited);
+  connect(random_, &QCheckBox::toggled, this, &FillPanel::edited);
+  connect(resample_, &QCheckBox::toggled, this, &FillPanel::edited);
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &FillPanel::edited);
+  connect(seed_, &QSpinBox::editingFinished, this, &FillPanel::editingFinished);
+  connect(create_, &QPushButton::clicked, this, &FillPanel::createRequested);
+  connect(delete_, &QPushButton::clicked, this, &FillPanel::deleteRequested);
+  connect(bake_, &QPushButton::clicked, this, &FillPanel::bakeRequested);
+  setFill(nullptr);
+}
+
+void FillPanel::setTuftChoices(const std::vector<std::pair<std::int32_t, QString>>& choices) {
+  for (QComboBox* box : {start_, end_}) {
+    const QSignalBlocker block(box);
+    const QVariant current = box->currentData();
+    box->clear();
+    for (const auto& [id, label] : choices) box->addItem(label, id);
+    const int index = box->findData(current);
+    box->setCurrentIndex(index >= 0 ? index : (box->count() > 0 ? 0 : -1));
+  }
+  create_->setEnabled(!choices.empty());
+}
+
+void FillPanel::selectId(QComboBox* box, std::int32_t id) {
+  const QSignalBlocker block(box);
+  const int index = box->findData(id);
+  if (index >= 0) box->setCurrentIndex(index);
+}
+
+void FillPanel::setEnds(std::int32_t start, std::int32_t end) {
+  selectId(start_, start);
+  selectId(end_, end);
+}
+
+void FillPanel::setFill(const Fill* fill, const QString& summary) {
+  hasFill_ = fill != nullptr;
+  delete_->setEnabled(hasFill_);
+  bake_->setEnabled(hasFill_);
+  if (!fill) {
+    info_->setText(tr("No fill selected. Choose two tufts with the same number of points (or "
+                      "one tuft twice, for once around the head) and press New fill."));
+    return;
+  }
+  QString text = tr("Fill %1").arg(fill->id);
+  if (!fill->name.empty()) text += ": " + QString::fromStdString(fill->name);
+  if (!summary.isEmpty()) text += "\n" + summary;
+  info_->setText(text);
+  selectId(start_, fill->start);
+  selectId(end_, fill->end);
+  mW_->setValue(fill->mW);
+  mU_->setValue(fill->mU);
+  mD_->setValue(fill->mD);
+  const QSignalBlocker blockRandom(random_);
+  const QSignalBlocker blockSeed(seed_);
+  const QSignalBlocker blockResample(resample_);
+  random_->setChecked(fill->random);
+  seed_->setValue(static_cast<int>(std::min<std::uint32_t>(fill->seed, std::numeric_limits<int>::max())));
+  resample_->setChecked(fill->resample);
+}
+
+Fill FillPanel::values() const {
+  Fill fill;
+  fill.start = start_->currentData().isValid() ? start_->currentData().toInt() : 0;
+  fill.end = end_->currentData().isValid() ? end_->currentData().toInt() : 0;
+  fill.mW = mW_->value();
+  fill.mU = mU_->value();
+  fill.mD = mD_->value();
+  fill.random = random_->isChecked();
+  fill.seed = static_cast<std::uint32_t>(seed_->value());
+  fill.resample = resample_->isChecked();
+  return fill;
+}
+
+} // namespace tuft::modeler

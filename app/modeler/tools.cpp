@@ -1,0 +1,347 @@
+#include "tools.h"
+
+#include "document.h"
+
+#include "tuft/error.h"
+#include "tuft/sweep.h"
+
+#include <QKeyEvent>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace tuft::modeler {
+
+namespace {
+
+// How close (in pixels) a press must be to a handle to grab it.
+constexpr double kHandleGrabRadius = 10.0;
+
+// Points closer than this fraction of the head size to the previous one are dropped: the
+// stroke needs distinct consecutive points.
+constexpr double kMinPointSpacing = 1e-4;
+
+double headSize(const Document& document) {
+  const Bounds b = headBounds(document.head().mesh);
+  if (b.empty()) return 1.0;
+  return glm::length(b.max - b.min);
+}
+
+} // namespace
+
+std::optional<Vec3> intersectPlane(const Ray& ray, const Vec3& origin, const Vec3& normal) {
+  const double denominator = glm::dot(ray.direction, normal);
+  if (std::abs(denominator) < 1e-9) return std::nullopt;
+  const double t = glm::dot(origin - ray.origin, normal) / denominator;
+  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+  return ray.origin + t * ray.direction;
+}
+
+ToolController::ToolController(Document* document, HairView* view, QObject* parent)
+    : QObject(parent), document_(document), view_(view) {
+  view_->setInput(this);
+}
+
+void ToolController::setTool(Tool tool) {
+  if (tool == tool_) return;
+  if (tool_ == Tool::Draw) cancelDrawing();
+  tool_ = tool;
+  emit toolChanged(tool_);
+  if (tool_ == Tool::Draw)
+    drawHint();
+  else
+    emit status(tr("Select: click a tuft to select it; drag its handles to shape it"));
+}
+
+void ToolController::setDefaults(int d, int p, const Color& color) {
+  defaultD_ = d;
+  defaultP_ = p;
+  defaultColor_ = color;
+  if (!draft_.empty()) updateDraft(std::nullopt);
+}
+
+const Tuft* ToolController::selectedUserTuft() const {
+  if (selection_.kind != Selection::Kind::Tuft) return nullptr;
+  return document_->project().findTuft(selection_.id);
+}
+
+void ToolController::select(const Selection& selection) {
+  Selection next = selection;
+  if (next.kind == Selection::Kind::Tuft && !document_->findTuft(next.id)) next = {};
+  if (next.kind == Selection::Kind::Fill && !document_->project().findFill(next.id)) next = {};
+  const bool changed = next != selection_;
+  selection_ = next;
+  showSelection();
+  if (changed) emit selectionChanged();
+}
+
+void ToolController::refresh() {
+  // The selection may be gone (undo of its creation, a deleted tuft).
+  select(selection_);
+}
+
+void ToolController::showSelection() {
+  std::vector<const HairMesh*> highlight;
+  std::vector<Vec3> handles;
+  if (selection_.kind == Selection::Kind::Tuft) {
+    highlight.push_back(document_->tuftMesh(selection_.id));
+    if (const Tuft* tuft = selectedUserTuft()) handles = tuft->points;
+  } else if (selection_.kind == Selection::Kind::Fill) {
+    if (const Fill* fill = document_->project().findFill(selection_.id)) {
+      highlight.push_back(document_->tuftMesh(fill->start));
+      if (fill->end != fill->start) highlight.push_back(document_->tuftMesh(fill->end));
+    }
+  }
+  view_->setHighlight(highlight);
+  view_->setHandles(handles, dragIndex_);
+  view_->render();
+}
+
+void ToolController::drawHint() {
+  if (draft_.empty()) {
+    emit status(tr("Draw: click on the head to place the root of a new tuft"));
+  } else if (draft_.size() == 1) {
+    emit status(tr("Draw: click on the plane to add the next point (X, Y, Z or C turns the "
+                   "plane; Backspace removes the root, Esc cancels)"));
+  } else {
+    emit status(tr("Draw: %1 points. Click to add more; Enter or double-click finishes, "
+                   "Backspace removes the last point, Esc cancels")
+                    .arg(draft_.size()));
+  }
+}
+
+std::optional<Vec3> ToolController::planePoint(const QPoint& position) const {
+  if (draft_.empty()) return std::nullopt;
+  return intersectPlane(view_->ray(position), draft_.front(), view_->planeNormal());
+}
+
+void ToolController::updateDraft(const std::optional<Vec3>& hover) {
+  std::vector<Vec3> points = draft_;
+  const double spacing = kMinPointSpacing * headSize(*document_);
+  if (hover && !points.empty() && glm::length(*hover - points.back()) > spacing)
+    points.push_back(*hover);
+  HairMesh preview;
+  if (points.size() >= 2) {
+    Tuft tuft;
+    tuft.points = points;
+    tuft.d = defaultD_;
+    tuft.p = defaultP_;
+    tuft.color = defaultColor_;
+    const ProjectSettings& settings = document_->project().settings;
+    try {
+      sweepTuft(tuftGeometry(tuft, settings), document_->head().mesh.center, settings.f,
+                settings.sweep, preview);
+    } catch (const tuft::Error&) {
+      // A point on top of H or a degenerate stroke: no preview for this mouse position.
+      preview.clear();
+    }
+  }
+  view_->setDraft(draft_, points.size() >= 2 ? &preview : nullptr);
+  view_->render();
+}
+
+void ToolController::finishDrawing() {
+  if (draft_.empty()) return;
+  if (draft_.size() < 2) {
+    emit status(tr("A tuft needs at least 2 points: click on the plane to add one"));
+    return;
+  }
+  Project project = document_->project();
+  Tuft tuft;
+  tuft.id = project.nextTuftId();
+  tuft.name = tr("Tuft %1").arg(tuft.id).toStdString();
+  tuft.points = draft_;
+  tuft.d = defaultD_;
+  tuft.p = defaultP_;
+  tuft.color = defaultColor_;
+  project.tufts.push_back(tuft);
+  try {
+    document_->change(tr("Draw tuft"), project);
+  } catch (const tuft::Error& e) {
+    emit failed(QString::fromStdString(e.what()));
+    return;
+  }
+  draft_.clear();
+  view_->hidePlane();
+  view_->setDraft({}, nullptr);
+  select({Selection::Kind::Tuft, tuft.id});
+  emit status(tr("Tuft %1 made with %2 points. Click on the head for the next root")
+                  .arg(tuft.id)
+                  .arg(tuft.points.size()));
+}
+
+void ToolController::removeLastPoint() {
+  if (draft_.empty()) return;
+  draft_.pop_back();
+  if (draft_.empty()) view_->hidePlane();
+  updateDraft(std::nullopt);
+  drawHint();
+}
+
+void ToolController::cancelDrawing() {
+  const bool had = !draft_.empty();
+  draft_.clear();
+  view_->hidePlane();
+  view_->setDraft({}, nullptr);
+  view_->render();
+  if (had) emit status(tr("Drawing cancelled"));
+}
+
+void ToolController::snapPlane(PlaneSnap snap) {
+  switch (snap) {
+  case PlaneSnap::Camera: view_->setPlaneNormal(view_->towardsCamera()); break;
+  case PlaneSnap::X: view_->setPlaneNormal({1, 0, 0}); break;
+  case PlaneSnap::Y: view_->setPlaneNormal({0, 1, 0}); break;
+  case PlaneSnap::Z: view_->setPlaneNormal({0, 0, 1}); break;
+  }
+  view_->render();
+}
+
+bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
+  if (tool_ != Tool::Select || !view_->handlesVisible()) return false;
+  const Tuft* tuft = selectedUserTuft();
+  if (!tuft) return false;
+  // The nearest handle within reach on the screen.
+  int best = -1;
+  double bestDistance = kHandleGrabRadius;
+  for (std::size_t i = 0; i < tuft->points.size(); ++i) {
+    const QPointF at = view_->widgetPosition(tuft->points[i]);
+    const double distance = std::hypot(at.x() - position.x(), at.y() - position.y());
+    if (distance <= bestDistance) {
+      bestDistance = distance;
+      best = static_cast<int>(i);
+    }
+  }
+  if (best < 0) return false;
+  dragIndex_ = best;
+  dragBefore_ = document_->project();
+  dragPlaneOrigin_ = tuft->points[best];
+  dragPlaneNormal_ = view_->towardsCamera();
+  dragMoved_ = false;
+  showSelection();
+  emit status(best == 0 ? tr("Moving the root over the head") :
+                          tr("Moving point %1 on a plane facing the camera").arg(best + 1));
+  return true;
+}
+
+void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButtons buttons) {
+  if (captured && dragIndex_ >= 0) {
+    std::optional<Vec3> target;
+    // The root stays on the head; other points move in a plane facing the camera.
+    if (dragIndex_ == 0)
+      target = view_->pickHead(position);
+    else
+      target = intersectPlane(view_->ray(position), dragPlaneOrigin_, dragPlaneNormal_);
+    if (!target) return;
+    Project project = document_->project();
+    for (Tuft& tuft : project.tufts) {
+      if (tuft.id != selection_.id) continue;
+      tuft.points[static_cast<std::size_t>(dragIndex_)] = *target;
+    }
+    try {
+      document_->setProject(project);
+      dragMoved_ = true;
+    } catch (const tuft::Error&) {
+      // A position the stroke cannot take (on top of a neighbour): wait for the next one.
+      return;
+    }
+    showSelection();
+    return;
+  }
+  if (tool_ == Tool::Draw && !draft_.empty() && buttons == Qt::NoButton)
+    updateDraft(planePoint(position));
+}
+
+void ToolController::released(const QPoint&) {
+  if (dragIndex_ < 0) return;
+  const int index = dragIndex_;
+  dragIndex_ = -1;
+  if (dragMoved_) {
+    try {
+      document_->change(index == 0 ? tr("Move root") : tr("Move control point"), dragBefore_,
+                        document_->project());
+    } catch (const tuft::Error& e) {
+      emit failed(QString::fromStdString(e.what()));
+    }
+  }
+  showSelection();
+  emit status(tr("Select: click a tuft to select it; drag its handles to shape it"));
+}
+
+void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers) {
+  if (tool_ == Tool::Select) {
+    const std::optional<std::int32_t> id = view_->pickTuft(position);
+    if (id) {
+      select({Selection::Kind::Tuft, *id});
+      if (const auto fill = document_->generatingFill(*id))
+        emit status(tr("Tuft %1, generated by fill %2").arg(*id).arg(*fill));
+      else
+        emit status(tr("Tuft %1 selected").arg(*id));
+    } else {
+      select({});
+      emit status(tr("Nothing there to select"));
+    }
+    return;
+  }
+
+  if (draft_.empty()) {
+    const std::optional<Vec3> root = view_->pickHead(position);
+    if (!root) {
+      emit status(tr("Missed the head: the root of a tuft must be on the head"));
+      return;
+    }
+    draft_.push_back(*root);
+    view_->showPlane(*root, view_->towardsCamera(), 0.9 * headSize(*document_));
+    updateDraft(std::nullopt);
+    drawHint();
+    return;
+  }
+
+  const std::optional<Vec3> point = planePoint(position);
+  if (!point) {
+    emit status(tr("The view ray does not meet the plane: turn the plane or the camera"));
+    return;
+  }
+  if (glm::length(*point - draft_.back()) <= kMinPointSpacing * headSize(*document_)) return;
+  draft_.push_back(*point);
+  updateDraft(std::nullopt);
+  drawHint();
+}
+
+void ToolController::doubleClicked(const QPoint&) {
+  if (tool_ == Tool::Draw && draft_.size() >= 2) finishDrawing();
+}
+
+bool ToolController::keyPressed(QKeyEvent* event) {
+  if (tool_ == Tool::Draw) {
+    switch (event->key()) {
+    case Qt::Key_Return:
+    case Qt::Key_Enter: finishDrawing(); return true;
+    case Qt::Key_Backspace: removeLastPoint(); return true;
+    case Qt::Key_Escape:
+      if (draft_.empty()) {
+        setTool(Tool::Select);
+      } else {
+        cancelDrawing();
+        drawHint();
+      }
+      return true;
+    case Qt::Key_X: snapPlane(PlaneSnap::X); return true;
+    case Qt::Key_Y: snapPlane(PlaneSnap::Y); return true;
+    case Qt::Key_Z:
+      if (event->modifiers() & Qt::ControlModifier) return false; // undo
+      snapPlane(PlaneSnap::Z);
+      return true;
+    case Qt::Key_C: snapPlane(PlaneSnap::Camera); return true;
+    default: return false;
+    }
+  }
+  if (event->key() == Qt::Key_Escape) {
+    select({});
+    return true;
+  }
+  return false;
+}
+
+} // namespace tuft::modeler

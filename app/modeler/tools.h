@@ -1,0 +1,121 @@
+#pragma once
+//! \file tools.h
+//! What the mouse and keys do in the 3D view: the select tool (pick a tuft, drag its control
+//! points) and the draw tool (paper 3.1: the root on the head, then points on a projection
+//! plane through it). Edits go to the document as undoable changes.
+
+#include "hairview.h"
+
+#include "tuft/project.h"
+#include "tuft/types.h"
+
+#include <QObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace tuft::modeler {
+
+class Document;
+
+//! The tools of the 3D view.
+enum class Tool {
+  Select, //!< click a tuft to select it, drag its handles
+  Draw    //!< click the head for a root, then points on the plane
+};
+
+//! What is selected.
+struct Selection {
+  enum class Kind { None, Tuft, Fill };
+  Kind kind = Kind::None; //!< what kind of thing
+  std::int32_t id = 0;    //!< its id (tufts: user or generated)
+  bool operator==(const Selection& o) const { return kind == o.kind && id == o.id; }
+  bool operator!=(const Selection& o) const { return !(*this == o); }
+};
+
+//! The axis the projection plane's normal can be snapped to.
+enum class PlaneSnap { Camera, X, Y, Z };
+
+//! The tools, the selection and the tuft being drawn.
+class ToolController : public QObject, public ViewInput {
+  Q_OBJECT
+public:
+  ToolController(Document* document, HairView* view, QObject* parent = nullptr);
+
+  Tool tool() const { return tool_; }
+  //! Switches tools; leaving the draw tool cancels the tuft being drawn.
+  void setTool(Tool tool);
+
+  const Selection& selection() const { return selection_; }
+  //! Selects (and highlights) a tuft or fill; an unknown id selects nothing.
+  void select(const Selection& selection);
+
+  //! New tufts get these.
+  void setDefaults(int d, int p, const tuft::Color& color);
+  int defaultD() const { return defaultD_; }
+  int defaultP() const { return defaultP_; }
+  const tuft::Color& defaultColor() const { return defaultColor_; }
+
+  //! The points of the tuft being drawn (root first); empty when none is.
+  const std::vector<tuft::Vec3>& draftPoints() const { return draft_; }
+  //! Ends the tuft being drawn: with 2 points or more it becomes a tuft (selected).
+  void finishDrawing();
+  //! Removes the last point of the tuft being drawn (the root last: then nothing is drawn).
+  void removeLastPoint();
+  //! Drops the tuft being drawn.
+  void cancelDrawing();
+  //! Turns the projection plane: facing the camera, or its normal along an axis.
+  void snapPlane(PlaneSnap snap);
+
+  //! Shows the selection again after the document changed (the ids may be gone).
+  void refresh();
+
+  // ViewInput
+  bool pressed(const QPoint& position, Qt::KeyboardModifiers modifiers) override;
+  void moved(const QPoint& position, bool captured, Qt::MouseButtons buttons) override;
+  void released(const QPoint& position) override;
+  void clicked(const QPoint& position, Qt::KeyboardModifiers modifiers) override;
+  void doubleClicked(const QPoint& position) override;
+  bool keyPressed(QKeyEvent* event) override;
+
+signals:
+  //! What the tool expects next, for the status bar.
+  void status(const QString& message);
+  void selectionChanged();
+  void toolChanged(Tool tool);
+  //! An edit was refused (shown in a message box by the window).
+  void failed(const QString& message);
+
+private:
+  std::optional<tuft::Vec3> planePoint(const QPoint& position) const;
+  void updateDraft(const std::optional<tuft::Vec3>& hover);
+  void showSelection();
+  void drawHint();
+  const tuft::Tuft* selectedUserTuft() const;
+
+  Document* document_;
+  HairView* view_;
+  Tool tool_ = Tool::Select;
+  Selection selection_;
+
+  int defaultD_ = 50;
+  int defaultP_ = 50;
+  tuft::Color defaultColor_;
+
+  std::vector<tuft::Vec3> draft_;
+
+  // A control point being dragged.
+  int dragIndex_ = -1;
+  tuft::Project dragBefore_;
+  tuft::Vec3 dragPlaneOrigin_{0.0};
+  tuft::Vec3 dragPlaneNormal_{0.0};
+  bool dragMoved_ = false;
+};
+
+//! Where a ray meets the plane through `origin` with `normal`, in front of the ray's
+//! origin; nullopt when it runs parallel to the plane or away from it.
+std::optional<tuft::Vec3> intersectPlane(const Ray& ray, const tuft::Vec3& origin,
+                                         const tuft::Vec3& normal);
+
+} // namespace tuft::modeler

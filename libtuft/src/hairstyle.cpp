@@ -1,0 +1,98 @@
+//! \file hairstyle.cpp
+//! From a project to the tufts that are drawn: user tufts, then every fill's output.
+
+#include "tuft/hairstyle.h"
+
+#include "tuft/error.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace tuft {
+
+namespace {
+
+//! Appends generated tufts to `out`, numbering them from `nextId` on.
+void appendNumbered(std::vector<Tuft>& generated, std::int32_t& nextId, std::vector<Tuft>& out) {
+  for (Tuft& t : generated) {
+    t.id = nextId++;
+    out.push_back(std::move(t));
+  }
+}
+
+} // namespace
+
+Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
+  Hairstyle style;
+  style.tufts = project.tufts;
+  style.fills.reserve(project.fills.size());
+
+  // Fills look their tufts up by id; a map keeps a project with many fills linear.
+  std::unordered_map<std::int32_t, std::size_t> byId;
+  byId.reserve(project.tufts.size());
+  std::int32_t largestId = 0;
+  for (std::size_t i = 0; i < project.tufts.size(); ++i) {
+    byId.emplace(project.tufts[i].id, i);
+    largestId = std::max(largestId, project.tufts[i].id);
+  }
+  // Generated ids follow the largest user id so that baking keeps every id.
+  std::int32_t nextId = largestId + 1;
+
+  for (std::size_t i = 0; i < project.fills.size(); ++i) {
+    const Fill& fill = project.fills[i];
+    const std::string where = "fills[" + std::to_string(i) + "]: ";
+    const auto start = byId.find(fill.start);
+    if (start == byId.end())
+      throw InvalidInput(where + "start tuft " + std::to_string(fill.start) + " does not exist");
+    const auto end = byId.find(fill.end);
+    if (end == byId.end())
+      throw InvalidInput(where + "end tuft " + std::to_string(fill.end) + " does not exist");
+
+    FillResult result;
+    try {
+      result = generateFill(fill, project.tufts[start->second], project.tufts[end->second], head,
+                            project.settings);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + e.what());
+    }
+
+    const std::size_t made = result.around.size() + result.crown.size() + result.neck.size();
+    if (style.tufts.size() + made > kMaxTufts)
+      throw InvalidInput(where + "the hairstyle would have " +
+                         std::to_string(style.tufts.size() + made) + " tufts, more than the limit of " +
+                         std::to_string(kMaxTufts));
+
+    FillSummary summary;
+    summary.fillId = fill.id;
+    summary.around = static_cast<int>(result.around.size());
+    summary.crown = static_cast<int>(result.crown.size());
+    summary.neck = static_cast<int>(result.neck.size());
+    style.fills.push_back(summary);
+
+    style.tufts.reserve(style.tufts.size() + made);
+    appendNumbered(result.around, nextId, style.tufts);
+    appendNumbered(result.crown, nextId, style.tufts);
+    appendNumbered(result.neck, nextId, style.tufts);
+  }
+  return style;
+}
+
+Project bakeFills(const Project& project, const HeadSurface& head) {
+  Hairstyle style = expandHairstyle(project, head);
+  Project baked = project;
+  baked.fills.clear();
+  baked.tufts = std::move(style.tufts);
+  return baked;
+}
+
+std::vector<TuftGeometry> hairGeometry(const std::vector<Tuft>& tufts,
+                                       const ProjectSettings& settings) {
+  std::vector<TuftGeometry> geometry;
+  geometry.reserve(tufts.size());
+  for (const Tuft& t : tufts) geometry.push_back(tuftGeometry(t, settings));
+  return geometry;
+}
+
+} // namespace tuft

@@ -1,0 +1,359 @@
+#include "json_io.h"
+
+#include "tuft/error.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+namespace tuft::json_io {
+
+namespace {
+
+// The bytes a message may quote of one string or token: enough to recognise it, short enough
+// that a huge value does not become a huge message.
+constexpr std::size_t kQuotedBytes = 40;
+constexpr std::size_t kReasonBytes = 200;
+
+// Cuts `text` to at most `bytes` bytes without splitting a UTF-8 sequence.
+std::string truncateUtf8(const std::string& text, std::size_t bytes) {
+  if (text.size() <= bytes) return text;
+  std::size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
+std::string displayPath(const std::string& path) {
+  return path.empty() ? "top level" : path;
+}
+
+// Builds the document from nlohmann's SAX events. Doing it here rather than with
+// Json::parse lets the reader stop at the nesting limit, refuse duplicate keys (which
+// Json::parse silently resolves to the last one) and name the JSON path of a number that
+// overflows, all before anything deep or large has been built.
+class DocumentBuilder {
+public:
+  enum class Failure { None, Syntax, Overflow, TooDeep, DuplicateKey };
+
+  explicit DocumentBuilder(Json& root) : root_(root) {}
+
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool value) { return add(Json(value)); }
+  bool number_integer(Json::number_integer_t value) { return add(Json(value)); }
+  bool number_unsigned(Json::number_unsigned_t value) { return add(Json(value)); }
+  bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) {
+    return add(Json(value));
+  }
+  bool string(Json::string_t& value) { return add(Json(std::move(value))); }
+  // The JSON reader never produces binary values; they exist for CBOR and friends.
+  bool binary(Json::binary_t& /*value*/) { return add(Json(nullptr)); }
+
+  bool start_object(std::size_t /*size*/) { return open(Json::object()); }
+  bool start_array(std::size_t /*size*/) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(Json::string_t& name) {
+    Frame& frame = frames_.back();
+    if (!frame.keys.insert(name).second) {
+      failure_ = Failure::DuplicateKey;
+      failurePath_ = childPath(containerPath(), frame, name, 0);
+      return false;
+    }
+    frame.key = std::move(name);
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& /*lastToken*/,
+                   const nlohmann::json::exception& error) {
+    position_ = position;
+    if (error.id == 406) { // out_of_range.406: a number too large for a double
+      failure_ = Failure::Overflow;
+      failurePath_ = nextValuePath();
+    } else {
+      failure_ = Failure::Syntax;
+      what_ = error.what();
+    }
+    return false;
+  }
+
+  Failure failure() const { return failure_; }
+  const std::string& failurePath() const { return failurePath_; }
+  std::size_t position() const { return position_; }
+  const std::string& what() const { return what_; }
+
+private:
+  struct Frame {
+    Json* value;                          // the open array or object
+    std::unordered_set<std::string> keys; // keys seen so far (objects)
+    std::string key;                      // the key of the value being read (objects)
+  };
+
+  static std::string childPath(std::string path, const Frame& frame, const std::string& key,
+                               std::size_t index) {
+    if (frame.value->is_array()) return path + "[" + std::to_string(index) + "]";
+    return path.empty() ? key : path + "." + key;
+  }
+
+  // The path of the innermost open container: every outer container's last element is open.
+  std::string containerPath() const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < frames_.size(); ++i)
+      path = childPath(path, frames_[i], frames_[i].key, frames_[i].value->size() - 1);
+    return path;
+  }
+
+  std::string nextValuePath() const {
+    if (frames_.empty()) return "";
+    const Frame& top = frames_.back();
+    return childPath(containerPath(), top, top.key, top.value->size());
+  }
+
+  // Puts a value where the parser is. Pointers to open containers stay valid: a container
+  // only grows after its open child has been closed.
+  Json* place(Json&& value) {
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Frame& top = frames_.back();
+    if (top.value->is_array()) {
+      top.value->push_back(std::move(value));
+      return &top.value->back();
+    }
+    // key() has checked the key is new, so the ordered map's linear search is not needed.
+    auto& object = top.value->get_ref<Json::object_t&>();
+    object.emplace_back(top.key, std::move(value));
+    return &object.back().second;
+  }
+
+  bool add(Json&& value) {
+    place(std::move(value));
+    return true;
+  }
+
+  bool open(Json&& container) {
+    if (frames_.size() >= static_cast<std::size_t>(kMaxNesting)) {
+      failure_ = Failure::TooDeep;
+      return false;
+    }
+    Json* value = place(std::move(container));
+    frames_.push_back(Frame{value, {}, {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  Json& root_;
+  std::vector<Frame> frames_;
+  Failure failure_ = Failure::None;
+  std::string failurePath_;
+  std::size_t position_ = 0;
+  std::string what_;
+};
+
+// 1-based position of the first bracket that opens a level deeper than kMaxNesting. The
+// builder stops there; this scan finds where "there" is in the text.
+std::size_t tooDeepPosition(const std::string& text) {
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) return i + 1;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return text.size() + 1;
+}
+
+// nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, column 5:
+// syntax error while parsing ..."; the location is given separately, so keep the reason.
+std::string syntaxReason(const std::string& what) {
+  std::string reason = what;
+  const std::size_t column = what.find(", column ");
+  const std::size_t colon = column == std::string::npos ? column : what.find(": ", column);
+  if (colon != std::string::npos) {
+    reason = what.substr(colon + 2);
+  } else if (const std::size_t bracket = what.find("] "); bracket != std::string::npos) {
+    reason = what.substr(bracket + 2);
+  }
+  if (reason.size() > kReasonBytes) reason = truncateUtf8(reason, kReasonBytes) + "...";
+  return reason;
+}
+
+bool isScalar(const Json& value) {
+  return !value.is_array() && !value.is_object();
+}
+
+std::string scalarText(const Json& value) {
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+void writeValue(std::string& out, const Json& value, std::size_t indent) {
+  if (value.is_object()) {
+    if (value.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      if (!first) out += ",\n";
+      first = false;
+      out.append(indent + 2, ' ');
+      out += scalarText(Json(it.key()));
+      out += ": ";
+      writeValue(out, it.value(), indent + 2);
+    }
+    out += '\n';
+    out.append(indent, ' ');
+    out += '}';
+  } else if (value.is_array()) {
+    if (value.empty()) {
+      out += "[]";
+      return;
+    }
+    bool flat = true;
+    for (const Json& element : value) flat = flat && isScalar(element);
+    if (flat) { // points, centres and matrices read best on one line each
+      out += '[';
+      bool first = true;
+      for (const Json& element : value) {
+        if (!first) out += ", ";
+        first = false;
+        out += scalarText(element);
+      }
+      out += ']';
+      return;
+    }
+    out += "[\n";
+    bool first = true;
+    for (const Json& element : value) {
+      if (!first) out += ",\n";
+      first = false;
+      out.append(indent + 2, ' ');
+      writeValue(out, element, indent + 2);
+    }
+    out += '\n';
+    out.append(indent, ' ');
+    out += ']';
+  } else {
+    out += scalarText(value);
+  }
+}
+
+} // namespace
+
+std::string lineColumn(const std::string& text, std::size_t position) {
+  // The byte at `position` is the one being read; everything before it is behind.
+  const std::size_t before = std::min(position > 0 ? position - 1 : 0, text.size());
+  std::size_t line = 1;
+  std::size_t lineStart = 0; // 0-based offset of the first byte of the current line
+  for (std::size_t i = 0; i < before; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(before - lineStart + 1);
+}
+
+Json parseText(const std::string& text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InvalidInput(source + ": top level: the file is empty");
+  Json root;
+  DocumentBuilder builder(root);
+  if (Json::sax_parse(text, &builder)) return root;
+  switch (builder.failure()) {
+  case DocumentBuilder::Failure::TooDeep:
+    throw InvalidInput(source + ": " + lineColumn(text, tooDeepPosition(text)) +
+                       ": arrays and objects nest deeper than " + std::to_string(kMaxNesting) +
+                       " levels");
+  case DocumentBuilder::Failure::DuplicateKey:
+    throw InvalidInput(source + ": " + displayPath(builder.failurePath()) + ": duplicate key");
+  case DocumentBuilder::Failure::Overflow:
+    throw InvalidInput(source + ": " + displayPath(builder.failurePath()) +
+                       ": expected a finite number");
+  case DocumentBuilder::Failure::Syntax:
+  case DocumentBuilder::Failure::None:
+    break;
+  }
+  throw InvalidInput(source + ": " + lineColumn(text, builder.position()) + ": " +
+                     syntaxReason(builder.what()));
+}
+
+std::string describe(const Json& value) {
+  switch (value.type()) {
+  case Json::value_t::null:
+    return "null";
+  case Json::value_t::boolean:
+    return value.get<bool>() ? "true" : "false";
+  case Json::value_t::number_integer:
+    return std::to_string(value.get<std::int64_t>());
+  case Json::value_t::number_unsigned:
+    return std::to_string(value.get<std::uint64_t>());
+  case Json::value_t::number_float:
+    return formatNumber(value.get<double>());
+  case Json::value_t::string: {
+    const std::string& text = value.get_ref<const std::string&>();
+    if (text.size() <= kQuotedBytes) return scalarText(value);
+    std::string quoted = scalarText(Json(truncateUtf8(text, kQuotedBytes)));
+    quoted.insert(quoted.size() - 1, "...");
+    return quoted;
+  }
+  case Json::value_t::array:
+    return "an array";
+  case Json::value_t::object:
+    return "an object";
+  case Json::value_t::binary:
+  case Json::value_t::discarded:
+    break;
+  }
+  return "an unsupported value";
+}
+
+std::string formatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // to_chars gives the shortest text that reads back exactly, independent of the C locale
+  // (a Qt application sets LC_NUMERIC from the environment; printf would write "0,05").
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  std::string text(buffer, result.ptr);
+  const std::size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  // "1e+12" -> "1e12", "2.5e-07" -> "2.5e-7".
+  std::string mantissa = text.substr(0, e);
+  std::string exponent = text.substr(e + 1);
+  std::string sign;
+  if (!exponent.empty() && (exponent[0] == '+' || exponent[0] == '-')) {
+    if (exponent[0] == '-') sign = "-";
+    exponent.erase(0, 1);
+  }
+  const std::size_t digit = exponent.find_first_not_of('0');
+  exponent = digit == std::string::npos ? "0" : exponent.substr(digit);
+  return mantissa + "e" + sign + exponent;
+}
+
+std::string writeText(const Json& document) {
+  std::string out;
+  writeValue(out, document, 0);
+  out += '\n';
+  return out;
+}
+
+} // namespace tuft::json_io

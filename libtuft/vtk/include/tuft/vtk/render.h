@@ -1,0 +1,88 @@
+#pragma once
+//! \file render.h
+//! Offscreen pictures of a hairstyle on its head, and their comparison with baseline
+//! pictures the way vtkTesting compares them (vtkImageDifference, thresholded error).
+//!
+//! Debian's VTK 9.1 renders through X11/GLX only and aborts the whole process when there is
+//! no X server, so renderScene checks displayAvailable() first and throws instead. Without a
+//! display, run under a virtual X server (`xvfb-run -a tuft render ...`), or export the hair
+//! to .vtp and render it with VTK's Python wheel through OSMesa.
+
+#include "tuft/head.h"
+#include "tuft/mesh.h"
+
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+namespace tuft::vtk {
+
+//! What a picture shows and how big it is.
+struct RenderOptions {
+  int width = 800;                    //!< picture width in pixels (1..8192)
+  int height = 800;                   //!< picture height in pixels (1..8192)
+  std::string view = "three-quarter"; //!< one of renderViews()
+  bool showHead = true;               //!< draw the head under the hair
+  std::string style = "shaded";       //!< one of renderStyles()
+};
+
+//! The camera positions, named as seen from the head: "front" looks at the face (the camera
+//! on -Y), "back" from +Y, "left" at the head's left side (camera on +X), "right" at its
+//! right side (camera on -X), "top" down from +Z (face at the bottom of the picture),
+//! "three-quarter" from the front-left and a little above.
+std::vector<std::string> renderViews();
+
+//! The hair drawing styles: "shaded" (smooth, from the sweep's normals), "flat" (one
+//! shade per triangle), "wireframe" (the triangle edges).
+std::vector<std::string> renderStyles();
+
+//! Whether an X display can be opened ($DISPLAY set and XOpenDisplay succeeding). When not,
+//! `why` (if given) receives what is wrong and what to do instead.
+bool displayAvailable(std::string* why = nullptr);
+
+//! Renders `head` (in a light skin colour, when options.showHead) and `hair` (may be null or
+//! empty) offscreen and returns the picture (RGB, unsigned char). The hair is one actor; its
+//! point array "Colors" (3 x unsigned char, see tuftColors) gives the per-tuft colours, else
+//! one default hair colour is used. Camera, lights and background are fixed for each view so
+//! that the same scene gives the same picture. Throws InvalidInput for unknown options or
+//! nothing to show, IoError when no display is available (see displayAvailable).
+vtkSmartPointer<vtkImageData> renderScene(const tuft::HeadMesh& head, vtkPolyData* hair,
+                                          const RenderOptions& options);
+
+//! renderScene for a swept hairstyle: hairToPolyData plus its tuft colours.
+vtkSmartPointer<vtkImageData> renderHairstyle(const tuft::HeadMesh& head,
+                                              const tuft::HairMesh& hair,
+                                              const RenderOptions& options);
+
+//! Writes `image` as a PNG file, atomically (see writeFileAtomically). Throws IoError.
+void writePng(vtkImageData* image, const std::string& path);
+
+//! Reads a PNG file as RGB (an alpha channel is dropped). Throws IoError when the file is
+//! missing or not a readable PNG.
+vtkSmartPointer<vtkImageData> readPng(const std::string& path);
+
+//! The outcome of comparing a picture with a baseline.
+struct ImageComparison {
+  double error = 0;       //!< vtkImageDifference's thresholded error (infinite when sizes differ)
+  double threshold = 0;   //!< the largest error that passes
+  bool passed = false;    //!< error <= threshold and the sizes are equal
+  int width = 0;          //!< picture width
+  int height = 0;         //!< picture height
+  int baselineWidth = 0;  //!< baseline width
+  int baselineHeight = 0; //!< baseline height
+};
+
+//! The error vtkTesting's legacy comparison (vtkRegressionTestImage) would report: RGB only,
+//! vtkImageDifference with its default pixel threshold, averaging and shift allowance, and
+//! its GetThresholdedError(). Pictures of different sizes fail. Throws IoError when the
+//! baseline cannot be read, InvalidInput when `image` is not an 8-bit RGB(A) picture.
+ImageComparison compareImages(vtkImageData* image, const std::string& baselinePng,
+                              double threshold);
+
+//! compareImages on two in-memory pictures.
+ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline, double threshold);
+
+} // namespace tuft::vtk

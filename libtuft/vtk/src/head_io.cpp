@@ -1,0 +1,601 @@
+#include "tuft/vtk/head_io.h"
+
+#include "tuft/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSTLReader.h>
+#include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace tuft::vtk {
+
+namespace {
+
+// Collects whatever VTK would print (errors and warnings of readers and executives) so that
+// a bad file becomes one InvalidInput instead of console noise.
+class CapturingOutputWindow : public vtkOutputWindow {
+public:
+  static CapturingOutputWindow* New();
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
+  void DisplayText(const char* text) override {
+    if (text) messages.emplace_back(text);
+  }
+  std::vector<std::string> messages;
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+// Installs a CapturingOutputWindow for its lifetime and puts the previous window back after.
+// VTK 9 also sends every error to vtkLogger, which prints to stderr on its own: its stderr
+// level is turned off meanwhile (and restored to the cut-off in force before, which is the
+// stderr level unless a log file asks for more).
+class MessageCapture {
+public:
+  MessageCapture()
+      : previous_(vtkOutputWindow::GetInstance()),
+        previousVerbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(window_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~MessageCapture() {
+    vtkLogger::SetStderrVerbosity(previousVerbosity_);
+    vtkOutputWindow::SetInstance(previous_);
+  }
+  MessageCapture(const MessageCapture&) = delete;
+  MessageCapture& operator=(const MessageCapture&) = delete;
+
+  bool empty() const { return window_->messages.empty(); }
+
+  //! The first message without VTK's "ERROR: In file, line N" header and "vtkClass (0x..): "
+  //! prefix.
+  std::string first() const {
+    for (const std::string& message : window_->messages) {
+      std::istringstream lines(message);
+      std::string line;
+      while (std::getline(lines, line)) {
+        if (line.rfind("ERROR: In ", 0) == 0 || line.rfind("Warning: In ", 0) == 0 ||
+            line.rfind("Generic Warning: In ", 0) == 0)
+          continue;
+        const auto prefix = line.find("): ");
+        if (line.rfind("vtk", 0) == 0 && prefix != std::string::npos) line.erase(0, prefix + 3);
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+          line.pop_back();
+        // Readers quote the offending bytes: keep the message printable and short.
+        for (char& c : line)
+          if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+        if (line.size() > 160) line = line.substr(0, 160) + "...";
+        if (!line.empty()) return line;
+      }
+    }
+    return "unreadable content";
+  }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkLogger::Verbosity previousVerbosity_;
+  vtkNew<CapturingOutputWindow> window_;
+};
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// The triangles of polydata (after vtkTriangleFilter: polygons only, all triangles).
+tuft::HeadMesh toHeadMesh(vtkPolyData* data, const std::string& name) {
+  tuft::HeadMesh head;
+  head.name = name;
+  if (!data || !data->GetPoints()) return head;
+  const vtkIdType pointCount = data->GetNumberOfPoints();
+  head.vertices.resize(static_cast<std::size_t>(pointCount));
+  for (vtkIdType i = 0; i < pointCount; ++i) {
+    double p[3];
+    data->GetPoint(i, p);
+    head.vertices[static_cast<std::size_t>(i)] = Vec3(p[0], p[1], p[2]);
+  }
+  vtkCellArray* polys = data->GetPolys();
+  if (!polys) return head;
+  head.triangles.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()));
+  vtkNew<vtkIdList> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(cell);) {
+    if (cell->GetNumberOfIds() != 3) continue;
+    head.triangles.push_back({static_cast<std::uint32_t>(cell->GetId(0)),
+                              static_cast<std::uint32_t>(cell->GetId(1)),
+                              static_cast<std::uint32_t>(cell->GetId(2))});
+  }
+  return head;
+}
+
+const char* const kSupported = ".obj, .ply, .stl, .vtp";
+
+// The points, polygons and strips of what a reader made, once every cell is known to name
+// existing points only (a corrupted file can hold any index, and the filters downstream
+// trust them).
+vtkSmartPointer<vtkPolyData> checkedSurface(vtkPolyData* data, const std::string& path) {
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  if (!data || !data->GetPoints()) return surface;
+  const vtkIdType pointCount = data->GetNumberOfPoints();
+  for (vtkCellArray* cells : {data->GetPolys(), data->GetStrips()}) {
+    if (!cells) continue;
+    if (!cells->IsValid()) throw InvalidInput(path + ": the file's cell offsets are corrupt");
+    vtkNew<vtkIdList> cell;
+    vtkIdType index = 0;
+    for (cells->InitTraversal(); cells->GetNextCell(cell); ++index) {
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k) {
+        const vtkIdType id = cell->GetId(k);
+        if (id < 0 || id >= pointCount)
+          throw InvalidInput(path + ": polygon " + std::to_string(index) + " refers to point " +
+                             std::to_string(id) + " of " + std::to_string(pointCount));
+      }
+    }
+  }
+  surface->SetPoints(data->GetPoints());
+  if (data->GetPolys()) surface->SetPolys(data->GetPolys());
+  if (data->GetStrips()) surface->SetStrips(data->GetStrips());
+  return surface;
+}
+
+// vtkPLYReader trusts the file: a truncated or corrupted PLY makes it index past its arrays
+// and crash. So the whole file is walked first, as the header describes it, and refused
+// unless every element is complete and every face index names an existing vertex.
+class PlyCheck {
+public:
+  explicit PlyCheck(const std::string& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary);
+    data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  void run() {
+    readHeader();
+    bool hasVertex = false;
+    for (const Element& e : elements_) hasVertex = hasVertex || e.name == "vertex";
+    if (!hasVertex) fail("the PLY header declares no vertex element");
+    for (const Element& e : elements_) {
+      for (std::uint64_t i = 0; i < e.count; ++i) {
+        for (const Property& p : e.properties) {
+          if (!p.list) {
+            scalar(p.type, e, i);
+            continue;
+          }
+          const double n = scalar(p.countType, e, i);
+          if (!(n >= 0) || n != std::floor(n))
+            fail("PLY " + e.name + " " + std::to_string(i) + " has a bad list length");
+          const bool indices =
+              e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+          for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
+            const double index = scalar(p.type, e, i);
+            if (indices && !(index >= 0 && index < static_cast<double>(vertexCount_)))
+              fail("PLY face " + std::to_string(i) + " refers to vertex " + number(index) +
+                   " of " + std::to_string(vertexCount_));
+          }
+        }
+        if (ascii_) endOfLine(e, i);
+      }
+    }
+  }
+
+private:
+  struct Property {
+    std::string name;
+    std::string type;      // value type (list: the item type)
+    std::string countType; // list length type; empty for a scalar
+    bool list = false;
+  };
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<Property> properties;
+  };
+
+  [[noreturn]] void fail(const std::string& reason) const { throw InvalidInput(path_ + ": " + reason); }
+
+  static std::string number(double v) {
+    std::ostringstream text;
+    text << v;
+    return text.str();
+  }
+
+  static int typeSize(const std::string& t) {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" ||
+        t == "float32")
+      return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+  }
+
+  void readHeader() {
+    std::size_t lineStart = 0;
+    int lineNumber = 0;
+    for (;;) {
+      const std::size_t end = data_.find('\n', lineStart);
+      if (end == std::string::npos || lineNumber > 10000) fail("the PLY header has no end_header");
+      std::string line = data_.substr(lineStart, end - lineStart);
+      lineStart = end + 1;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::istringstream words(line);
+      std::string word;
+      words >> word;
+      ++lineNumber;
+      if (lineNumber == 1) {
+        if (word != "ply") fail("not a PLY file (bad header)");
+        continue;
+      }
+      if (word == "end_header") break;
+      if (word == "format") {
+        std::string format;
+        words >> format;
+        if (format == "ascii") ascii_ = true;
+        else if (format == "binary_little_endian") bigEndian_ = false;
+        else if (format == "binary_big_endian") bigEndian_ = true;
+        else fail("unknown PLY format \"" + format + "\"");
+      } else if (word == "element") {
+        Element e;
+        long double count = -1;
+        words >> e.name >> count;
+        if (!words || count < 0 || count > 1e12) fail("bad PLY element line \"" + line + "\"");
+        e.count = static_cast<std::uint64_t>(count);
+        elements_.push_back(e);
+      } else if (word == "property") {
+        if (elements_.empty()) fail("PLY property before any element");
+        Property p;
+        std::string type;
+        words >> type;
+        if (type == "list") {
+          p.list = true;
+          words >> p.countType >> p.type;
+          if (typeSize(p.countType) == 0) fail("unknown PLY type \"" + p.countType + "\"");
+        } else {
+          p.type = type;
+        }
+        words >> p.name;
+        if (typeSize(p.type) == 0) fail("unknown PLY type \"" + p.type + "\"");
+        elements_.back().properties.push_back(p);
+      }
+    }
+    pos_ = lineStart;
+    for (const Element& e : elements_) {
+      if (e.name == "vertex") vertexCount_ = e.count;
+      // Every instance takes at least a byte per property (binary) or two characters
+      // (ascii): a count beyond that cannot be in the file.
+      const std::uint64_t least = e.properties.size() * (ascii_ ? 2 : 1);
+      if (least > 0 && e.count > data_.size() / least)
+        fail("truncated PLY: " + std::to_string(e.count) + " " + e.name +
+             " elements cannot fit in " + std::to_string(data_.size()) + " bytes");
+    }
+  }
+
+  double scalar(const std::string& type, const Element& e, std::uint64_t i) {
+    if (ascii_) {
+      while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t')) ++pos_;
+      const std::size_t start = pos_;
+      while (pos_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
+      if (start == pos_) truncated(e, i);
+      const std::string token = data_.substr(start, pos_ - start);
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0')
+        fail("PLY " + e.name + " " + std::to_string(i) + ": \"" + token + "\" is not a number");
+      return v;
+    }
+    const int size = typeSize(type);
+    if (data_.size() - pos_ < static_cast<std::size_t>(size)) truncated(e, i);
+    unsigned char b[8];
+    for (int k = 0; k < size; ++k)
+      b[k] = static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(bigEndian_ ? size - 1 - k : k)]);
+    pos_ += static_cast<std::size_t>(size);
+    std::uint64_t bits = 0;
+    for (int k = size - 1; k >= 0; --k) bits = bits << 8 | b[k];
+    if (type == "float" || type == "float32") {
+      float f;
+      const auto u = static_cast<std::uint32_t>(bits);
+      std::memcpy(&f, &u, 4);
+      return f;
+    }
+    if (type == "double" || type == "float64") {
+      double d;
+      std::memcpy(&d, &bits, 8);
+      return d;
+    }
+    const bool isSigned = type == "char" || type == "int8" || type == "short" ||
+                          type == "int16" || type == "int" || type == "int32";
+    if (isSigned) {
+      const int shift = 64 - 8 * size;
+      return static_cast<double>(static_cast<std::int64_t>(bits << shift) >> shift);
+    }
+    return static_cast<double>(bits);
+  }
+
+  void endOfLine(const Element& e, std::uint64_t i) {
+    while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\r'))
+      ++pos_;
+    if (pos_ < data_.size() && data_[pos_] != '\n')
+      fail("PLY " + e.name + " " + std::to_string(i) + " has more values than its properties");
+    if (pos_ < data_.size()) ++pos_;
+  }
+
+  [[noreturn]] void truncated(const Element& e, std::uint64_t i) const {
+    fail("truncated PLY: the file ends inside " + e.name + " " + std::to_string(i) + " of " +
+         std::to_string(e.count));
+  }
+
+  std::string path_;
+  std::string data_;
+  std::size_t pos_ = 0;
+  bool ascii_ = false;
+  bool bigEndian_ = false;
+  std::uint64_t vertexCount_ = 0;
+  std::vector<Element> elements_;
+};
+
+// A binary STL has no magic number, so vtkSTLReader takes any bytes for triangles. Its size
+// is exact, though: an 80-byte header, a 4-byte count n, and 50 bytes per triangle. A file of
+// another size has to be ASCII STL, which starts with "solid".
+void checkStlSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[84] = {};
+  in.read(header, sizeof header);
+  const auto got = static_cast<std::uintmax_t>(in.gcount());
+  const std::uintmax_t size = fs::file_size(path);
+  if (got == sizeof header) {
+    const std::uint32_t count = static_cast<std::uint32_t>(static_cast<unsigned char>(header[80])) |
+                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[81])) << 8 |
+                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[82])) << 16 |
+                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24;
+    if (size == 84 + 50 * static_cast<std::uintmax_t>(count)) return;
+  }
+  if (std::string(header, std::min<std::uintmax_t>(got, 5)) == "solid") return;
+  throw InvalidInput(path + ": not an STL file (neither ASCII \"solid\" nor a binary STL of " +
+                     "the size its triangle count gives; truncated?)");
+}
+
+// Applies a row-major affine 4x4 to the vertices and H; a mirroring matrix also reverses the
+// triangles so that they stay outward-oriented.
+void applyTransform(tuft::HeadMesh& head, const std::array<double, 16>& m, bool moveCenter) {
+  for (double v : m)
+    if (!std::isfinite(v)) throw InvalidInput("head.transform: an entry is not finite");
+  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
+    throw InvalidInput("head.transform: the last row must be 0 0 0 1 (an affine transform)");
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+                     m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (det == 0) throw InvalidInput("head.transform: the matrix is singular");
+  const auto map = [&](const Vec3& p) {
+    return Vec3(m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3],
+                m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+                m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]);
+  };
+  for (Vec3& v : head.vertices) v = map(v);
+  if (moveCenter) head.center = map(head.center);
+  if (det < 0)
+    for (auto& t : head.triangles) std::swap(t[1], t[2]);
+}
+
+bool isIdentity(const std::array<double, 16>& m) {
+  for (int i = 0; i < 16; ++i)
+    if (m[static_cast<std::size_t>(i)] != (i % 5 == 0 ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+} // namespace
+
+tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis front) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw InvalidInput(path + ": no such file");
+  if (fs::is_directory(status)) throw InvalidInput(path + ": is a directory, not a mesh file");
+  if (!fs::is_regular_file(status)) throw InvalidInput(path + ": not a regular file");
+  if (fs::file_size(path, ec) == 0 || ec) throw InvalidInput(path + ": empty file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw InvalidInput(path + ": cannot be opened for reading");
+  }
+
+  const std::string extension = lowercase(fs::path(path).extension().string());
+  vtkSmartPointer<vtkAlgorithm> reader;
+  std::string format;
+  if (extension == ".obj") {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+    format = "OBJ";
+  } else if (extension == ".ply") {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+    format = "PLY";
+  } else if (extension == ".stl") {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    // STL stores every triangle's corners on their own; the reader's merging (on by default)
+    // joins equal points so that the mesh is connected.
+    r->MergingOn();
+    reader = r;
+    format = "STL";
+  } else if (extension == ".vtp") {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+    format = "VTP";
+  } else {
+    throw InvalidInput(path + ": unknown extension \"" + fs::path(path).extension().string() +
+                       "\" (supported: " + kSupported + ")");
+  }
+
+  tuft::HeadMesh head;
+  {
+    MessageCapture capture;
+    if (format == "PLY") {
+      if (!vtkPLYReader::CanReadFile(path.c_str()))
+        throw InvalidInput(path + ": not a PLY file (bad header)");
+      PlyCheck(path).run();
+    }
+    if (format == "STL") checkStlSize(path);
+    reader->Update();
+    if (!capture.empty() || reader->GetErrorCode() != 0)
+      throw InvalidInput(path + ": cannot be read as " + format + ": " + capture.first());
+    vtkSmartPointer<vtkPolyData> surface =
+        checkedSurface(vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0)), path);
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    if (!capture.empty())
+      throw InvalidInput(path + ": cannot be triangulated: " + capture.first());
+    head = toHeadMesh(triangulate->GetOutput(), path);
+  }
+  if (head.triangles.empty())
+    throw InvalidInput(path + ": not a triangle mesh (the " + format + " file has no polygons)");
+  orientHead(head, up, front);
+  validateHead(head, path);
+  return head;
+}
+
+std::string dataDirectory() {
+  const char* env = std::getenv("TUFT_DATA_DIR");
+  if (env && *env) return env;
+  return TUFT_DEFAULT_DATA_DIR;
+}
+
+std::vector<std::string> builtinHeads() {
+  std::vector<std::string> names;
+  const fs::path dir = fs::path(dataDirectory()) / "heads";
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    if (lowercase(p.extension().string()) != ".ply") continue;
+    fs::path json = p;
+    json.replace_extension(".json");
+    if (fs::is_regular_file(json, ec)) names.push_back(p.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+tuft::HeadMesh loadBuiltinHead(const std::string& name) {
+  const std::vector<std::string> names = builtinHeads();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InvalidInput("head \"" + name + "\": no such builtin head (available: " +
+                       (list.empty() ? "none in " + dataDirectory() + "/heads" : list) + ")");
+  }
+  const fs::path dir = fs::path(dataDirectory()) / "heads";
+  const std::string jsonPath = (dir / (name + ".json")).string();
+  nlohmann::json meta;
+  try {
+    std::ifstream in(jsonPath);
+    meta = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(jsonPath + ": not valid JSON: " + e.what());
+  }
+  const auto axis = [&](const char* key, const char* fallback) {
+    if (!meta.contains(key)) return parseAxis(fallback, jsonPath + ": " + key);
+    if (!meta[key].is_string()) throw InvalidInput(jsonPath + ": " + key + ": not a string");
+    return parseAxis(meta[key].get<std::string>(), jsonPath + ": " + key);
+  };
+  const tuft::Axis up = axis("up", "+z");
+  const tuft::Axis front = axis("front", "-y");
+  const nlohmann::json& c = meta["center"];
+  if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() ||
+      !c[2].is_number())
+    throw InvalidInput(jsonPath + ": center: expected an array of 3 numbers");
+
+  tuft::HeadMesh head = readHeadFile((dir / (name + ".ply")).string(), up, front);
+  head.name = name;
+  // The stored H is in the file's frame, like the vertices: rotate it the same way.
+  tuft::HeadMesh centerOnly;
+  centerOnly.center = Vec3(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+  orientHead(centerOnly, up, front);
+  head.center = centerOnly.center;
+  validateHead(head, name);
+  return head;
+}
+
+tuft::HeadMesh loadHead(const tuft::HeadReference& ref, const std::string& projectDir) {
+  const tuft::Axis up = parseAxis(ref.up, "head.up");
+  const tuft::Axis front = parseAxis(ref.front, "head.front");
+  tuft::HeadMesh head;
+  const bool builtin = ref.path.empty();
+  if (builtin) {
+    if (ref.builtin.empty()) throw InvalidInput("head: neither a builtin name nor a path is set");
+    head = loadBuiltinHead(ref.builtin);
+    orientHead(head, up, front);
+  } else {
+    fs::path file(ref.path);
+    if (file.is_relative() && !projectDir.empty()) file = fs::path(projectDir) / file;
+    head = readHeadFile(file.string(), up, front);
+  }
+  if (!isIdentity(ref.transform)) applyTransform(head, ref.transform, builtin);
+  if (ref.center)
+    head.center = *ref.center;
+  else if (!builtin)
+    head.center = fitCraniumCenter(head);
+  validateHead(head, head.name);
+  return head;
+}
+
+vtkSmartPointer<vtkPolyData> headToPolyData(const tuft::HeadMesh& head) {
+  validateHead(head, head.name.empty() ? "head" : head.name);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(head.vertices.size()));
+  for (std::size_t i = 0; i < head.vertices.size(); ++i) {
+    const Vec3& v = head.vertices[i];
+    points->SetPoint(static_cast<vtkIdType>(i), v.x, v.y, v.z);
+  }
+  // Area-weighted vertex normals: the cross product's length is twice the area.
+  std::vector<Vec3> normals(head.vertices.size(), Vec3(0.0));
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(head.triangles.size()),
+                       static_cast<vtkIdType>(head.triangles.size() * 3));
+  for (const auto& t : head.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    polys->InsertNextCell(3, ids);
+    const Vec3 n = glm::cross(head.vertices[t[1]] - head.vertices[t[0]],
+                              head.vertices[t[2]] - head.vertices[t[0]]);
+    for (std::uint32_t index : t) normals[index] += n;
+  }
+  vtkNew<vtkDoubleArray> normalArray;
+  normalArray->SetName("Normals");
+  normalArray->SetNumberOfComponents(3);
+  normalArray->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const double len = glm::length(normals[i]);
+    const Vec3 n = len > 0 ? normals[i] / len : Vec3(0, 0, 1);
+    normalArray->SetTuple3(static_cast<vtkIdType>(i), n.x, n.y, n.z);
+  }
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  data->GetPointData()->SetNormals(normalArray);
+  return data;
+}
+
+} // namespace tuft::vtk

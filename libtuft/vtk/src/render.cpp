@@ -1,0 +1,335 @@
+#include "tuft/vtk/render.h"
+
+#include "tuft/error.h"
+#include "tuft/vtk/head_io.h"
+#include "tuft/vtk/polydata.h"
+#include "tuft/vtk/writers.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkImageDifference.h>
+#include <vtkImageExtractComponents.h>
+#include <vtkLightKit.h>
+#include <vtkMath.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+// Last: Xlib's macros (Bool, Status, None, ...) must not reach the VTK headers.
+#include <X11/Xlib.h>
+
+namespace tuft::vtk {
+
+namespace {
+
+constexpr int kMaxPictureSide = 8192;
+
+// The hair colour when the polydata carries no per-tuft colours (the default tuft colour).
+struct Rgb {
+  double r, g, b;
+};
+constexpr Rgb kDefaultHairColor{0x4a / 255.0, 0x3b / 255.0, 0x8c / 255.0};
+constexpr Rgb kSkinColor{1.0, 0.89, 0.80};
+constexpr Rgb kBackgroundTop{1.0, 1.0, 1.0};
+constexpr Rgb kBackgroundBottom{0.84, 0.86, 0.89};
+
+const char* const kNoDisplayAdvice =
+    "VTK 9.1 from Debian renders through X11/GLX only; run under a virtual X server "
+    "(xvfb-run -a tuft render ...), or export the hair (tuft export PROJECT -o hair.vtp) and "
+    "render the .vtp with VTK's Python wheel through OSMesa";
+
+struct ViewDirection {
+  std::array<double, 3> towardsCamera; // from the focal point to the camera
+  std::array<double, 3> up;            // view up
+};
+
+ViewDirection viewDirection(const std::string& view) {
+  if (view == "front") return {{0, -1, 0}, {0, 0, 1}};
+  if (view == "back") return {{0, 1, 0}, {0, 0, 1}};
+  if (view == "left") return {{1, 0, 0}, {0, 0, 1}};
+  if (view == "right") return {{-1, 0, 0}, {0, 0, 1}};
+  if (view == "top") return {{0, 0, 1}, {0, 1, 0}};
+  if (view == "three-quarter") return {{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
+  std::string names;
+  for (const std::string& v : renderViews()) names += (names.empty() ? "" : ", ") + v;
+  throw InvalidInput("render view \"" + view + "\" is unknown; use one of " + names);
+}
+
+void checkOptions(const RenderOptions& options) {
+  if (options.width < 1 || options.width > kMaxPictureSide || options.height < 1 ||
+      options.height > kMaxPictureSide) {
+    throw InvalidInput("picture size " + std::to_string(options.width) + "x" +
+                       std::to_string(options.height) + " is outside 1..." +
+                       std::to_string(kMaxPictureSide) + " pixels per side");
+  }
+  const std::vector<std::string> styles = renderStyles();
+  if (std::find(styles.begin(), styles.end(), options.style) == styles.end()) {
+    throw InvalidInput("render style \"" + options.style +
+                       "\" is unknown; use shaded, flat or wireframe");
+  }
+  viewDirection(options.view);
+}
+
+void extendBounds(std::array<double, 6>& total, const double* b) {
+  for (int axis = 0; axis < 3; ++axis) {
+    total[2 * axis] = std::min(total[2 * axis], b[2 * axis]);
+    total[2 * axis + 1] = std::max(total[2 * axis + 1], b[2 * axis + 1]);
+  }
+}
+
+// The picture as 8-bit RGB, whatever RGB(A) layout it came in.
+vtkSmartPointer<vtkImageData> rgbOf(vtkImageData* image, const std::string& what) {
+  if (!image || image->GetScalarType() != VTK_UNSIGNED_CHAR ||
+      (image->GetNumberOfScalarComponents() != 3 && image->GetNumberOfScalarComponents() != 4)) {
+    throw InvalidInput(what + ": not an 8-bit RGB or RGBA picture");
+  }
+  if (image->GetNumberOfScalarComponents() == 3) return image;
+  auto extract = vtkSmartPointer<vtkImageExtractComponents>::New();
+  extract->SetInputData(image);
+  extract->SetComponents(0, 1, 2);
+  extract->Update();
+  vtkSmartPointer<vtkImageData> rgb = extract->GetOutput();
+  return rgb;
+}
+
+} // namespace
+
+std::vector<std::string> renderViews() {
+  return {"front", "back", "left", "right", "top", "three-quarter"};
+}
+
+std::vector<std::string> renderStyles() {
+  return {"shaded", "flat", "wireframe"};
+}
+
+namespace {
+
+// Opens the X display named by $DISPLAY, or says why not. A server that has just lost its
+// last client resets itself (Xvfb and xvfb-run do, unless -noreset) and refuses connections
+// for a moment, so a refusal is retried briefly.
+Display* openDisplay(std::string* why) {
+  const char* name = std::getenv("DISPLAY");
+  if (!name || !*name) {
+    if (why) *why = std::string("no X display (DISPLAY is not set); ") + kNoDisplayAdvice;
+    return nullptr;
+  }
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    if (Display* display = XOpenDisplay(nullptr)) return display;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50 << attempt));
+  }
+  if (why) *why = std::string("cannot open the X display \"") + name + "\"; " + kNoDisplayAdvice;
+  return nullptr;
+}
+
+// Closes the display when the render is done.
+struct DisplayConnection {
+  Display* display = nullptr;
+  ~DisplayConnection() {
+    if (display) XCloseDisplay(display);
+  }
+};
+
+} // namespace
+
+bool displayAvailable(std::string* why) {
+  Display* display = openDisplay(why);
+  if (!display) return false;
+  XCloseDisplay(display);
+  return true;
+}
+
+vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hair,
+                                          const RenderOptions& options) {
+  checkOptions(options);
+  const ViewDirection direction = viewDirection(options.view);
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> bounds{inf, -inf, inf, -inf, inf, -inf};
+
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+
+  if (options.showHead && !head.triangles.empty()) {
+    // headToPolyData carries smooth point normals, so the scalp shades without facets.
+    vtkSmartPointer<vtkPolyData> headData = headToPolyData(head);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(headData);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(kSkinColor.r, kSkinColor.g, kSkinColor.b);
+    actor->GetProperty()->SetAmbient(0.1);
+    actor->GetProperty()->SetDiffuse(0.9);
+    actor->GetProperty()->SetSpecular(0.05);
+    renderer->AddActor(actor);
+    extendBounds(bounds, headData->GetBounds());
+  }
+
+  if (hair && hair->GetNumberOfCells() > 0) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(hair);
+    vtkDataArray* colors = hair->GetPointData()->GetArray(arrays::kColors);
+    if (colors && colors->GetDataType() == VTK_UNSIGNED_CHAR &&
+        colors->GetNumberOfComponents() == 3) {
+      mapper->ScalarVisibilityOn();
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->SelectColorArray(arrays::kColors);
+      mapper->SetColorModeToDirectScalars();
+    } else {
+      mapper->ScalarVisibilityOff();
+    }
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetColor(kDefaultHairColor.r, kDefaultHairColor.g, kDefaultHairColor.b);
+    property->SetAmbient(0.15);
+    property->SetDiffuse(0.8);
+    property->SetSpecular(0.25);
+    property->SetSpecularPower(30);
+    if (options.style == "flat") property->SetInterpolationToFlat();
+    if (options.style == "wireframe") property->SetRepresentationToWireframe();
+    renderer->AddActor(actor);
+    extendBounds(bounds, hair->GetBounds());
+  }
+
+  if (!(bounds[0] <= bounds[1])) {
+    throw InvalidInput("nothing to render: no hair" +
+                       std::string(options.showHead ? " and an empty head" : " and no head"));
+  }
+
+  // Only now touch the window: without an X server VTK would abort the process. The window
+  // uses this connection rather than opening its own, so the server cannot reset between the
+  // check and the render.
+  std::string why;
+  DisplayConnection connection{openDisplay(&why)};
+  if (!connection.display) throw IoError("cannot render: " + why);
+
+  renderer->GradientBackgroundOn();
+  renderer->SetBackground(kBackgroundBottom.r, kBackgroundBottom.g, kBackgroundBottom.b);
+  renderer->SetBackground2(kBackgroundTop.r, kBackgroundTop.g, kBackgroundTop.b);
+  // A fixed light kit that moves with the camera: every view is lit the same way.
+  renderer->AutomaticLightCreationOff();
+  renderer->RemoveAllLights();
+  auto lights = vtkSmartPointer<vtkLightKit>::New();
+  lights->AddLightsToRenderer(renderer);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+                            (bounds[4] + bounds[5]) / 2};
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0] + direction.towardsCamera[0],
+                      center[1] + direction.towardsCamera[1],
+                      center[2] + direction.towardsCamera[2]);
+  camera->SetViewUp(direction.up.data());
+  camera->SetViewAngle(30);
+  // Fits the bounding sphere of head and hair, whatever the view.
+  renderer->ResetCamera(bounds.data());
+  camera->Zoom(1.15);
+  renderer->ResetCameraClippingRange(bounds.data());
+
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetDisplayId(connection.display);
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0); // multisampling differs between drivers: keep pictures exact
+  window->SetSize(options.width, options.height);
+  window->AddRenderer(renderer);
+  window->Render();
+
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  window->Finalize();
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> renderHairstyle(const HeadMesh& head, const HairMesh& hair,
+                                              const RenderOptions& options) {
+  vtkSmartPointer<vtkPolyData> polyData = hairToPolyData(hair, "");
+  polyData->GetPointData()->AddArray(tuftColors(hair));
+  return renderScene(head, polyData, options);
+}
+
+void writePng(vtkImageData* image, const std::string& path) {
+  if (!image) throw InvalidInput("cannot write " + path + ": no picture");
+  writeFileAtomically(path, [&](const std::string& temporary) {
+    auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+    writer->SetInputData(image);
+    writer->SetFileName(temporary.c_str());
+    runCatchingVtkErrors(writer, "cannot write " + path, [&] {
+      writer->Write();
+      return writer->GetErrorCode() == 0;
+    });
+  });
+}
+
+vtkSmartPointer<vtkImageData> readPng(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path + ": no such file");
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  if (!reader->CanReadFile(path.c_str())) throw IoError(path + ": not a PNG file");
+  reader->SetFileName(path.c_str());
+  runCatchingVtkErrors(reader, "cannot read " + path, [&] {
+    reader->Update();
+    return reader->GetErrorCode() == 0;
+  });
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(rgbOf(reader->GetOutput(), path));
+  return image;
+}
+
+ImageComparison compareImages(vtkImageData* image, const std::string& baselinePng,
+                              double threshold) {
+  vtkSmartPointer<vtkImageData> baseline = readPng(baselinePng);
+  return compareImages(image, baseline, threshold);
+}
+
+ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline, double threshold) {
+  vtkSmartPointer<vtkImageData> test = rgbOf(image, "picture");
+  vtkSmartPointer<vtkImageData> valid = rgbOf(baseline, "baseline");
+  ImageComparison result;
+  result.threshold = threshold;
+  int dims[3];
+  test->GetDimensions(dims);
+  result.width = dims[0];
+  result.height = dims[1];
+  valid->GetDimensions(dims);
+  result.baselineWidth = dims[0];
+  result.baselineHeight = dims[1];
+  if (result.width != result.baselineWidth || result.height != result.baselineHeight) {
+    result.error = std::numeric_limits<double>::infinity();
+    result.passed = false;
+    return result;
+  }
+  // vtkTesting's legacy metric: vtkImageDifference as constructed (pixel threshold, averaging
+  // and the two-pixel shift allowance at their defaults), judged by the thresholded error.
+  auto difference = vtkSmartPointer<vtkImageDifference>::New();
+  difference->SetInputData(test);
+  difference->SetImageData(valid);
+  runCatchingVtkErrors(difference, "cannot compare pictures", [&] {
+    difference->Update();
+    return true;
+  });
+  result.error = difference->GetThresholdedError();
+  result.passed = result.error <= threshold;
+  return result;
+}
+
+} // namespace tuft::vtk

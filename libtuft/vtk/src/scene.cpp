@@ -1,0 +1,28 @@
+#include "tuft/vtk/scene.h"
+
+#include "tuft/sweep.h"
+#include "tuft/vtk/head_io.h"
+
+#include <filesystem>
+
+namespace tuft::vtk {
+
+Scene loadScene(const std::string& projectPath, int threads) {
+  Scene scene;
+  scene.path = projectPath;
+  scene.project = loadProject(projectPath);
+  // Head paths in a project are relative to the project file's folder.
+  const std::filesystem::path folder = std::filesystem::path(projectPath).parent_path();
+  scene.head = loadHead(scene.project.head, folder.empty() ? "." : folder.string());
+  scene.surface = std::make_unique<HeadSurface>(scene.head);
+  scene.hairstyle = expandHairstyle(scene.project, *scene.surface);
+
+  const ProjectSettings& settings = scene.project.settings;
+  SweepOptions sweep = settings.sweep;
+  sweep.threads = threads;
+  sweepHairstyle(hairGeometry(scene.hairstyle.tufts, settings), scene.head.center, settings.f,
+                 sweep, scene.mesh);
+  return scene;
+}
+
+} // namespace tuft::vtk

@@ -1,0 +1,169 @@
+# Tests of the `tuft` command-line tool: every command on every sample and on the small
+# projects in projects/, and every way it must fail: exit status, the one-line message, and
+# no output file left behind.
+
+set(projects ${CMAKE_CURRENT_SOURCE_DIR}/projects)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${out})
+set(tiny ${projects}/tiny.tuft.json)
+
+# --- Every command on every sample -------------------------------------------------------
+file(GLOB samples CONFIGURE_DEPENDS ${TUFT_TEST_DATA_DIR}/samples/*.tuft.json)
+foreach(project ${samples} ${tiny})
+  get_filename_component(name ${project} NAME)
+  string(REGEX REPLACE "\\.tuft\\.json$" "" name "${name}")
+  foreach(format vtp ply obj stl)
+    tuft_add_cli_test(NAME cli.${name}.export.${format}
+      ARGS export ${project} -o ${out}/${name}.${format}
+      EXPECT_STDOUT "^wrote .*/${name}\\.${format}: [1-9][0-9]* tufts, [1-9][0-9]* points, [1-9][0-9]* triangles\n$"
+      EXPECT_FILE ${out}/${name}.${format})
+  endforeach()
+  tuft_add_cli_test(NAME cli.${name}.info
+    ARGS info ${project}
+    EXPECT_STDOUT "total tufts: [1-9][0-9]*\npoints: +[1-9][0-9]*\ntriangles: +[1-9][0-9]*\nbounds: +x ")
+  tuft_add_cli_test(NAME cli.${name}.info.json
+    ARGS info ${project} --json
+    EXPECT_STDOUT "^{\n.*\"totalTufts\": [1-9][0-9]*,\n  \"points\": [1-9][0-9]*,\n  \"triangles\": [1-9][0-9]*,\n  \"bounds\": {")
+  if(NOT project STREQUAL tiny) # its head file lies beside it: baked below
+    tuft_add_cli_test(NAME cli.${name}.bake
+      ARGS bake ${project} -o ${out}/${name}.baked.tuft.json
+      EXPECT_STDOUT "^wrote .*: [1-9][0-9]* tufts, [0-9]+ fills baked\n$"
+      EXPECT_FILE ${out}/${name}.baked.tuft.json)
+    tuft_add_cli_test(NAME cli.${name}.bake.reload
+      ARGS info ${out}/${name}.baked.tuft.json
+      EXPECT_STDOUT "fills: +0\ntotal tufts: +[1-9][0-9]*\n")
+    set_tests_properties(cli.${name}.bake PROPERTIES FIXTURES_SETUP ${name}_baked)
+    set_tests_properties(cli.${name}.bake.reload PROPERTIES FIXTURES_REQUIRED ${name}_baked)
+  endif()
+  tuft_add_cli_test(NAME cli.${name}.render DISPLAY
+    ARGS render ${project} -o ${out}/${name}.png --size 160x120 --view front
+    EXPECT_STDOUT "^wrote .*/${name}\\.png \\(160x120, front\\)\n$"
+    EXPECT_FILE ${out}/${name}.png)
+endforeach()
+
+# --- Exact figures of the small project --------------------------------------------------
+# Two tufts on a sphere and one fill between them: N = 2 around (eq. 3), no crown tuft (the
+# mU = 30 step of 65.7 degrees from 35 degrees of elevation crosses the crown), 4 neck tufts.
+# Every tuft is closed, so triangles = 2 points - 4 tufts.
+tuft_add_cli_test(NAME cli.tiny.info.figures
+  ARGS info ${tiny}
+  EXPECT_STDOUT "project: +tiny \\(.*tiny\\.tuft\\.json\\)\nhead: +file sphere-head\\.obj\nuser tufts: +2\nfills: +1\n  fill 1 \"back\": N=2 crown=0 neck=4\ntotal tufts: +8\n")
+tuft_add_cli_test(NAME cli.tiny.info.json.figures
+  ARGS info ${tiny} --json
+  EXPECT_STDOUT "\"name\": \"tiny\",.*\"userTufts\": 2,\n  \"fills\": \\[\n    {\n      \"id\": 1,\n      \"name\": \"back\",\n      \"around\": 2,\n      \"crown\": 0,\n      \"neck\": 4\n    }\n  \\],\n  \"totalTufts\": 8,")
+# Baking keeps the head file findable: a copy of the project is baked into the folder above
+# it, so head.path becomes "tiny-copy/sphere-head.obj". The baked project loads again, with
+# the 6 generated tufts as plain tufts and no fill.
+configure_file(${tiny} ${out}/tiny-copy/tiny.tuft.json COPYONLY)
+configure_file(${projects}/sphere-head.obj ${out}/tiny-copy/sphere-head.obj COPYONLY)
+tuft_add_cli_test(NAME cli.tiny.bake
+  ARGS bake ${out}/tiny-copy/tiny.tuft.json -o ${out}/tiny.baked.tuft.json
+  EXPECT_STDOUT "^wrote .*/tiny\\.baked\\.tuft\\.json: 8 tufts, 1 fills baked\n$"
+  EXPECT_FILE ${out}/tiny.baked.tuft.json)
+tuft_add_cli_test(NAME cli.tiny.bake.reload
+  ARGS info ${out}/tiny.baked.tuft.json
+  EXPECT_STDOUT "head: +file tiny-copy/sphere-head\\.obj\nuser tufts: +8\nfills: +0\ntotal tufts: +8\n")
+set_tests_properties(cli.tiny.bake PROPERTIES FIXTURES_SETUP tiny_baked)
+set_tests_properties(cli.tiny.bake.reload PROPERTIES FIXTURES_REQUIRED tiny_baked)
+# A head file cannot be left outside the baked project's folder.
+tuft_add_cli_test(NAME cli.error.bake-head-outside ARGS bake ${tiny} -o ${out}/tiny-elsewhere.tuft.json
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: .*/tiny-elsewhere\\.tuft\\.json: the head file .*/sphere-head\\.obj would lie outside the baked project's folder"
+  NO_FILE ${out}/tiny-elsewhere.tuft.json)
+tuft_add_cli_test(NAME cli.tiny.render.options DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-options.png --size 90x60 --view top --no-head --style wireframe
+  EXPECT_STDOUT "^wrote .*tiny-options\\.png \\(90x60, top\\)\n$"
+  EXPECT_FILE ${out}/tiny-options.png)
+
+# --- The command line itself ---------------------------------------------------------------
+tuft_add_cli_test(NAME cli.version ARGS --version EXPECT_STDOUT "^tuft ${PROJECT_VERSION}\n$")
+tuft_add_cli_test(NAME cli.help ARGS --help EXPECT_STDOUT "export.*render.*info.*bake")
+tuft_add_cli_test(NAME cli.no-command EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: A subcommand is required")
+tuft_add_cli_test(NAME cli.unknown-command ARGS frobnicate ${tiny} EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: unknown command \"frobnicate\"; use export, render, info or bake")
+tuft_add_cli_test(NAME cli.export.no-output ARGS export ${tiny} EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: --output is required")
+tuft_add_cli_test(NAME cli.render.bad-size ARGS render ${tiny} -o ${out}/bad-size.png --size 12
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --size \"12\": expected WIDTHxHEIGHT"
+  NO_FILE ${out}/bad-size.png)
+tuft_add_cli_test(NAME cli.render.huge-size ARGS render ${tiny} -o ${out}/huge.png --size 9000x10
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --size \"9000x10\": each side must be 1\\.\\.8192 pixels"
+  NO_FILE ${out}/huge.png)
+tuft_add_cli_test(NAME cli.render.bad-view ARGS render ${tiny} -o ${out}/bad-view.png --view side
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --view: side not in" NO_FILE ${out}/bad-view.png)
+tuft_add_cli_test(NAME cli.render.threshold-needs-baseline
+  ARGS render ${tiny} -o ${out}/t.png --threshold 0.2
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --threshold requires --baseline" NO_FILE ${out}/t.png)
+
+# --- Bad input: exit 2, the file and the problem named, nothing written -----------------------
+tuft_add_cli_test(NAME cli.error.bad-d ARGS export ${projects}/bad-d.tuft.json -o ${out}/bad-d.vtp
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/bad-d\\.tuft\\.json: tufts\\[1\\]\\.d: 0 is outside 1\\.\\.100\n$"
+  NO_FILE ${out}/bad-d.vtp)
+tuft_add_cli_test(NAME cli.error.missing-head
+  ARGS render ${projects}/missing-head.tuft.json -o ${out}/missing-head.png
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/missing-head\\.tuft\\.json: head\\.path: no such file 'no-such-head\\.obj'\n$"
+  NO_FILE ${out}/missing-head.png)
+tuft_add_cli_test(NAME cli.error.bad-json ARGS info ${projects}/bad-json.tuft.json
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/bad-json\\.tuft\\.json: line [0-9]+, column [0-9]+: syntax error")
+tuft_add_cli_test(NAME cli.error.bad-json.bake
+  ARGS bake ${projects}/bad-json.tuft.json -o ${out}/bad-json.baked.tuft.json
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/bad-json\\.tuft\\.json: line [0-9]+"
+  NO_FILE ${out}/bad-json.baked.tuft.json)
+tuft_add_cli_test(NAME cli.error.missing-project
+  ARGS export ${projects}/no-such-project.tuft.json -o ${out}/no-such-project.vtp
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/no-such-project\\.tuft\\.json: no such file\n$"
+  NO_FILE ${out}/no-such-project.vtp)
+tuft_add_cli_test(NAME cli.error.project-is-folder ARGS info ${projects}
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/projects: is a directory\n$")
+tuft_add_cli_test(NAME cli.error.unknown-extension ARGS export ${tiny} -o ${out}/tiny.fbx
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: .*/tiny\\.fbx: unknown file type \"\\.fbx\"; supported: \\.vtp, \\.ply, \\.obj, \\.stl\n$"
+  NO_FILE ${out}/tiny.fbx)
+
+# --- Failures outside the input: exit 1, nothing written -----------------------------------
+tuft_add_cli_test(NAME cli.error.output-folder-missing
+  ARGS export ${tiny} -o ${out}/missing-folder/tiny.vtp
+  EXPECT_EXIT 1
+  EXPECT_STDERR "^tuft: cannot write .*/missing-folder/tiny\\.vtp: folder .*/missing-folder does not exist\n$"
+  NO_FILE ${out}/missing-folder/tiny.vtp)
+tuft_add_cli_test(NAME cli.error.render-output-folder-missing
+  ARGS render ${tiny} -o ${out}/missing-folder/tiny.png
+  EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write .*/missing-folder/tiny\\.png: folder "
+  NO_FILE ${out}/missing-folder/tiny.png)
+tuft_add_cli_test(NAME cli.error.bake-output-folder-missing
+  ARGS bake ${tiny} -o ${out}/missing-folder/tiny.tuft.json
+  EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write .*/missing-folder/tiny\\.tuft\\.json: folder "
+  NO_FILE ${out}/missing-folder/tiny.tuft.json)
+tuft_add_cli_test(NAME cli.error.unwritable-folder ARGS export ${tiny} -o /proc/tiny.stl
+  EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write /proc/tiny\\.stl: " NO_FILE /proc/tiny.stl)
+tuft_add_cli_test(NAME cli.error.no-display NO_DISPLAY
+  ARGS render ${tiny} -o ${out}/no-display.png
+  EXPECT_EXIT 1
+  EXPECT_STDERR "^tuft: cannot render .*tiny\\.tuft\\.json: no X display \\(DISPLAY is not set\\); .*xvfb-run -a tuft render .*OSMesa\n$"
+  NO_FILE ${out}/no-display.png)
+
+# --- Comparison with a baseline: exit 3, the picture always written --------------------------
+tuft_add_cli_test(NAME cli.baseline.missing DISPLAY
+  ARGS render ${tiny} -o ${out}/no-baseline.png --size 64x64 --baseline ${out}/no-such-baseline.png
+  EXPECT_EXIT 3
+  EXPECT_STDERR "tuft: no baseline .*/no-such-baseline\\.png; the rendered picture is at .*/no-baseline\\.png\n$"
+  EXPECT_FILE ${out}/no-baseline.png NO_FILE ${out}/no-such-baseline.png)
+set(tiny_baseline ${PROJECT_SOURCE_DIR}/tests/baselines/tiny-back.png)
+if(EXISTS ${tiny_baseline})
+  tuft_add_cli_test(NAME cli.baseline.matches DISPLAY
+    ARGS render ${tiny} -o ${out}/tiny-back.png --size 400x400 --view back --baseline ${tiny_baseline}
+    EXPECT_STDOUT "compared with .*tiny-back\\.png: error [0-9.e-]+, threshold 0\\.15, picture 400x400, baseline 400x400: passed\n$"
+    EXPECT_FILE ${out}/tiny-back.png)
+  tuft_add_cli_test(NAME cli.baseline.differs DISPLAY
+    ARGS render ${tiny} -o ${out}/tiny-front.png --size 400x400 --view front --baseline ${tiny_baseline}
+    EXPECT_EXIT 3
+    EXPECT_STDOUT "error [0-9.e+]+, threshold 0\\.15, picture 400x400, baseline 400x400: FAILED\n$"
+    EXPECT_STDERR "^tuft: .*tiny-front\\.png differs from baseline .*tiny-back\\.png: error [0-9.e+]+ > threshold 0\\.15 \\(picture 400x400, baseline 400x400\\)\n$"
+    EXPECT_FILE ${out}/tiny-front.png)
+  tuft_add_cli_test(NAME cli.baseline.other-size DISPLAY
+    ARGS render ${tiny} -o ${out}/tiny-small.png --size 200x100 --view back --baseline ${tiny_baseline} --threshold 1e9
+    EXPECT_EXIT 3
+    EXPECT_STDERR "^tuft: .*tiny-small\\.png and baseline .*tiny-back\\.png differ in size \\(picture 200x100, baseline 400x400\\)\n$"
+    EXPECT_FILE ${out}/tiny-small.png)
+endif()

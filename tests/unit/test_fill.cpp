@@ -1,0 +1,876 @@
+// Tests of the tuft generator (paper section 4, spec 2): eq. 1-8 with hand-computed values,
+// the generated tufts' placement and shape, the random jitter, the errors, and the
+// hairstyle expansion that numbers and bakes fills.
+
+#include "tuft/error.h"
+#include "tuft/fill.h"
+#include "tuft/hairstyle.h"
+#include "tuft/head.h"
+#include "tuft/project.h"
+#include "tuft/sweep.h"
+
+#include "mesh_checks.h"
+#include "shapes.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+using tuft::Fill;
+using tuft::FillResult;
+using tuft::FillSpan;
+using tuft::HeadSurface;
+using tuft::InvalidInput;
+using tuft::Project;
+using tuft::ProjectSettings;
+using tuft::Tuft;
+using tuft::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The message of the InvalidInput that `f` throws ("" when it throws nothing).
+template <class F> std::string invalidInputMessage(F&& f) {
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Vec3 dir(double theta, double phi) {
+  return {std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi)};
+}
+
+double wrap(double a) {
+  a = std::remainder(a, 2 * kPi);
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
+// A sphere head of radius 9.5 cm around the origin, like the cranium of the builtin head.
+const HeadSurface& sphereHead() {
+  static const HeadSurface head(tuft::test::icosphere(4, 9.5));
+  return head;
+}
+
+// A tuft hanging down along the head from the scalp point in direction (theta, phi): its
+// points leave the scalp outwards and fall towards the neck, all at the root's azimuth.
+Tuft hangingTuft(std::int32_t id, double theta, double phi, int d = 50, int p = 50,
+                 int points = 4) {
+  Tuft t;
+  t.id = id;
+  t.name = "base " + std::to_string(id);
+  t.d = d;
+  t.p = p;
+  const auto hit = sphereHead().scalpPoint(dir(theta, phi));
+  t.points.push_back(hit ? hit->point : 9.5 * dir(theta, phi));
+  for (int i = 1; i < points; ++i)
+    t.points.push_back((9.8 + 0.4 * i) * dir(theta + 0.05 * i, phi - 0.3 * i));
+  return t;
+}
+
+Fill makeFill(std::int32_t start, std::int32_t end, int mW, int mU = 1, int mD = 1) {
+  Fill f;
+  f.id = 2;
+  f.start = start;
+  f.end = end;
+  f.mW = mW;
+  f.mU = mU;
+  f.mD = mD;
+  return f;
+}
+
+Vec3 rootDir(const Tuft& t) { return t.points.front() - sphereHead().center(); }
+
+// Every tuft a fill made, around first.
+std::vector<const Tuft*> allTufts(const FillResult& r) {
+  std::vector<const Tuft*> all;
+  for (const auto* list : {&r.around, &r.crown, &r.neck})
+    for (const Tuft& t : *list) all.push_back(&t);
+  return all;
+}
+
+// "fill 2 U3.4" -> {3, 4}.
+std::pair<int, int> parentAndStep(const std::string& name) {
+  const std::size_t at = name.find_last_of("UD");
+  const std::size_t dot = name.find('.', at);
+  return {std::stoi(name.substr(at + 1, dot - at - 1)), std::stoi(name.substr(dot + 1))};
+}
+
+} // namespace
+
+// --- angles -------------------------------------------------------------------------------
+
+TEST(FillAngles, AzimuthAndElevationRanges) {
+  EXPECT_DOUBLE_EQ(tuft::azimuth({1, 0, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(tuft::azimuth({0, -1, 0}), -kPi / 2); // the face direction
+  EXPECT_DOUBLE_EQ(tuft::azimuth({-1, 0, 0}), kPi);
+  EXPECT_DOUBLE_EQ(tuft::azimuth({-1, -0.0, 0}), kPi); // (-pi, pi]: never -pi
+  EXPECT_DOUBLE_EQ(tuft::elevation({0, 0, 2}), kPi / 2);
+  EXPECT_DOUBLE_EQ(tuft::elevation({1, 0, -1}), -kPi / 4);
+  EXPECT_DOUBLE_EQ(tuft::elevation({0, 0, 0}), 0.0);
+}
+
+// --- eq. 1-3 -------------------------------------------------------------------------------
+
+// k = 0.4 throughout: the default 1 / (D of a d = 50 tuft) with diameterScale 0.05 (2.5 cm).
+
+TEST(FillSpan, QuarterTurnOnTheEquator) {
+  // A = (10,0,0), B = (0,10,0): alpha = pi/2, beta = 0,
+  // gamma = arccos(cos 0 cos pi/2) = arccos 0 = pi/2 = 1.5707963,
+  // e = (10 + 10)/2 * pi/2 = 15.7079633,
+  // N = floor(mW/100 * 0.4 * 15.7079633): mW 100 -> floor(6.2832) = 6, mW 50 -> floor(3.1416) = 3,
+  // mW 1 -> floor(0.0628) = 0.
+  const FillSpan s = tuft::fillSpan({10, 0, 0}, {0, 10, 0}, false, 100, 0.4);
+  EXPECT_NEAR(s.alpha, 1.5707963268, 1e-9);
+  EXPECT_NEAR(s.beta, 0.0, 1e-12);
+  EXPECT_NEAR(s.gamma, 1.5707963268, 1e-9);
+  EXPECT_NEAR(s.e, 15.7079632679, 1e-9);
+  EXPECT_EQ(s.count, 6);
+  EXPECT_EQ(tuft::fillSpan({10, 0, 0}, {0, 10, 0}, false, 50, 0.4).count, 3);
+  EXPECT_EQ(tuft::fillSpan({10, 0, 0}, {0, 10, 0}, false, 1, 0.4).count, 0);
+}
+
+TEST(FillSpan, AlphaAbovePiGoesTheLongWayRound) {
+  // A = (10,0,0), B = (0,-10,0): counter-clockwise from A to B is 3/2 pi (alpha > pi),
+  // gamma = 2 pi - arccos(cos 0 cos 3/2 pi) = 2 pi - pi/2 = 3/2 pi = 4.7123890,
+  // e = 10 * 4.7123890 = 47.1238898; N(100) = floor(18.8496) = 18, N(50) = floor(9.4248) = 9.
+  const FillSpan s = tuft::fillSpan({10, 0, 0}, {0, -10, 0}, false, 100, 0.4);
+  EXPECT_NEAR(s.alpha, 4.7123889804, 1e-9);
+  EXPECT_NEAR(s.gamma, 4.7123889804, 1e-9);
+  EXPECT_NEAR(s.e, 47.1238898038, 1e-9);
+  EXPECT_EQ(s.count, 18);
+  EXPECT_EQ(tuft::fillSpan({10, 0, 0}, {0, -10, 0}, false, 50, 0.4).count, 9);
+  // The other way round (from B to A) is the short quarter: alpha = pi/2.
+  EXPECT_NEAR(tuft::fillSpan({0, -10, 0}, {10, 0, 0}, false, 100, 0.4).alpha, kPi / 2, 1e-12);
+}
+
+TEST(FillSpan, ElevationDifference) {
+  // A = 10 (1,0,0): azimuth 0, elevation 0. B = 8 dir(60 deg, 60 deg) = (2, 3.4641016, 6.9282032).
+  // alpha = pi/3, beta = pi/3, cos(beta) cos(alpha) = 0.5 * 0.5 = 0.25,
+  // gamma = arccos(0.25) = 1.3181160717, e = (10 + 8)/2 * 1.3181160717 = 11.8630446449,
+  // N(100) = floor(0.4 * 11.8630446) = floor(4.7452) = 4, N(80) = floor(3.7962) = 3.
+  const Vec3 b = 8.0 * dir(kPi / 3, kPi / 3);
+  const FillSpan s = tuft::fillSpan({10, 0, 0}, b, false, 100, 0.4);
+  EXPECT_NEAR(s.alpha, kPi / 3, 1e-12);
+  EXPECT_NEAR(s.beta, kPi / 3, 1e-12);
+  EXPECT_NEAR(s.gamma, 1.3181160717, 1e-9);
+  EXPECT_NEAR(s.e, 11.8630446449, 1e-9);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_EQ(tuft::fillSpan({10, 0, 0}, b, false, 80, 0.4).count, 3);
+}
+
+TEST(FillSpan, AlphaAbovePiWithNegativeBeta) {
+  // A = 9.5 dir(0, 30 deg), B = 9.5 dir(240 deg, -30 deg): alpha = 4/3 pi, beta = -pi/3,
+  // cos(beta) cos(alpha) = 0.5 * -0.5 = -0.25, arccos(-0.25) = pi - 1.3181160717 = 1.8234765819,
+  // gamma = 2 pi - 1.8234765819 = 4.4597087252, e = 9.5 * 4.4597087252 = 42.3672328898,
+  // N(100) = floor(0.4 * 42.3672329) = floor(16.9469) = 16, N(42) = floor(7.1177) = 7.
+  const Vec3 a = 9.5 * dir(0.0, kPi / 6), b = 9.5 * dir(4 * kPi / 3, -kPi / 6);
+  const FillSpan s = tuft::fillSpan(a, b, false, 100, 0.4);
+  EXPECT_NEAR(s.alpha, 4 * kPi / 3, 1e-12);
+  EXPECT_NEAR(s.beta, -kPi / 3, 1e-12);
+  EXPECT_NEAR(s.gamma, 4.4597087252, 1e-9);
+  EXPECT_NEAR(s.e, 42.3672328898, 1e-9);
+  EXPECT_EQ(s.count, 16);
+  EXPECT_EQ(tuft::fillSpan(a, b, false, 42, 0.4).count, 7);
+}
+
+TEST(FillSpan, SameTuftIsTheFullCircle) {
+  // Same tuft: alpha = gamma = 2 pi whatever the root. |A| = 9.5: e = 9.5 * 2 pi = 59.6902604,
+  // N(100) = floor(0.4 * 59.6902604) = floor(23.8761) = 23, N(80) = floor(19.1009) = 19,
+  // N(33) = floor(7.8791) = 7.
+  const Vec3 a(9.5, 0, 0);
+  const FillSpan s = tuft::fillSpan(a, a, true, 100, 0.4);
+  EXPECT_DOUBLE_EQ(s.alpha, 2 * kPi);
+  EXPECT_DOUBLE_EQ(s.beta, 0.0);
+  EXPECT_DOUBLE_EQ(s.gamma, 2 * kPi);
+  EXPECT_NEAR(s.e, 59.6902604182, 1e-9);
+  EXPECT_EQ(s.count, 23);
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 80, 0.4).count, 19);
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 33, 0.4).count, 7);
+  // Not the same tuft, same root: alpha = gamma = 0, nothing in between.
+  const FillSpan none = tuft::fillSpan(a, a, false, 100, 0.4);
+  EXPECT_DOUBLE_EQ(none.gamma, 0.0);
+  EXPECT_EQ(none.count, 0);
+}
+
+TEST(FillSpan, CountGrowsWithDensity) {
+  const Vec3 a(9.5, 0, 0);
+  int previous = 0;
+  for (int mW = 1; mW <= 100; ++mW) {
+    const int n = tuft::fillSpan(a, a, true, mW, 0.4).count;
+    EXPECT_GE(n, previous) << "mW " << mW;
+    previous = n;
+  }
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 1, 0.4).count, 0);   // floor(0.2388)
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 10, 0.4).count, 2);  // floor(2.3876)
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 100, 0.4).count, 23);
+}
+
+TEST(FillSpan, FloorIsGuardedAgainstRoundingBelowAnInteger) {
+  // A quarter circle of radius 1 has e = pi/2; with k = 200/pi, mW/100 k e is mW exactly,
+  // but the product rounds a few ulps below for some densities: floor must still give mW.
+  const double k = 200.0 / kPi;
+  int below = 0;
+  for (int mW = 1; mW <= 100; ++mW) {
+    const FillSpan s = tuft::fillSpan({1, 0, 0}, {0, 1, 0}, false, mW, k);
+    if (std::floor(mW / 100.0 * k * s.e) < mW) ++below;
+    EXPECT_EQ(s.count, mW) << "mW " << mW;
+  }
+  EXPECT_GT(below, 0) << "no density exercised the guard";
+}
+
+// --- eq. 5, 7, 8 ---------------------------------------------------------------------------
+
+TEST(RootFractions, EqualDiametersGiveEqualSteps) {
+  // d = 50 everywhere, N = 2: gaps 50, 50, 50 -> t = 1/3, 2/3.
+  const std::vector<double> t = tuft::rootFractions({50, 50, 50, 50});
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[0], 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(t[1], 2.0 / 3.0, 1e-15);
+  EXPECT_TRUE(tuft::rootFractions({30, 70}).empty());
+}
+
+TEST(RootFractions, ShrinkingDiametersGiveShrinkingSteps) {
+  // d_A = 90, d_B = 30, N = 2 (eq. 4: d_1 = 70, d_2 = 50). Gaps (90+70)/2 = 80,
+  // (70+50)/2 = 60, (50+30)/2 = 40, total 180: t_1 = 80/180, t_2 = 140/180.
+  const std::vector<double> t = tuft::rootFractions({90, 70, 50, 30});
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[0], 80.0 / 180.0, 1e-15);
+  EXPECT_NEAR(t[1], 140.0 / 180.0, 1e-15);
+  // Many tufts: every t strictly inside (0, 1), steps strictly shrinking.
+  std::vector<double> d{100};
+  for (int l = 1; l <= 40; ++l) d.push_back(100 - 99.0 * l / 41);
+  d.push_back(1);
+  const std::vector<double> many = tuft::rootFractions(d);
+  double previous = 0, step = 1;
+  for (double x : many) {
+    EXPECT_GT(x, 0.0);
+    EXPECT_LT(x, 1.0);
+    EXPECT_LT(x - previous, step);
+    step = x - previous;
+    previous = x;
+  }
+  EXPECT_LT(1.0 - many.back(), step);
+}
+
+TEST(RootFractions, NeedsBothEnds) {
+  EXPECT_EQ(invalidInputMessage([] { tuft::rootFractions({50}); }),
+            "rootFractions: needs d_A and d_B, got 1 diameters");
+}
+
+TEST(ElevationStep, Equation7) {
+  // pi/2 - 9/20 pi m/100: m = 1 -> 0.4955 pi (89.19 deg), m = 50 -> 11/40 pi, m = 100 -> pi/20.
+  EXPECT_NEAR(tuft::elevationStep(1), 0.4955 * kPi, 1e-15);
+  EXPECT_NEAR(tuft::elevationStep(50), 11.0 / 40.0 * kPi, 1e-15);
+  EXPECT_NEAR(tuft::elevationStep(100), kPi / 20.0, 1e-15);
+  EXPECT_NEAR(tuft::elevationStep(0), kPi / 2.0, 1e-15);
+}
+
+TEST(HairGrows, Equation8) {
+  // The face side (-5/6 pi < theta < -1/6 pi): only above phi = 0.
+  EXPECT_TRUE(tuft::hairGrows(-kPi / 2, 0.01));
+  EXPECT_FALSE(tuft::hairGrows(-kPi / 2, 0.0));
+  EXPECT_FALSE(tuft::hairGrows(-kPi / 2, -0.01));
+  EXPECT_FALSE(tuft::hairGrows(-0.2 * kPi, -0.5));
+  // Elsewhere (the face's edges included): above -pi/3.
+  EXPECT_TRUE(tuft::hairGrows(-kPi / 6, -0.5));
+  EXPECT_TRUE(tuft::hairGrows(-5 * kPi / 6, -0.5));
+  EXPECT_TRUE(tuft::hairGrows(kPi / 2, -1.04));  // -59.6 deg
+  EXPECT_FALSE(tuft::hairGrows(kPi / 2, -1.05)); // -60.2 deg
+  EXPECT_FALSE(tuft::hairGrows(kPi, -kPi / 3));
+  // Azimuths outside (-pi, pi] are wrapped first.
+  EXPECT_FALSE(tuft::hairGrows(-kPi / 2 + 2 * kPi, -0.1));
+  EXPECT_TRUE(tuft::hairGrows(kPi / 2 - 4 * kPi, -0.1));
+}
+
+TEST(Resample, EvenlyByArcLengthOfTheControlPolygon) {
+  // Polygon (0,0,0) -> (3,0,0) -> (3,4,0), length 7: 3 points -> the middle at length 3.5.
+  const std::vector<Vec3> poly{{0, 0, 0}, {3, 0, 0}, {3, 4, 0}};
+  const std::vector<Vec3> three = tuft::resampleByArcLength(poly, 3);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_NEAR(glm::length(three[1] - Vec3(3, 0.5, 0)), 0.0, 1e-15);
+  const std::vector<Vec3> eight = tuft::resampleByArcLength(poly, 8);
+  ASSERT_EQ(eight.size(), 8u);
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 expected = i <= 3 ? Vec3(i, 0, 0) : Vec3(3, i - 3, 0);
+    EXPECT_NEAR(glm::length(eight[i] - expected), 0.0, 1e-14) << i;
+  }
+  EXPECT_EQ(invalidInputMessage([&] { tuft::resampleByArcLength(poly, 1); }),
+            "resampling needs at least 2 points into at least 2, got 3 into 1");
+}
+
+// --- tufts around the head (4.1) -----------------------------------------------------------
+
+TEST(GenerateFill, DiameterAndPositionFollowEquation4) {
+  // k chosen so that N = 5: d_l = 80 + (20 - 80) l/6 = 70, 60, 50, 40, 30 and
+  // p_l = 20 + (80 - 20) l/6 = 30, 40, 50, 60, 70.
+  const Tuft a = hangingTuft(1, 0.0, 0.3, 80, 20), b = hangingTuft(2, kPi / 2, 0.3, 20, 80);
+  ProjectSettings settings;
+  const FillSpan probe = tuft::fillSpan(a.points[0], b.points[0], false, 100, 1.0);
+  settings.k = 5.5 / probe.e;
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 100), a, b, sphereHead(), settings);
+  ASSERT_EQ(r.around.size(), 5u);
+  EXPECT_EQ(r.span.count, 5);
+  for (int l = 1; l <= 5; ++l) {
+    EXPECT_EQ(r.around[l - 1].d, 80 - 10 * l);
+    EXPECT_EQ(r.around[l - 1].p, 20 + 10 * l);
+  }
+  // Rounded to nearest: d from 50 to 51 over N = 5 gives 50.17 .. 50.83 -> 50, 50, 51, 51, 51.
+  const Tuft c = hangingTuft(1, 0.0, 0.3, 50, 50), e = hangingTuft(2, kPi / 2, 0.3, 51, 50);
+  const FillResult r2 = tuft::generateFill(makeFill(1, 2, 100), c, e, sphereHead(), settings);
+  ASSERT_EQ(r2.around.size(), 5u);
+  const int expected[] = {50, 50, 51, 51, 51};
+  for (int l = 0; l < 5; ++l) EXPECT_EQ(r2.around[l].d, expected[l]) << l;
+}
+
+TEST(GenerateFill, GeneratedTuftFields) {
+  Tuft a = hangingTuft(3, 0.0, 0.3), b = hangingTuft(7, kPi / 2, 0.3);
+  a.profile = tuft::ProfileShape::Linear;
+  a.color = {0, 0, 0};
+  b.color = {200, 100, 50};
+  ProjectSettings settings;
+  const FillSpan probe = tuft::fillSpan(a.points[0], b.points[0], false, 100, 1.0);
+  settings.k = 3.5 / probe.e; // N = 3, equal diameters: t = 1/4, 2/4, 3/4
+  Fill fill = makeFill(3, 7, 100, 60, 60);
+  const FillResult r = tuft::generateFill(fill, a, b, sphereHead(), settings);
+  ASSERT_EQ(r.around.size(), 3u);
+  // Colours interpolated by t_l and rounded: 12.5 -> 13, 37.5 -> 38.
+  const tuft::Color colours[] = {{50, 25, 13}, {100, 50, 25}, {150, 75, 38}};
+  for (int l = 0; l < 3; ++l) {
+    const Tuft& w = r.around[l];
+    EXPECT_EQ(w.id, 0);
+    ASSERT_TRUE(w.fill.has_value());
+    EXPECT_EQ(*w.fill, 2);
+    EXPECT_EQ(w.profile, tuft::ProfileShape::Linear);
+    EXPECT_EQ(w.name, "fill 2 W" + std::to_string(l + 1));
+    EXPECT_EQ(w.color, colours[l]);
+    EXPECT_EQ(w.points.size(), 4u);
+  }
+  ASSERT_FALSE(r.crown.empty());
+  ASSERT_FALSE(r.neck.empty());
+  // Crown and neck tufts keep their parent's colour, d and p; their names say parent and step.
+  for (const auto* list : {&r.crown, &r.neck}) {
+    for (const Tuft& u : *list) {
+      const auto [o, y] = parentAndStep(u.name);
+      EXPECT_GE(y, 1);
+      const Tuft& parent = o == 1 ? a : o == 5 ? b : r.around[o - 2];
+      EXPECT_EQ(u.color, parent.color) << u.name;
+      EXPECT_EQ(u.d, parent.d);
+      EXPECT_EQ(u.p, parent.p);
+      EXPECT_EQ(u.id, 0);
+      EXPECT_EQ(u.fill, std::optional<std::int32_t>(2));
+    }
+  }
+  EXPECT_EQ(r.crown.front().name, "fill 2 U1.1");
+}
+
+TEST(GenerateFill, EqualDiametersGiveEqualRootSteps) {
+  const Tuft a = hangingTuft(1, -0.3, 0.2), b = hangingTuft(2, 2.0, 0.5);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 80), a, b, sphereHead(), {});
+  const int n = r.span.count;
+  ASSERT_GE(n, 4);
+  ASSERT_EQ(r.around.size(), std::size_t(n));
+  const double thetaA = tuft::azimuth(rootDir(a)), phiA = tuft::elevation(rootDir(a));
+  for (int l = 1; l <= n; ++l) {
+    const Vec3 w = rootDir(r.around[l - 1]);
+    // t_l = l/(N+1) (eq. 5 as decided), with the azimuth and the elevation.
+    EXPECT_NEAR(wrap(tuft::azimuth(w) - thetaA - r.span.alpha * l / (n + 1)), 0.0, 1e-9);
+    EXPECT_NEAR(tuft::elevation(w) - phiA - r.span.beta * l / (n + 1), 0.0, 1e-9);
+  }
+}
+
+TEST(GenerateFill, ShrinkingDiametersGiveShrinkingRootSteps) {
+  const Tuft a = hangingTuft(1, 0.0, 0.2, 100), b = hangingTuft(2, kPi, 0.2, 10);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 100), a, b, sphereHead(), {});
+  ASSERT_GE(r.around.size(), 5u);
+  std::vector<double> theta{tuft::azimuth(rootDir(a))};
+  for (const Tuft& w : r.around) theta.push_back(tuft::azimuth(rootDir(w)));
+  theta.push_back(tuft::azimuth(rootDir(b)) + (tuft::azimuth(rootDir(b)) < 0 ? 2 * kPi : 0));
+  double previous = 1e9;
+  for (std::size_t i = 1; i < theta.size(); ++i) {
+    const double step = theta[i] - theta[i - 1];
+    EXPECT_GT(step, 0.0) << i;
+    EXPECT_LT(step, previous) << i;
+    previous = step;
+  }
+}
+
+TEST(GenerateFill, NoGeneratedRootOnAnotherRoot) {
+  for (const auto& [thetaB, mW] : {std::pair{kPi / 2, 100}, std::pair{1.9 * kPi, 100},
+                                    std::pair{0.05, 100}}) {
+    const Tuft a = hangingTuft(1, 0.0, 0.2, 90), b = hangingTuft(2, thetaB, 0.4, 20);
+    const FillResult r = tuft::generateFill(makeFill(1, 2, mW), a, b, sphereHead(), {});
+    std::vector<Vec3> roots{a.points[0], b.points[0]};
+    for (const Tuft& w : r.around) roots.push_back(w.points[0]);
+    for (std::size_t i = 0; i < roots.size(); ++i)
+      for (std::size_t j = i + 1; j < roots.size(); ++j)
+        EXPECT_GT(glm::length(roots[i] - roots[j]), 0.1) << thetaB << ": " << i << " " << j;
+  }
+}
+
+TEST(GenerateFill, SameTuftRotatesItsShapeAllAround) {
+  const Tuft a = hangingTuft(4, 1.0, 0.3);
+  const FillResult r = tuft::generateFill(makeFill(4, 4, 60, 60), a, a, sphereHead(), {});
+  // N = floor(0.6 * 0.4 * 2 pi |A_1|) with |A_1| the snapped root's distance (<= 9.5).
+  const int n = r.span.count;
+  EXPECT_EQ(n, int(std::floor(0.6 * 0.4 * 2 * kPi * glm::length(rootDir(a)))));
+  ASSERT_EQ(r.around.size(), std::size_t(n));
+  for (int l = 1; l <= n; ++l) {
+    const Tuft& w = r.around[l - 1];
+    const double turn = 2 * kPi * l / (n + 1);
+    EXPECT_NEAR(wrap(tuft::azimuth(rootDir(w)) - 1.0 - turn), 0.0, 1e-9);
+    // Every segment is A's segment turned about Z by the root's turn (eq. 6, "the same way").
+    for (std::size_t i = 1; i < a.points.size(); ++i) {
+      const Vec3 s = a.points[i] - a.points[i - 1];
+      const Vec3 turned(std::cos(turn) * s.x - std::sin(turn) * s.y,
+                        std::sin(turn) * s.x + std::cos(turn) * s.y, s.z);
+      EXPECT_NEAR(glm::length((w.points[i] - w.points[i - 1]) - turned), 0.0, 1e-9) << l << " " << i;
+    }
+  }
+  // T_B is T_A: the parents are T_A and W_1..W_N only.
+  int maxParent = 0;
+  for (const Tuft& u : r.crown) maxParent = std::max(maxParent, parentAndStep(u.name).first);
+  EXPECT_EQ(maxParent, n + 1);
+}
+
+TEST(GenerateFill, SegmentLengthsFollowEquation6) {
+  // B's segments are twice A's: the l-th tuft's are 1 + l/(N+1) times A's, by l/(N+1) even
+  // where the root spacing t_l follows unequal diameters.
+  Tuft a = hangingTuft(1, 0.0, 0.3, 90), b = hangingTuft(2, kPi / 3, 0.3, 10);
+  for (std::size_t i = 1; i < b.points.size(); ++i) {
+    const Vec3 sa = a.points[i] - a.points[i - 1];
+    const double turn = kPi / 3;
+    const Vec3 turned(std::cos(turn) * sa.x - std::sin(turn) * sa.y,
+                      std::sin(turn) * sa.x + std::cos(turn) * sa.y, sa.z);
+    b.points[i] = b.points[i - 1] + 2.0 * turned;
+  }
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 100), a, b, sphereHead(), {});
+  const int n = r.span.count;
+  ASSERT_GE(n, 2);
+  for (int l = 1; l <= n; ++l)
+    for (std::size_t i = 1; i < a.points.size(); ++i)
+      EXPECT_NEAR(glm::length(r.around[l - 1].points[i] - r.around[l - 1].points[i - 1]),
+                  (1.0 + double(l) / (n + 1)) * glm::length(a.points[i] - a.points[i - 1]), 1e-9);
+}
+
+// --- crown and neck (4.2) ------------------------------------------------------------------
+
+TEST(GenerateFill, CrownColumnsStepByDeltaUAndStopBeforeTheCrown) {
+  // Roots at elevation 0.2 on the back half, mU = 90: delta_U = pi/2 - 0.405 pi = 0.095 pi =
+  // 0.2984513 rad; (pi/2 - 0.2)/0.2984513 = 4.593 -> 4 crown tufts per parent.
+  const Tuft a = hangingTuft(1, 0.2, 0.2), b = hangingTuft(2, 2.5, 0.2);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 42, 90, 1), a, b, sphereHead(), {});
+  const double delta = tuft::elevationStep(90);
+  EXPECT_NEAR(delta, 0.095 * kPi, 1e-15);
+  const std::size_t parents = r.around.size() + 2;
+  ASSERT_EQ(r.crown.size(), 4 * parents);
+  std::map<int, std::vector<const Tuft*>> columns;
+  for (const Tuft& u : r.crown) columns[parentAndStep(u.name).first].push_back(&u);
+  ASSERT_EQ(columns.size(), parents);
+  for (const auto& [o, column] : columns) {
+    const Tuft& parent = o == 1 ? a : o == int(parents) ? b : r.around[o - 2];
+    const double theta = tuft::azimuth(rootDir(parent)), phi = tuft::elevation(rootDir(parent));
+    ASSERT_EQ(column.size(), 4u);
+    for (std::size_t y = 1; y <= column.size(); ++y) {
+      const Tuft& u = *column[y - 1];
+      EXPECT_EQ(parentAndStep(u.name).second, int(y));
+      EXPECT_NEAR(tuft::elevation(rootDir(u)), phi + y * delta, 1e-9) << u.name;
+      EXPECT_NEAR(wrap(tuft::azimuth(rootDir(u)) - theta), 0.0, 1e-9) << u.name;
+      EXPECT_LT(tuft::elevation(rootDir(u)), kPi / 2);
+      // A rigid motion: the segments keep their lengths.
+      for (std::size_t i = 1; i < u.points.size(); ++i)
+        EXPECT_NEAR(glm::length(u.points[i] - u.points[i - 1]),
+                    glm::length(parent.points[i] - parent.points[i - 1]), 1e-9);
+    }
+    EXPECT_GE(phi + 5 * delta, kPi / 2); // the next step would cross the crown
+  }
+}
+
+TEST(GenerateFill, CrownStepOntoThePoleCountsAsCrossingIt) {
+  // From phi = 0 with delta_U = pi/20 (mU = 100), y = 10 lands on pi/2 up to rounding: the
+  // column is y = 1..9 whichever way the last bit falls.
+  const Tuft a = hangingTuft(1, kPi / 2, 0.0), b = hangingTuft(2, kPi / 2 + 0.3, 0.0);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 1, 100, 1), a, b, sphereHead(), {});
+  ASSERT_TRUE(r.around.empty());
+  ASSERT_EQ(r.crown.size(), 18u);
+  EXPECT_EQ(r.crown[8].name, "fill 2 U1.9");
+  EXPECT_NEAR(tuft::elevation(rootDir(r.crown[8])), 9 * kPi / 20, 1e-9);
+}
+
+TEST(GenerateFill, CrownTuftIsItsParentRotatedAboutH) {
+  // On a sphere centred on H the rotated root is already on the scalp (up to the facets), so
+  // the crown tuft is the parent rotated about the horizontal axis through H: every point
+  // keeps its distance from H up to the snap's small translation.
+  const Tuft a = hangingTuft(1, kPi / 2, 0.1), b = hangingTuft(2, kPi / 2 + 0.5, 0.1);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 1, 50, 1), a, b, sphereHead(), {});
+  ASSERT_FALSE(r.crown.empty());
+  const Tuft& u = r.crown.front();
+  ASSERT_EQ(u.name, "fill 2 U1.1");
+  const Vec3 shift = u.points[0] - glm::length(rootDir(a)) * glm::normalize(rootDir(u));
+  EXPECT_LT(glm::length(shift), 0.05);
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    const Vec3 rotated = u.points[i] - shift;
+    EXPECT_NEAR(glm::length(rotated), glm::length(a.points[i]), 1e-9) << i;
+    // The rotation axis is horizontal and perpendicular to the root's meridian plane (x = 0
+    // here): each point stays in its plane x = const.
+    EXPECT_NEAR(rotated.x, a.points[i].x, 1e-9) << i;
+  }
+}
+
+TEST(GenerateFill, NeckColumnsStayWhereHairGrows) {
+  // From the back (theta = pi/2) round to the face side (theta = -pi/3, phi = 0.5):
+  // mD = 100, delta_D = pi/20 = 0.1570796.
+  // T_A at phi = 0.05, back: 0.05 - y pi/20 > -pi/3 for y < 6.98 -> 6 neck tufts.
+  // T_B at phi = 0.5 on the face side: 0.5 - y pi/20 > 0 for y < 3.18 -> 3 neck tufts.
+  const Tuft a = hangingTuft(1, kPi / 2, 0.05), b = hangingTuft(2, -kPi / 3, 0.5);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 60, 1, 100), a, b, sphereHead(), {});
+  const double delta = tuft::elevationStep(100);
+  const int last = int(r.around.size()) + 2;
+  std::map<int, int> columnLength;
+  for (const Tuft& dn : r.neck) {
+    const auto [o, y] = parentAndStep(dn.name);
+    const Tuft& parent = o == 1 ? a : o == last ? b : r.around[o - 2];
+    const double theta = tuft::azimuth(rootDir(dn)), phi = tuft::elevation(rootDir(dn));
+    EXPECT_TRUE(tuft::hairGrows(theta, phi)) << dn.name;
+    EXPECT_NEAR(phi, tuft::elevation(rootDir(parent)) - y * delta, 1e-9) << dn.name;
+    EXPECT_EQ(y, ++columnLength[o]) << dn.name; // steps 1, 2, ... without a gap
+  }
+  EXPECT_EQ(columnLength[1], 6);
+  EXPECT_EQ(columnLength[last], 3);
+  // Every column stops at the first step outside eq. 8.
+  for (int o = 1; o <= last; ++o) {
+    const Tuft& parent = o == 1 ? a : o == last ? b : r.around[o - 2];
+    const double theta = tuft::azimuth(rootDir(parent)), phi = tuft::elevation(rootDir(parent));
+    const int y = columnLength[o] + 1;
+    EXPECT_FALSE(tuft::hairGrows(theta, phi - y * delta)) << o;
+  }
+}
+
+TEST(GenerateFill, DensityOneGivesAtMostOneTuftPerColumn) {
+  // delta = 0.4955 pi (89.2 deg): from phi = 0.2 one crown step reaches 1.757 > pi/2 (none),
+  // one neck step reaches -1.357 < -pi/3 (none); from phi = 0.9, one neck step is -0.657.
+  const Tuft a = hangingTuft(1, kPi / 2, 0.2), b = hangingTuft(2, kPi / 2 + 1, 0.2);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 1, 1, 1), a, b, sphereHead(), {});
+  EXPECT_TRUE(r.around.empty());
+  EXPECT_TRUE(r.crown.empty());
+  EXPECT_TRUE(r.neck.empty());
+  const Tuft c = hangingTuft(1, kPi / 2, 0.9), e = hangingTuft(2, kPi / 2 + 1, 0.9);
+  const FillResult r2 = tuft::generateFill(makeFill(1, 2, 1, 1, 1), c, e, sphereHead(), {});
+  EXPECT_TRUE(r2.crown.empty());
+  ASSERT_EQ(r2.neck.size(), 2u);
+  EXPECT_EQ(r2.neck[0].name, "fill 2 D1.1");
+  EXPECT_EQ(r2.neck[1].name, "fill 2 D2.1");
+}
+
+// --- on the head, as meshes ----------------------------------------------------------------
+
+TEST(GenerateFill, EveryRootIsOnTheHeadSurface) {
+  const Tuft a = hangingTuft(1, -0.4, 0.3, 80), b = hangingTuft(2, 3.6, 0.6, 30);
+  for (bool random : {false, true}) {
+    Fill fill = makeFill(1, 2, 80, 70, 90);
+    fill.random = random;
+    const FillResult r = tuft::generateFill(fill, a, b, sphereHead(), {});
+    ASSERT_GT(r.crown.size() + r.neck.size(), 50u);
+    for (const Tuft* t : allTufts(r)) {
+      const auto hit = sphereHead().scalpPoint(rootDir(*t));
+      ASSERT_TRUE(hit.has_value()) << t->name;
+      EXPECT_LT(glm::length(hit->point - t->points[0]), 1e-9) << t->name;
+      const double radius = glm::length(rootDir(*t));
+      EXPECT_GT(radius, 9.45) << t->name; // the icosphere's facets lie within 9.47..9.5
+      EXPECT_LE(radius, 9.5 + 1e-9) << t->name;
+    }
+  }
+}
+
+TEST(GenerateFill, RootsOffTheHeadKeepTheirInterpolatedPlace) {
+  // A head that covers only the upper half: rays downwards miss it, and the roots stay at
+  // their interpolated distance from H.
+  tuft::HeadMesh cap = tuft::test::icosphere(3, 9.5);
+  std::vector<std::array<std::uint32_t, 3>> upper;
+  for (const auto& t : cap.triangles)
+    if (cap.vertices[t[0]].z > 0 && cap.vertices[t[1]].z > 0 && cap.vertices[t[2]].z > 0)
+      upper.push_back(t);
+  cap.triangles = upper;
+  const HeadSurface head(cap);
+  // Unequal diameters: the distance follows l/(N+1), not the root spacing t_l.
+  Tuft a = hangingTuft(1, 0.0, -0.4, 90), b = hangingTuft(2, kPi / 2, -0.4, 10);
+  a.points[0] = 9.0 * dir(0.0, -0.4);
+  b.points[0] = 10.0 * dir(kPi / 2, -0.4);
+  const FillResult r = tuft::generateFill(makeFill(1, 2, 100), a, b, head, {});
+  const int n = r.span.count;
+  ASSERT_GE(n, 2);
+  for (int l = 1; l <= n; ++l)
+    EXPECT_NEAR(glm::length(r.around[l - 1].points[0]), 9.0 + double(l) / (n + 1), 1e-9);
+}
+
+TEST(GenerateFill, EveryGeneratedTuftIsAClosedManifoldMesh) {
+  const Tuft a = hangingTuft(1, -0.2, 0.3, 70, 30), b = hangingTuft(2, 3.2, 0.5, 40, 60);
+  Fill fill = makeFill(1, 2, 60, 60, 80);
+  fill.random = true;
+  const FillResult r = tuft::generateFill(fill, a, b, sphereHead(), {});
+  std::vector<Tuft> tufts;
+  for (const Tuft* t : allTufts(r)) tufts.push_back(*t);
+  for (std::size_t i = 0; i < tufts.size(); ++i) tufts[i].id = std::int32_t(i + 1);
+  ASSERT_GT(tufts.size(), 40u);
+  const ProjectSettings settings;
+  const tuft::HairMesh mesh = tuft::sweepHairstyle(tuft::hairGeometry(tufts, settings),
+                                                   sphereHead().center(), settings.f);
+  ASSERT_EQ(mesh.tufts.size(), tufts.size());
+  for (const tuft::TuftRange& range : mesh.tufts) {
+    const tuft::test::TopologyReport report = tuft::test::checkTopology(mesh, range);
+    EXPECT_TRUE(report.closedManifold())
+        << "tuft " << range.tuftId << ": " << report.boundaryEdges << " boundary edges, "
+        << report.nonManifoldVertices << " non-manifold vertices";
+    EXPECT_GT(tuft::test::signedVolume(mesh, range), 0.0) << range.tuftId;
+  }
+  EXPECT_TRUE(tuft::test::allFinite(mesh));
+}
+
+// --- random placement (4.3) ----------------------------------------------------------------
+
+TEST(GenerateFill, RandomRootsStayWithinPiOver20OfTheirPlace) {
+  const Tuft a = hangingTuft(1, -0.4, 0.3), b = hangingTuft(2, 3.6, 0.6);
+  Fill plain = makeFill(1, 2, 80, 70, 90);
+  Fill jittered = plain;
+  jittered.random = true;
+  jittered.seed = 12345;
+  const FillResult r0 = tuft::generateFill(plain, a, b, sphereHead(), {});
+  const FillResult r1 = tuft::generateFill(jittered, a, b, sphereHead(), {});
+  std::map<std::string, const Tuft*> places;
+  for (const Tuft* t : allTufts(r0)) places[t->name] = t;
+  double largest = 0;
+  std::size_t matched = 0;
+  for (const Tuft* t : allTufts(r1)) {
+    const auto it = places.find(t->name);
+    ASSERT_NE(it, places.end()) << t->name << " has no place without jitter";
+    ++matched;
+    const double dTheta = wrap(tuft::azimuth(rootDir(*t)) - tuft::azimuth(rootDir(*it->second)));
+    const double dPhi = tuft::elevation(rootDir(*t)) - tuft::elevation(rootDir(*it->second));
+    EXPECT_LE(std::abs(dTheta), kPi / 20 + 1e-9) << t->name;
+    EXPECT_LE(std::abs(dPhi), kPi / 20 + 1e-9) << t->name;
+    largest = std::max({largest, std::abs(dTheta), std::abs(dPhi)});
+    if (t->name.find(" D") != std::string::npos) {
+      EXPECT_TRUE(tuft::hairGrows(tuft::azimuth(rootDir(*t)), tuft::elevation(rootDir(*t))))
+          << t->name;
+    }
+  }
+  EXPECT_GT(matched, 60u);
+  EXPECT_GT(largest, kPi / 40); // the jitter really moves the roots
+}
+
+TEST(GenerateFill, SameSeedSameHairOtherSeedOtherHair) {
+  const Tuft a = hangingTuft(1, -0.4, 0.3), b = hangingTuft(2, 3.6, 0.6);
+  Fill fill = makeFill(1, 2, 60, 50, 50);
+  fill.random = true;
+  fill.seed = 7;
+  const FillResult r1 = tuft::generateFill(fill, a, b, sphereHead(), {});
+  const FillResult r2 = tuft::generateFill(fill, a, b, sphereHead(), {});
+  EXPECT_EQ(r1.around, r2.around);
+  EXPECT_EQ(r1.crown, r2.crown);
+  EXPECT_EQ(r1.neck, r2.neck);
+  fill.seed = 8;
+  const FillResult r3 = tuft::generateFill(fill, a, b, sphereHead(), {});
+  ASSERT_EQ(r1.around.size(), r3.around.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < r1.around.size(); ++i)
+    if (glm::length(r1.around[i].points[0] - r3.around[i].points[0]) > 1e-3) ++moved;
+  EXPECT_EQ(moved, r1.around.size());
+}
+
+TEST(GenerateFill, JitterIsTheSameWithEveryStandardLibrary) {
+  // std::mt19937 is specified exactly: seeded with 1, its first two outputs are 1791095845 and
+  // 4282876139. Mapped by (x + 0.5)/2^32 onto (0, 1) and then onto [-pi/20, pi/20]:
+  // dTheta = (2 * 0.41702200 - 1) pi/20 = -0.0260683, dPhi = (2 * 0.99718481 - 1) pi/20 = 0.1561952.
+  const Tuft a = hangingTuft(1, kPi / 2, 0.3), b = hangingTuft(2, kPi / 2 + 1.0, 0.3);
+  Fill fill = makeFill(1, 2, 1);
+  ProjectSettings settings;
+  settings.k = 1.5 / tuft::fillSpan(a.points[0], b.points[0], false, 100, 1.0).e; // N = 1
+  fill.random = true;
+  fill.seed = 1;
+  fill.mW = 100;
+  const FillResult r = tuft::generateFill(fill, a, b, sphereHead(), settings);
+  ASSERT_EQ(r.around.size(), 1u);
+  const double x0 = (1791095845.0 + 0.5) / 4294967296.0, x1 = (4282876139.0 + 0.5) / 4294967296.0;
+  const double theta = kPi / 2 + 0.5 + (2 * x0 - 1) * kPi / 20;
+  const double phi = 0.3 + (2 * x1 - 1) * kPi / 20;
+  EXPECT_NEAR(tuft::azimuth(rootDir(r.around[0])), theta, 1e-9);
+  EXPECT_NEAR(tuft::elevation(rootDir(r.around[0])), phi, 1e-9);
+  EXPECT_NEAR(theta - kPi / 2 - 0.5, -0.0260683, 1e-7);
+  EXPECT_NEAR(phi - 0.3, 0.1561952, 1e-7);
+}
+
+// --- errors --------------------------------------------------------------------------------
+
+TEST(GenerateFillErrors, DensitiesOutsideTheRange) {
+  const Tuft a = hangingTuft(1, 0.0, 0.3), b = hangingTuft(2, 1.0, 0.3);
+  const auto run = [&](int mW, int mU, int mD) {
+    return invalidInputMessage(
+        [&] { tuft::generateFill(makeFill(1, 2, mW, mU, mD), a, b, sphereHead(), {}); });
+  };
+  EXPECT_EQ(run(0, 1, 1), "density mW = 0 is outside 1..100");
+  EXPECT_EQ(run(1, 101, 1), "density mU = 101 is outside 1..100");
+  EXPECT_EQ(run(1, 1, -3), "density mD = -3 is outside 1..100");
+  EXPECT_EQ(run(100, 100, 100), "");
+}
+
+TEST(GenerateFillErrors, PointCountsDiffer) {
+  const Tuft a = hangingTuft(3, 0.0, 0.3, 50, 50, 4), b = hangingTuft(7, 1.0, 0.3, 50, 50, 5);
+  Fill fill = makeFill(3, 7, 100);
+  EXPECT_EQ(invalidInputMessage([&] { tuft::generateFill(fill, a, b, sphereHead(), {}); }),
+            "T_A (tuft 3) has 4 control points, T_B (tuft 7) has 5; give them the same number "
+            "or set resample");
+  fill.resample = true;
+  const FillResult r = tuft::generateFill(fill, a, b, sphereHead(), {});
+  ASSERT_FALSE(r.around.empty());
+  for (const Tuft& w : r.around) EXPECT_EQ(w.points.size(), 5u);
+  // Crown and neck tufts of T_A and T_B copy the user's own strokes.
+  for (const Tuft& u : r.crown) {
+    const int o = parentAndStep(u.name).first;
+    const std::size_t expected = o == 1 ? 4 : 5;
+    EXPECT_EQ(u.points.size(), expected) << u.name;
+  }
+}
+
+TEST(GenerateFillErrors, BadTufts) {
+  Tuft a = hangingTuft(3, 0.0, 0.3), b = hangingTuft(7, 1.0, 0.3);
+  const auto run = [&] {
+    return invalidInputMessage(
+        [&] { tuft::generateFill(makeFill(3, 7, 50), a, b, sphereHead(), {}); });
+  };
+  a.points.resize(1);
+  EXPECT_EQ(run(), "T_A (tuft 3) has 1 control point; a tuft needs at least 2");
+  a = hangingTuft(3, 0.0, 0.3);
+  b.d = 0;
+  EXPECT_EQ(run(), "T_B (tuft 7): d = 0 is outside 1..100");
+  b.d = 50;
+  b.p = 101;
+  EXPECT_EQ(run(), "T_B (tuft 7): p = 101 is outside 1..100");
+  b.p = 50;
+  a.points[0] = Vec3(0.0);
+  EXPECT_EQ(run(), "T_A (tuft 3) has its root at H, so it has no direction");
+}
+
+TEST(GenerateFillErrors, TooManyTufts) {
+  const Tuft a = hangingTuft(1, 0.0, 0.05), b = hangingTuft(2, kPi, 0.05);
+  ProjectSettings settings;
+  const double e = tuft::fillSpan(a.points[0], b.points[0], false, 100, 1.0).e;
+  // Around alone: k = 1e4 / e * 3 gives N = 30000 at mW = 100.
+  settings.k = 30000.5 / e;
+  EXPECT_EQ(invalidInputMessage(
+                [&] { tuft::generateFill(makeFill(1, 2, 100), a, b, sphereHead(), settings); }),
+            "the fill would make 30000 tufts around the head alone, more than the limit of "
+            "20000 per fill; lower mW");
+  // N = 1500, all parents on the back half at phi = 0.05 with mU = mD = 100 (delta pi/20):
+  // crown (pi/2 - 0.05)/(pi/20) = 9.68 -> 9 each, neck (pi/3 + 0.05)/(pi/20) = 6.98 -> 6 each,
+  // 1502 parents: 1500 + 9 * 1502 + 6 * 1502 = 1500 + 13518 + 9012 = 24030 tufts.
+  settings.k = 1500.5 / e;
+  EXPECT_EQ(invalidInputMessage([&] {
+              tuft::generateFill(makeFill(1, 2, 100, 100, 100), a, b, sphereHead(), settings);
+            }),
+            "the fill would make 24030 tufts (1500 around, 13518 towards the crown, 9012 towards "
+            "the neck), more than the limit of 20000 per fill; lower mW, mU or mD");
+  EXPECT_EQ(tuft::generateFill(makeFill(1, 2, 100, 1, 1), a, b, sphereHead(), settings)
+                .around.size(),
+            1500u);
+}
+
+// --- the hairstyle -------------------------------------------------------------------------
+
+namespace {
+
+Project twoFillProject() {
+  Project project;
+  project.name = "fills";
+  project.tufts.push_back(hangingTuft(1, 0.0, 0.3, 60));
+  project.tufts.push_back(hangingTuft(5, kPi / 2, 0.3, 40));
+  project.tufts.push_back(hangingTuft(3, 2.5, 0.4, 50));
+  Fill f1 = makeFill(1, 5, 50, 40, 60);
+  f1.id = 1;
+  Fill f2 = makeFill(3, 3, 30, 1, 80);
+  f2.id = 4;
+  f2.random = true;
+  f2.seed = 99;
+  project.fills = {f1, f2};
+  return project;
+}
+
+} // namespace
+
+TEST(ExpandHairstyle, UserTuftsFirstThenFillsNumberedInOrder) {
+  const Project project = twoFillProject();
+  const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
+  ASSERT_EQ(style.fills.size(), 2u);
+  const FillResult r1 = tuft::generateFill(project.fills[0], project.tufts[0], project.tufts[1],
+                                           sphereHead(), project.settings);
+  const FillResult r2 = tuft::generateFill(project.fills[1], project.tufts[2], project.tufts[2],
+                                           sphereHead(), project.settings);
+  EXPECT_EQ(style.fills[0].fillId, 1);
+  EXPECT_EQ(style.fills[0].around, int(r1.around.size()));
+  EXPECT_EQ(style.fills[0].crown, int(r1.crown.size()));
+  EXPECT_EQ(style.fills[0].neck, int(r1.neck.size()));
+  EXPECT_EQ(style.fills[1].fillId, 4);
+  EXPECT_EQ(style.fills[1].neck, int(r2.neck.size()));
+  std::vector<Tuft> expected = project.tufts;
+  for (const FillResult* r : {&r1, &r2})
+    for (const Tuft* t : allTufts(*r)) expected.push_back(*t);
+  ASSERT_EQ(style.tufts.size(), expected.size());
+  // User tufts unchanged; generated ids 6, 7, ... after the largest user id (5), in order.
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    if (i >= project.tufts.size()) expected[i].id = std::int32_t(6 + i - project.tufts.size());
+    EXPECT_EQ(style.tufts[i], expected[i]) << i;
+  }
+  EXPECT_EQ(style.tufts[3].name, "fill 1 W1");
+  EXPECT_EQ(style.tufts[3].id, 6);
+}
+
+TEST(ExpandHairstyle, ErrorsNameTheFill) {
+  Project project = twoFillProject();
+  project.fills[1].start = 9;
+  EXPECT_EQ(invalidInputMessage([&] { tuft::expandHairstyle(project, sphereHead()); }),
+            "fills[1]: start tuft 9 does not exist");
+  project = twoFillProject();
+  project.fills[0].end = 11;
+  EXPECT_EQ(invalidInputMessage([&] { tuft::expandHairstyle(project, sphereHead()); }),
+            "fills[0]: end tuft 11 does not exist");
+  project = twoFillProject();
+  project.fills[1].mD = 0;
+  EXPECT_EQ(invalidInputMessage([&] { tuft::expandHairstyle(project, sphereHead()); }),
+            "fills[1]: density mD = 0 is outside 1..100");
+}
+
+TEST(BakeFills, RoundTrip) {
+  const Project project = twoFillProject();
+  const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
+  const Project baked = tuft::bakeFills(project, sphereHead());
+  EXPECT_TRUE(baked.fills.empty());
+  EXPECT_EQ(baked.tufts, style.tufts);
+  EXPECT_EQ(baked.name, project.name);
+  EXPECT_EQ(baked.settings, project.settings);
+  for (std::size_t i = project.tufts.size(); i < baked.tufts.size(); ++i)
+    EXPECT_TRUE(baked.tufts[i].fill.has_value()) << i;
+  EXPECT_NO_THROW(tuft::validateProject(baked, "baked"));
+  // Baking again changes nothing, and the baked hairstyle draws the same tufts.
+  EXPECT_EQ(tuft::bakeFills(baked, sphereHead()), baked);
+  EXPECT_EQ(tuft::expandHairstyle(baked, sphereHead()).tufts, style.tufts);
+  // Through the file format and back.
+  EXPECT_EQ(tuft::parseProject(tuft::serializeProject(baked), "baked"), baked);
+}
+
+TEST(HairGeometry, OnePerTuftInOrder) {
+  const Project project = twoFillProject();
+  const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
+  const std::vector<tuft::TuftGeometry> geometry = tuft::hairGeometry(style.tufts, project.settings);
+  ASSERT_EQ(geometry.size(), style.tufts.size());
+  for (std::size_t i = 0; i < geometry.size(); ++i) {
+    EXPECT_EQ(geometry[i].id, style.tufts[i].id);
+    EXPECT_EQ(geometry[i].controlPoints, style.tufts[i].points);
+    EXPECT_DOUBLE_EQ(geometry[i].maxDiameter, style.tufts[i].d * project.settings.diameterScale);
+  }
+}
