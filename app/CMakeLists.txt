@@ -1,5 +1,6 @@
 add_subdirectory(cli)
 add_subdirectory(tools)
+add_subdirectory(modeler)
 
 # `make run`: the modeler when it exists and a display is there, else a PNG from the CLI.
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/run-sample.sh.in ${CMAKE_BINARY_DIR}/run-sample.sh @ONLY

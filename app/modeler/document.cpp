@@ -231,7 +231,12 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   auto state = std::make_unique<DocumentState>();
   state->project = withAbsoluteHeadPath(input, projectDir);
   const Project& project = state->project;
-  validateProject(project, project.name.empty() ? "project" : project.name);
+  // The project file's rules, on the project as it would be saved: a head path is then
+  // relative (in memory it is absolute on purpose, see withAbsoluteHeadPath).
+  Project asSaved = project;
+  if (!asSaved.head.path.empty())
+    asSaved.head.path = fs::path(asSaved.head.path).filename().string();
+  validateProject(asSaved, project.name.empty() ? "project" : project.name);
 
   // The head: reuse a loaded one when the reference is the same.
   if (previous) state->recentHeads = previous->recentHeads;

@@ -61,7 +61,7 @@ constexpr std::array<double, 3> kBackgroundBottom{0.84, 0.86, 0.89};
 class CameraStyle : public vtkInteractorStyleTrackballCamera {
 public:
   static CameraStyle* New();
-  vtkTypeMacro(CameraStyle, vtkInteractorStyleTrackballCamera);
+  vtkTypeMacro(CameraStyle, vtkInteractorStyleTrackballCamera)
   void OnChar() override {}
   void OnKeyPress() override {}
   void OnKeyRelease() override {}
@@ -486,9 +486,9 @@ void HairView::setStandardView(const std::string& view) {
   if (!direction) return;
   double bounds[6] = {-1, 1, -1, 1, -1, 1};
   bool any = false;
-  for (vtkPolyData* data : {headData_.Get(), hairData_.Get()}) {
-    if (!data || data->GetNumberOfPoints() == 0) continue;
-    const double* b = data->GetBounds();
+  for (vtkPolyData* shown : {headData_.Get(), hairData_.Get()}) {
+    if (!shown || shown->GetNumberOfPoints() == 0) continue;
+    const double* b = shown->GetBounds();
     for (int axis = 0; axis < 3; ++axis) {
       bounds[2 * axis] = any ? std::min(bounds[2 * axis], b[2 * axis]) : b[2 * axis];
       bounds[2 * axis + 1] = any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];

@@ -13,8 +13,10 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
+#include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <optional>
@@ -23,9 +25,7 @@
 
 class QKeyEvent;
 class vtkCellPicker;
-class vtkImplicitPlaneRepresentation;
 class vtkImplicitPlaneWidget2;
-class vtkRenderer;
 class vtkStaticCellLocator;
 
 namespace tuft::modeler {
@@ -93,6 +93,8 @@ public:
   tuft::Vec3 planeNormal() const;
   //! Turns the plane, keeping it through its origin.
   void setPlaneNormal(const tuft::Vec3& normal);
+  //! The plane widget's representation (for tests that grab its arrow).
+  vtkImplicitPlaneRepresentation* planeRepresentation() const { return planeRepresentation_; }
 
   //! View options.
   void setHeadVisible(bool visible);

@@ -76,6 +76,11 @@ public:
   bool saveScreenshot(const QString& path);
   //! Offers the newest recovery file left by a modeler that did not exit cleanly.
   void offerRecovery();
+  //! Writes the recovery file now if the project changed since the last write (the timers
+  //! call this).
+  void writeRecovery();
+  //! The recovery file of this window (null without autosave).
+  Recovery* recovery() const { return recovery_.get(); }
 
   //! Edits of the selection; each is one undo step. They return false (and report why)
   //! when the edit is refused.
@@ -110,7 +115,6 @@ private:
   std::int32_t selectedFillId() const;
   void addRecent(const QString& path);
   void updateRecentMenu();
-  void writeRecovery();
   void openDialog();
   void saveAsDialog();
   void importHeadDialog();

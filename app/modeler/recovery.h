@@ -30,7 +30,7 @@ public:
   explicit Recovery(const QString& folder = {});
   ~Recovery();
 
-  //! Writes the project (which carries absolute head paths) and the file it belongs to.
+  //! Writes the project (head paths relative to folder()) and the file it belongs to.
   //! Errors are swallowed: recovery must never get in the way of editing.
   void write(const tuft::Project& project, const QString& originalPath);
   //! Removes this modeler's recovery file (on a clean exit, or after a save).

@@ -7,3 +7,8 @@ vtk_module_autoinit(TARGETS tuft-make-head MODULES ${VTK_LIBRARIES})
 # (run `tuft-make-samples data/samples` to remake them).
 add_executable(tuft-make-samples make_samples.cpp)
 target_link_libraries(tuft-make-samples PRIVATE tuft::vtk tuft_warnings)
+
+# The program that made data/samples/fig10-base, fig11a..h and anime-fill.tuft.json
+# (run `tuft-make-fill-samples data/samples` to remake them).
+add_executable(tuft-make-fill-samples make_fill_samples.cpp)
+target_link_libraries(tuft-make-fill-samples PRIVATE tuft::vtk tuft_warnings)

@@ -10,6 +10,10 @@
 #include <algorithm>
 #include <array>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tuft::detail {
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1].
@@ -37,10 +41,38 @@ inline Vec3 bezierDerivative(const std::array<Vec3, 4>& b, double u) {
 
 inline double gaussLength(const std::array<Vec3, 4>& b, double u0, double u1) {
   const double half = 0.5 * (u1 - u0), mid = 0.5 * (u1 + u0);
+#if defined(__SSE2__)
+  // The speeds |bezierDerivative| at the eight nodes, two at a time (the arc length is most
+  // of the sampler's work). Each lane performs the scalar code's operations in its order, so
+  // the sum is the same to the bit.
+  const Vec3 d10 = b[1] - b[0], d21 = b[2] - b[1], d32 = b[3] - b[2];
+  const __m128d halfs = _mm_set1_pd(half), mids = _mm_set1_pd(mid);
+  const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), three = _mm_set1_pd(3.0);
+  alignas(16) double speed[8];
+  for (int i = 0; i < 8; i += 2) {
+    const __m128d u = _mm_add_pd(mids, _mm_mul_pd(halfs, _mm_loadu_pd(kGaussNodes + i)));
+    const __m128d v = _mm_sub_pd(one, u);
+    const __m128d p = _mm_mul_pd(v, v), q = _mm_mul_pd(_mm_mul_pd(two, v), u),
+                  r = _mm_mul_pd(u, u);
+    const auto component = [&](double a, double c, double e) {
+      return _mm_mul_pd(three, _mm_add_pd(_mm_add_pd(_mm_mul_pd(p, _mm_set1_pd(a)),
+                                                     _mm_mul_pd(q, _mm_set1_pd(c))),
+                                          _mm_mul_pd(r, _mm_set1_pd(e))));
+    };
+    const __m128d x = component(d10.x, d21.x, d32.x), y = component(d10.y, d21.y, d32.y),
+                  z = component(d10.z, d21.z, d32.z);
+    _mm_store_pd(speed + i, _mm_sqrt_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)),
+                                                   _mm_mul_pd(z, z))));
+  }
+  double sum = 0.0;
+  for (int i = 0; i < 8; ++i) sum += kGaussWeights[i] * speed[i];
+  return sum * half;
+#else
   double sum = 0.0;
   for (int i = 0; i < 8; ++i)
     sum += kGaussWeights[i] * glm::length(bezierDerivative(b, mid + half * kGaussNodes[i]));
   return sum * half;
+#endif
 }
 
 // Length of a segment between local parameters u0 <= u1.

@@ -77,7 +77,9 @@ Rotation meridianRotation(double theta, double elevationTurn, double azimuthTurn
   const Vec3 axis(std::sin(theta), -std::cos(theta), 0.0);
   const double c = std::cos(elevationTurn), s = std::sin(elevationTurn);
   const double cz = std::cos(azimuthTurn), sz = std::sin(azimuthTurn);
-  const auto turnZ = [&](const Vec3& v) { return Vec3(cz * v.x - sz * v.y, sz * v.x + cz * v.y, v.z); };
+  const auto turnZ = [&](const Vec3& v) {
+    return Vec3(cz * v.x - sz * v.y, sz * v.x + cz * v.y, v.z);
+  };
   Rotation r;
   r.x = turnZ(rotateAbout(Vec3(1, 0, 0), axis, c, s));
   r.y = turnZ(rotateAbout(Vec3(0, 1, 0), axis, c, s));
@@ -127,12 +129,12 @@ void checkTuft(const char* role, const Tuft& t, const Vec3& h) {
 
 //! One segment A_(i-1)A_i / B_(i-1)B_i of eq. 6, prepared for interpolation by t_l and l/(N+1).
 struct SegmentBlend {
-  double azimuth = 0;      //!< local azimuth of A's segment (relative to A's root azimuth)
-  double azimuthDelta = 0; //!< B's local azimuth minus A's, wrapped into (-pi, pi]
-  double elevation = 0;    //!< elevation of A's segment
+  double azimuth = 0;        //!< local azimuth of A's segment (relative to A's root azimuth)
+  double azimuthDelta = 0;   //!< B's local azimuth minus A's, wrapped into (-pi, pi]
+  double elevation = 0;      //!< elevation of A's segment
   double elevationDelta = 0; //!< B's minus A's
-  double length = 0;       //!< |A_(i-1)A_i|
-  double lengthDelta = 0;  //!< |B_(i-1)B_i| - |A_(i-1)A_i|
+  double length = 0;         //!< |A_(i-1)A_i|
+  double lengthDelta = 0;    //!< |B_(i-1)B_i| - |A_(i-1)A_i|
 };
 
 //! A tuft that crown and neck tufts are rotated from (M_o of 4.2).
@@ -165,8 +167,8 @@ bool keepJittered(double theta, double phi, double dTheta, double dPhi) {
   return !hairGrows(theta, phi) || hairGrows(theta + dTheta, phiJ);
 }
 
-std::string generatedName(const std::string& prefix, char kind, std::uint32_t a,
-                          std::uint32_t b, bool twoNumbers) {
+std::string generatedName(const std::string& prefix, char kind, std::uint32_t a, std::uint32_t b,
+                          bool twoNumbers) {
   char buffer[32];
   const int n = twoNumbers ? std::snprintf(buffer, sizeof buffer, " %c%u.%u", kind, a, b)
                            : std::snprintf(buffer, sizeof buffer, " %c%u", kind, a);
@@ -204,7 +206,7 @@ FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, d
     span.gamma = alpha <= kPi ? g : kTwoPi - g; // eq. 2
   }
   span.e = 0.5 * (glm::length(rootA) + glm::length(rootB)) * span.gamma; // eq. 1
-  const double x = mW / 100.0 * k * span.e;                                  // eq. 3
+  const double x = mW / 100.0 * k * span.e;                              // eq. 3
   const double guarded = std::floor(x + kCountGuard * std::max(1.0, x));
   if (!(guarded < double(std::numeric_limits<int>::max())))
     span.count = std::numeric_limits<int>::max(); // far beyond any limit; reported as such
@@ -215,8 +217,8 @@ FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, d
 
 std::vector<double> rootFractions(const std::vector<double>& diameters) {
   if (diameters.size() < 2)
-    throw InvalidInput("rootFractions: needs d_A and d_B, got " +
-                       std::to_string(diameters.size()) + " diameters");
+    throw InvalidInput("rootFractions: needs d_A and d_B, got " + std::to_string(diameters.size()) +
+                       " diameters");
   const std::size_t n = diameters.size() - 2;
   std::vector<double> t(n);
   // g_c = (d_(c-1) + d_c) / 2 for c = 1..N+1; t_l = sum_(c<=l) g_c / sum_(c<=N+1) g_c.
@@ -238,7 +240,7 @@ double elevationStep(int density) {
 bool hairGrows(double theta, double phi) {
   theta = wrapAngle(theta);
   if (theta > -5.0 / 6.0 * kPi && theta < -kPi / 6.0) return phi > 0.0; // eq. 8: the face
-  return phi > -kPi / 3.0;                                               // eq. 8: the nape
+  return phi > -kPi / 3.0;                                              // eq. 8: the nape
 }
 
 std::vector<Vec3> resampleByArcLength(const std::vector<Vec3>& points, std::size_t count) {
@@ -338,8 +340,8 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     for (std::size_t i = 1; i < n; ++i) {
       const SegmentBlend& g = blend[i - 1];
       const double tl = t[l - 1];
-      const Vec3 seg = direction(theta + g.azimuth + tl * g.azimuthDelta,
-                                 g.elevation + tl * g.elevationDelta);
+      const Vec3 seg =
+          direction(theta + g.azimuth + tl * g.azimuthDelta, g.elevation + tl * g.elevationDelta);
       out[i] = out[i - 1] + (g.length + g.lengthDelta * s) * seg; // eq. 6
     }
   };
@@ -421,8 +423,8 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     for (std::uint32_t y = 1; m.phi + y * deltaU < kHalfPi - kPoleMargin; ++y)
       place(Kind::Crown, std::uint32_t(o), y, m.theta, m.phi + y * deltaU);
     // Neck: while hair grows there (eq. 8); the first step outside ends the column.
-    for (std::uint32_t y = 1; m.phi - y * deltaD > -kHalfPi && hairGrows(m.theta, m.phi - y * deltaD);
-         ++y)
+    for (std::uint32_t y = 1;
+         m.phi - y * deltaD > -kHalfPi && hairGrows(m.theta, m.phi - y * deltaD); ++y)
       place(Kind::Neck, std::uint32_t(o), y, m.theta, m.phi - y * deltaD);
   }
   const std::size_t total = kept[0] + kept[1] + kept[2];

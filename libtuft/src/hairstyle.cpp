@@ -61,8 +61,8 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
     const std::size_t made = result.around.size() + result.crown.size() + result.neck.size();
     if (style.tufts.size() + made > kMaxTufts)
       throw InvalidInput(where + "the hairstyle would have " +
-                         std::to_string(style.tufts.size() + made) + " tufts, more than the limit of " +
-                         std::to_string(kMaxTufts));
+                         std::to_string(style.tufts.size() + made) +
+                         " tufts, more than the limit of " + std::to_string(kMaxTufts));
 
     FillSummary summary;
     summary.fillId = fill.id;

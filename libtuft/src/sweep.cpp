@@ -7,9 +7,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <cstdlib> // TEMP
 #include <exception>
 #include <string>
 #include <thread>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace tuft {
 
@@ -88,8 +95,7 @@ public:
         out_(out) {}
 
   void run(int minSamplesPerSegment) {
-    Node a = knotNode(stroke_.parameterBegin());
-    push(a);
+    push(knotNode(stroke_.parameterBegin()));
     for (std::size_t i = 0; i < stroke_.segments.size(); ++i) {
       segment_ = &stroke_.segments[i];
       t0_ = stroke_.knots[i];
@@ -99,7 +105,9 @@ public:
         const double t = k == minSamplesPerSegment ? t1_ : t0_ + span_ * k / minSamplesPerSegment;
         // Interior starting samples lie inside the segment; the one on the knot is evaluated
         // the way strokeTangent does there (on the next segment).
-        refine(last_, k == minSamplesPerSegment ? knotNode(t) : node(t), 0);
+        Node a = last_; // push() moves last_ on while a is in use
+        Node b = k == minSamplesPerSegment ? knotNode(t) : node(t);
+        refine(a, b, 0);
       }
     }
   }
@@ -151,7 +159,7 @@ private:
   // A starting sample b (depth 0) enters with s = 0: its arc length is only integrated once
   // its interval is accepted, so the width test reads its diameter as 0 there. The sampling
   // has always worked this way; it is kept so that the samples stay exactly the same.
-  void refine(Node a, Node b, int depth) {
+  void refine(Node& a, Node b, int depth) {
     const double mid = 0.5 * (a.t + b.t);
     if (depth < maxDepth_) {
       const bool bends = glm::dot(a.tangent, b.tangent) < cosMaxAngle_;
@@ -229,10 +237,13 @@ void sampleInto(const Stroke& stroke, ProfileShape profile, double maxDiameter, 
 
 // --- one tuft ------------------------------------------------------------------------------
 
-// What sweeping one tuft needs before anything is written: its samples and frames.
+// What sweeping one tuft needs before anything is written: its samples. The frames are
+// computed from them while the tuft is written, into a buffer each thread reuses, so that a
+// hairstyle's frames never sit in memory all at once.
 struct TuftPlan {
   std::vector<StrokeSample> samples;
-  std::vector<Frame> frames;
+  std::size_t root = 0; //!< the first sample at or after S_1
+  Vec3 away{0.0};       //!< S_1 - H
   std::uint32_t vertexCount = 0, triangleCount = 0;
 };
 
@@ -253,21 +264,28 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
     throw InvalidInput(who + ": " + e.what());
   }
   sampleInto(stroke, tuft.profile, tuft.maxDiameter, tuft.peak, options, plan.samples);
-
-  // The frame starts at the root S_1 (the first point of the second segment), its normal the
-  // direction away from H made perpendicular to the tangent there, and is carried by
-  // rotation-minimising frames towards the tip and back towards the buried P_0. A
-  // cross-section that is not round can then lie against the scalp.
   const std::vector<StrokeSample>& s = plan.samples;
-  std::size_t root = 0;
-  while (root + 1 < s.size() && s[root].t < stroke.knots[1]) ++root;
-  std::vector<Frame>& frames = plan.frames;
+  plan.root = 0;
+  while (plan.root + 1 < s.size() && s[plan.root].t < stroke.knots[1]) ++plan.root;
+  plan.away = tuft.controlPoints.front() - headCenter;
+  const auto rings = static_cast<std::uint32_t>(s.size() - 2);
+  const auto sides = static_cast<std::uint32_t>(options.sides);
+  plan.vertexCount = rings * sides + 2;
+  plan.triangleCount = 2 * rings * sides;
+}
+
+// The frame starts at the root S_1 (the first point of the second segment), its normal the
+// direction away from H made perpendicular to the tangent there, and is carried by
+// rotation-minimising frames towards the tip and back towards the buried P_0. A
+// cross-section that is not round can then lie against the scalp.
+void planFrames(const TuftPlan& plan, std::vector<Frame>& frames) {
+  const std::vector<StrokeSample>& s = plan.samples;
+  const std::size_t root = plan.root;
   frames.resize(s.size());
-  const Vec3 away = tuft.controlPoints.front() - headCenter;
   carryFrames(
       s.size() - root, [&](std::size_t i) -> const Vec3& { return s[root + i].point; },
       [&](std::size_t i) -> const Vec3& { return s[root + i].tangent; },
-      startFrame(s[root].tangent, away),
+      startFrame(s[root].tangent, plan.away),
       [&](std::size_t i, const Frame& fr) { frames[root + i] = fr; });
   // Backwards with reversed tangents; each frame is turned back to the curve's direction
   // (binormal = tangent x normal) as it is stored. The root's own frame stays the forward one.
@@ -281,38 +299,61 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
         out.normal = fr.normal;
         out.binormal = glm::cross(out.tangent, out.normal);
       });
-
-  const auto rings = static_cast<std::uint32_t>(s.size() - 2);
-  const auto sides = static_cast<std::uint32_t>(options.sides);
-  plan.vertexCount = rings * sides + 2;
-  plan.triangleCount = 2 * rings * sides;
 }
 
-// Per ring vertex j: the direction cos/sin of its angle and its texture coordinate u.
+// Per ring vertex j: the direction cos/sin of its angle and its texture coordinate u; and
+// the vertex indices of the band of 2M triangles between ring 0 and ring 1, relative to
+// ring 0's first vertex (band k is the same plus k M).
 struct RingTables {
   std::vector<double> cos, sin;
   std::vector<float> u;
-  explicit RingTables(int sides) : cos(sides), sin(sides), u(sides) {
-    for (int j = 0; j < sides; ++j) {
+  std::vector<std::uint32_t> band;
+  explicit RingTables(int sides) : cos(sides), sin(sides), u(sides), band(6 * sides) {
+    const auto M = static_cast<std::uint32_t>(sides);
+    for (std::uint32_t j = 0; j < M; ++j) {
       cos[j] = std::cos(2.0 * kPi * j / sides);
       sin[j] = std::sin(2.0 * kPi * j / sides);
       u[j] = float(double(j) / sides);
+      const std::uint32_t j1 = j + 1 == M ? 0 : j + 1;
+      const std::uint32_t quad[6] = {j, j1, M + j1, j, M + j1, M + j};
+      std::copy(quad, quad + 6, band.begin() + 6 * j);
     }
   }
 };
 
-// Writes one planned tuft at the given offsets of arrays already sized for it.
+// Where one tuft's vertices and triangles are written: its part of every output array.
+struct TuftArrays {
+  glm::vec3* positions;
+  glm::vec3* normals;
+  glm::vec2* texCoords;
+  float* radius;
+  float* arcFraction;
+  std::int32_t* vertexTuft;
+  std::uint32_t* triangles; // three per triangle
+  std::int32_t* triangleTuft;
+};
+
+TuftArrays arraysAt(HairMesh& m, std::uint32_t firstVertex, std::uint32_t firstTriangle) {
+  return {m.positions.data() + firstVertex,   m.normals.data() + firstVertex,
+          m.texCoords.data() + firstVertex,   m.radius.data() + firstVertex,
+          m.arcFraction.data() + firstVertex, m.vertexTuft.data() + firstVertex,
+          m.triangles.data() + 3 * std::size_t(firstTriangle),
+          m.triangleTuft.data() + firstTriangle};
+}
+
+// Writes one planned tuft into `out`; its vertex indices count from firstVertex. `frames`
+// is scratch space.
 void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables& tables,
-               std::uint32_t firstVertex, std::uint32_t firstTriangle, HairMesh& out) {
+               std::uint32_t firstVertex, const TuftArrays& out, std::vector<Frame>& frames) {
+  planFrames(plan, frames);
   const std::vector<StrokeSample>& s = plan.samples;
   const std::size_t last = s.size() - 1;
   const auto sides = static_cast<std::uint32_t>(tables.cos.size());
-  glm::vec3* position = out.positions.data() + firstVertex;
-  glm::vec3* normal = out.normals.data() + firstVertex;
-  glm::vec2* texCoord = out.texCoords.data() + firstVertex;
-  float* radius = out.radius.data() + firstVertex;
-  float* arcFraction = out.arcFraction.data() + firstVertex;
-  std::int32_t* vertexTuft = out.vertexTuft.data() + firstVertex;
+  glm::vec3* position = out.positions;
+  glm::vec3* normal = out.normals;
+  glm::vec2* texCoord = out.texCoords;
+  float* radius = out.radius;
+  float* arcFraction = out.arcFraction;
 
   auto apex = [&](const StrokeSample& sample, const Vec3& direction) {
     *position++ = glm::vec3(sample.point);
@@ -321,50 +362,125 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     *radius++ = float(sample.radius);
     *arcFraction++ = float(sample.s);
   };
-  apex(s[0], -plan.frames[0].tangent);
+  apex(s[0], -frames[0].tangent);
   for (std::size_t k = 1; k < last; ++k) {
-    const Frame& fr = plan.frames[k];
+    const Frame& fr = frames[k];
     const StrokeSample& sample = s[k];
     const float v = float(sample.s), r = float(sample.radius);
+    // Outward normal of a tube whose radius changes along it: the radial direction tilted
+    // against the tangent by the slope dr/dl. The radial direction is a unit vector
+    // perpendicular to the tangent, so every normal of the ring has the same length
+    // sqrt(1 + slope^2): one square root per ring.
+    const Vec3 tilt = sample.radiusSlope * fr.tangent;
+    const double unit = 1.0 / std::sqrt(1.0 + sample.radiusSlope * sample.radiusSlope);
     for (std::uint32_t j = 0; j < sides; ++j) {
       const Vec3 radial = tables.cos[j] * fr.normal + tables.sin[j] * fr.binormal;
-      // Outward normal of a tube whose radius changes along it: tilted against the tangent
-      // by the slope dr/dl.
       position[j] = glm::vec3(sample.point + sample.radius * radial);
-      normal[j] = glm::vec3(glm::normalize(radial - sample.radiusSlope * fr.tangent));
+      normal[j] = glm::vec3(unit * (radial - tilt));
       texCoord[j] = glm::vec2(tables.u[j], v);
       radius[j] = r;
       arcFraction[j] = v;
     }
     position += sides, normal += sides, texCoord += sides, radius += sides, arcFraction += sides;
   }
-  apex(s[last], plan.frames[last].tangent);
-  std::fill_n(vertexTuft, plan.vertexCount, tuft.id);
+  apex(s[last], frames[last].tangent);
+  std::fill_n(out.vertexTuft, plan.vertexCount, tuft.id);
 
   // Rings k = 0..rings-1 start at firstVertex + 1 + k M; the index after j wraps to 0.
   const std::uint32_t M = sides;
   const auto rings = static_cast<std::uint32_t>(last - 1);
   const std::uint32_t rootApex = firstVertex, tipApex = firstVertex + 1 + rings * M;
-  std::uint32_t* tri = out.triangles.data() + 3 * std::size_t(firstTriangle);
-  auto emit = [&tri](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    tri[0] = a, tri[1] = b, tri[2] = c;
-    tri += 3;
-  };
-  const std::uint32_t firstRing = firstVertex + 1;
-  for (std::uint32_t j = 0; j < M; ++j)
-    emit(rootApex, firstRing + (j + 1 == M ? 0 : j + 1), firstRing + j);
-  for (std::uint32_t k = 0; k + 1 < rings; ++k) {
-    const std::uint32_t here = firstRing + k * M, next = here + M;
-    for (std::uint32_t j = 0; j < M; ++j) {
-      const std::uint32_t j1 = j + 1 == M ? 0 : j + 1;
-      emit(here + j, here + j1, next + j1);
-      emit(here + j, next + j1, next + j);
-    }
+  const std::uint32_t firstRing = firstVertex + 1, lastRing = firstRing + (rings - 1) * M;
+  std::uint32_t* tri = out.triangles;
+  for (std::uint32_t j = 0; j < M; ++j, tri += 3) {
+    tri[0] = rootApex;
+    tri[1] = firstRing + (j + 1 == M ? 0 : j + 1);
+    tri[2] = firstRing + j;
   }
-  const std::uint32_t lastRing = firstRing + (rings - 1) * M;
-  for (std::uint32_t j = 0; j < M; ++j)
-    emit(lastRing + j, lastRing + (j + 1 == M ? 0 : j + 1), tipApex);
-  std::fill_n(out.triangleTuft.begin() + firstTriangle, plan.triangleCount, tuft.id);
+  const std::uint32_t* band = tables.band.data();
+  for (std::uint32_t k = 0; k + 1 < rings; ++k, tri += 6 * M) {
+    const std::uint32_t here = firstRing + k * M;
+    for (std::uint32_t i = 0; i < 6 * M; ++i) tri[i] = band[i] + here;
+  }
+  for (std::uint32_t j = 0; j < M; ++j, tri += 3) {
+    tri[0] = lastRing + j;
+    tri[1] = lastRing + (j + 1 == M ? 0 : j + 1);
+    tri[2] = tipApex;
+  }
+  std::fill_n(out.triangleTuft, plan.triangleCount, tuft.id);
+}
+
+// Copies `bytes` to memory that is not read again soon. The 16-byte-aligned middle goes
+// out in non-temporal stores, which do not first read the target's cache lines the way
+// ordinary stores do: writing a mesh far larger than the caches then runs at about twice
+// the speed (docs/performance.md). The ragged ends are copied normally. storeFence() must
+// follow before another thread reads the target.
+void streamCopy(void* target, const void* source, std::size_t bytes) {
+#if defined(__SSE2__)
+  auto* to = static_cast<char*>(target);
+  const auto* from = static_cast<const char*>(source);
+  if (bytes >= 64) {
+    const std::size_t head = (16 - (reinterpret_cast<std::uintptr_t>(to) & 15)) & 15;
+    std::memcpy(to, from, head);
+    to += head, from += head, bytes -= head;
+    for (; bytes >= 16; bytes -= 16, to += 16, from += 16)
+      _mm_stream_si128(reinterpret_cast<__m128i*>(to),
+                       _mm_loadu_si128(reinterpret_cast<const __m128i*>(from)));
+  }
+  std::memcpy(to, from, bytes);
+#else
+  std::memcpy(target, source, bytes);
+#endif
+}
+
+void storeFence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+// Output larger than this is written through a per-thread staging tuft and streamCopy;
+// smaller output stays in the caches, where whoever reads it next finds it.
+constexpr std::size_t kStreamingBytes = std::size_t(4) << 20;
+
+// One tuft's arrays in cache-resident memory, reused from tuft to tuft by one thread.
+class TuftStage {
+public:
+  TuftArrays arrays(std::size_t vertices, std::size_t triangles) {
+    if (positions_.size() < vertices) {
+      positions_.resize(vertices);
+      normals_.resize(vertices);
+      texCoords_.resize(vertices);
+      radius_.resize(vertices);
+      arcFraction_.resize(vertices);
+      vertexTuft_.resize(vertices);
+    }
+    if (triangleTuft_.size() < triangles) {
+      triangles_.resize(3 * triangles);
+      triangleTuft_.resize(triangles);
+    }
+    return {positions_.data(),  normals_.data(),    texCoords_.data(), radius_.data(),
+            arcFraction_.data(), vertexTuft_.data(), triangles_.data(), triangleTuft_.data()};
+  }
+
+private:
+  std::vector<glm::vec3> positions_, normals_;
+  std::vector<glm::vec2> texCoords_;
+  std::vector<float> radius_, arcFraction_;
+  std::vector<std::int32_t> vertexTuft_, triangleTuft_;
+  std::vector<std::uint32_t> triangles_;
+};
+
+void streamTuft(const TuftArrays& from, const TuftArrays& to, std::size_t vertices,
+                std::size_t triangles) {
+  streamCopy(to.positions, from.positions, vertices * sizeof(glm::vec3));
+  streamCopy(to.normals, from.normals, vertices * sizeof(glm::vec3));
+  streamCopy(to.texCoords, from.texCoords, vertices * sizeof(glm::vec2));
+  streamCopy(to.radius, from.radius, vertices * sizeof(float));
+  streamCopy(to.arcFraction, from.arcFraction, vertices * sizeof(float));
+  streamCopy(to.vertexTuft, from.vertexTuft, vertices * sizeof(std::int32_t));
+  streamCopy(to.triangles, from.triangles, 3 * triangles * sizeof(std::uint32_t));
+  streamCopy(to.triangleTuft, from.triangleTuft, triangles * sizeof(std::int32_t));
 }
 
 // Resizes an array whose every element is about to be overwritten. Growing past the capacity
@@ -450,7 +566,9 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   out.vertexTuft.resize(vertices);
   out.triangles.resize(3 * triangles);
   out.triangleTuft.resize(triangles);
-  writeTuft(tuft, plan, RingTables(options.sides), firstVertex, firstTriangle, out);
+  std::vector<Frame> frames;
+  writeTuft(tuft, plan, RingTables(options.sides), firstVertex,
+            arraysAt(out, firstVertex, firstTriangle), frames);
   out.tufts.push_back({tuft.id, firstVertex, plan.vertexCount, firstTriangle, plan.triangleCount,
                        tuft.color});
 }
@@ -483,10 +601,22 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   }
   resizeForOverwrite(out, vertices, triangles);
   const RingTables tables(options.sides);
+  const bool streaming = out.byteSize() > kStreamingBytes && !std::getenv("TUFT_NO_STREAM"); // TEMP
   parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      writeTuft(tufts[i], plans[i], tables, out.tufts[i].firstVertex, out.tufts[i].firstTriangle,
-                out);
+    TuftStage stage;
+    std::vector<Frame> frames;
+    for (std::size_t i = begin; i < end; ++i) {
+      const TuftRange& range = out.tufts[i];
+      const TuftArrays target = arraysAt(out, range.firstVertex, range.firstTriangle);
+      if (!streaming) {
+        writeTuft(tufts[i], plans[i], tables, range.firstVertex, target, frames);
+        continue;
+      }
+      const TuftArrays staged = stage.arrays(range.vertexCount, range.triangleCount);
+      writeTuft(tufts[i], plans[i], tables, range.firstVertex, staged, frames);
+      streamTuft(staged, target, range.vertexCount, range.triangleCount);
+    }
+    if (streaming) storeFence();
   });
 }
 

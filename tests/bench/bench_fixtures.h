@@ -6,11 +6,24 @@
 #include "tuft/head.h"
 #include "tuft/sweep.h"
 
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace tuft::bench {
+
+//! What every benchmark shares: wall-clock time (the sweep runs its own threads), the CPU
+//! time of the whole process beside it, milliseconds, and the fastest repetition beside the
+//! median (on a shared machine the fastest is the one least disturbed).
+inline void common(benchmark::internal::Benchmark* b) {
+  b->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+  b->ComputeStatistics("min", [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  });
+}
 
 //! H of the synthetic hairstyle and the burying distance f (the project default).
 inline const Vec3 kHeadCenter{0.0, 0.0, 0.0};

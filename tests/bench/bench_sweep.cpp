@@ -264,21 +264,14 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 } // namespace
 
-BENCHMARK(Sweep_Reuse)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(Sweep_Fresh)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(Sweep_ToPolyData)->Apply(sizes)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(HairToPolyData)->Arg(100)->Arg(1000)->Arg(10000)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(VtkPipeline_Strips)->Arg(100)->Arg(1000)->Arg(10000)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(VtkPipeline_Triangles)->Arg(1000)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(Memcpy_Warm)->Arg(100)->Arg(1000)->Arg(10000)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(Memcpy_Fresh)->Arg(100)->Arg(1000)->Arg(10000)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(Sweep_PeakMemory)->Args({10000, 1})->Args({10000, 2})->Iterations(1)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(Sweep_Reuse)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(common);
+BENCHMARK(Sweep_Fresh)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(common);
+BENCHMARK(Sweep_ToPolyData)->Apply(sizes)->Apply(common);
+BENCHMARK(HairToPolyData)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(VtkPipeline_Strips)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(VtkPipeline_Triangles)->Arg(1000)->Apply(common);
+BENCHMARK(Memcpy_Warm)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(Memcpy_Fresh)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(Sweep_PeakMemory)->Args({10000, 1})->Args({10000, 2})->Iterations(1)->Apply(common);
 
 } // namespace tuft::bench

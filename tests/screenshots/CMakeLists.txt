@@ -22,3 +22,20 @@ if(EXISTS ${samples}/anime-bob.tuft.json)
       VIEW ${view})
   endforeach()
 endif()
+
+# A hairstyle made mostly by fills (around, crown and neck tufts generated from 6 tufts).
+if(EXISTS ${samples}/anime-fill.tuft.json)
+  foreach(view back three-quarter)
+    tuft_add_screenshot_test(NAME anime-fill-${view} PROJECT ${samples}/anime-fill.tuft.json
+      VIEW ${view})
+  endforeach()
+endif()
+
+# The paper's Fig. 11: the two base tufts of Fig. 10 filled with eight (mW, mU, mD) settings,
+# seen from behind (data/samples/fig11a..h, made by tuft-make-fill-samples).
+foreach(variant a b c d e f g h)
+  if(EXISTS ${samples}/fig11${variant}.tuft.json)
+    tuft_add_screenshot_test(NAME fig11${variant} PROJECT ${samples}/fig11${variant}.tuft.json
+      VIEW back)
+  endif()
+endforeach()

@@ -4,7 +4,12 @@
 
 #include "tuft/mesh.h"
 
+// OpenMesh's PropertyT<VectorT>::push_back() appends a default-constructed (deliberately
+// uninitialised) vector, which GCC 12 reports as maybe-uninitialized in every includer.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#pragma GCC diagnostic pop
 #include <glm/geometric.hpp>
 
 #include <cmath>

@@ -86,7 +86,9 @@ Fill makeFill(std::int32_t start, std::int32_t end, int mW, int mU = 1, int mD =
   return f;
 }
 
-Vec3 rootDir(const Tuft& t) { return t.points.front() - sphereHead().center(); }
+Vec3 rootDir(const Tuft& t) {
+  return t.points.front() - sphereHead().center();
+}
 
 // Every tuft a fill made, around first.
 std::vector<const Tuft*> allTufts(const FillResult& r) {
@@ -208,8 +210,8 @@ TEST(FillSpan, CountGrowsWithDensity) {
     EXPECT_GE(n, previous) << "mW " << mW;
     previous = n;
   }
-  EXPECT_EQ(tuft::fillSpan(a, a, true, 1, 0.4).count, 0);   // floor(0.2388)
-  EXPECT_EQ(tuft::fillSpan(a, a, true, 10, 0.4).count, 2);  // floor(2.3876)
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 1, 0.4).count, 0);  // floor(0.2388)
+  EXPECT_EQ(tuft::fillSpan(a, a, true, 10, 0.4).count, 2); // floor(2.3876)
   EXPECT_EQ(tuft::fillSpan(a, a, true, 100, 0.4).count, 23);
 }
 
@@ -403,8 +405,8 @@ TEST(GenerateFill, ShrinkingDiametersGiveShrinkingRootSteps) {
 }
 
 TEST(GenerateFill, NoGeneratedRootOnAnotherRoot) {
-  for (const auto& [thetaB, mW] : {std::pair{kPi / 2, 100}, std::pair{1.9 * kPi, 100},
-                                    std::pair{0.05, 100}}) {
+  for (const auto& [thetaB, mW] :
+       {std::pair{kPi / 2, 100}, std::pair{1.9 * kPi, 100}, std::pair{0.05, 100}}) {
     const Tuft a = hangingTuft(1, 0.0, 0.2, 90), b = hangingTuft(2, thetaB, 0.4, 20);
     const FillResult r = tuft::generateFill(makeFill(1, 2, mW), a, b, sphereHead(), {});
     std::vector<Vec3> roots{a.points[0], b.points[0]};
@@ -431,7 +433,8 @@ TEST(GenerateFill, SameTuftRotatesItsShapeAllAround) {
       const Vec3 s = a.points[i] - a.points[i - 1];
       const Vec3 turned(std::cos(turn) * s.x - std::sin(turn) * s.y,
                         std::sin(turn) * s.x + std::cos(turn) * s.y, s.z);
-      EXPECT_NEAR(glm::length((w.points[i] - w.points[i - 1]) - turned), 0.0, 1e-9) << l << " " << i;
+      EXPECT_NEAR(glm::length((w.points[i] - w.points[i - 1]) - turned), 0.0, 1e-9)
+          << l << " " << i;
     }
   }
   // T_B is T_A: the parents are T_A and W_1..W_N only.
@@ -620,8 +623,8 @@ TEST(GenerateFill, EveryGeneratedTuftIsAClosedManifoldMesh) {
   for (std::size_t i = 0; i < tufts.size(); ++i) tufts[i].id = std::int32_t(i + 1);
   ASSERT_GT(tufts.size(), 40u);
   const ProjectSettings settings;
-  const tuft::HairMesh mesh = tuft::sweepHairstyle(tuft::hairGeometry(tufts, settings),
-                                                   sphereHead().center(), settings.f);
+  const tuft::HairMesh mesh =
+      tuft::sweepHairstyle(tuft::hairGeometry(tufts, settings), sphereHead().center(), settings.f);
   ASSERT_EQ(mesh.tufts.size(), tufts.size());
   for (const tuft::TuftRange& range : mesh.tufts) {
     const tuft::test::TopologyReport report = tuft::test::checkTopology(mesh, range);
@@ -687,7 +690,8 @@ TEST(GenerateFill, SameSeedSameHairOtherSeedOtherHair) {
 TEST(GenerateFill, JitterIsTheSameWithEveryStandardLibrary) {
   // std::mt19937 is specified exactly: seeded with 1, its first two outputs are 1791095845 and
   // 4282876139. Mapped by (x + 0.5)/2^32 onto (0, 1) and then onto [-pi/20, pi/20]:
-  // dTheta = (2 * 0.41702200 - 1) pi/20 = -0.0260683, dPhi = (2 * 0.99718481 - 1) pi/20 = 0.1561952.
+  // dTheta = (2 * 0.41702200 - 1) pi/20 = -0.0260683, dPhi = (2 * 0.99718481 - 1) pi/20 =
+  // 0.1561952.
   const Tuft a = hangingTuft(1, kPi / 2, 0.3), b = hangingTuft(2, kPi / 2 + 1.0, 0.3);
   Fill fill = makeFill(1, 2, 1);
   ProjectSettings settings;
@@ -776,9 +780,9 @@ TEST(GenerateFillErrors, TooManyTufts) {
             }),
             "the fill would make 24030 tufts (1500 around, 13518 towards the crown, 9012 towards "
             "the neck), more than the limit of 20000 per fill; lower mW, mU or mD");
-  EXPECT_EQ(tuft::generateFill(makeFill(1, 2, 100, 1, 1), a, b, sphereHead(), settings)
-                .around.size(),
-            1500u);
+  EXPECT_EQ(
+      tuft::generateFill(makeFill(1, 2, 100, 1, 1), a, b, sphereHead(), settings).around.size(),
+      1500u);
 }
 
 // --- the hairstyle -------------------------------------------------------------------------
@@ -866,7 +870,8 @@ TEST(BakeFills, RoundTrip) {
 TEST(HairGeometry, OnePerTuftInOrder) {
   const Project project = twoFillProject();
   const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
-  const std::vector<tuft::TuftGeometry> geometry = tuft::hairGeometry(style.tufts, project.settings);
+  const std::vector<tuft::TuftGeometry> geometry =
+      tuft::hairGeometry(style.tufts, project.settings);
   ASSERT_EQ(geometry.size(), style.tufts.size());
   for (std::size_t i = 0; i < geometry.size(); ++i) {
     EXPECT_EQ(geometry[i].id, style.tufts[i].id);

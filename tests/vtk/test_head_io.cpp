@@ -276,7 +276,8 @@ TEST(ReadHeadFile, NoiseIsRejectedQuietly) {
     EXPECT_TRUE(contains(outcome, dir.file(name) + ": ")) << outcome;
     EXPECT_EQ(printed, "") << name;
   }
-  EXPECT_EQ(readQuietly(dir.file("noise.stl"), *new std::string),
+  std::string printed;
+  EXPECT_EQ(readQuietly(dir.file("noise.stl"), printed),
             dir.file("noise.stl") + ": not an STL file (neither ASCII \"solid\" nor a binary STL " +
                 "of the size its triangle count gives; truncated?)");
 }

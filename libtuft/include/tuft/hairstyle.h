@@ -24,8 +24,8 @@ struct FillSummary {
 //! (around, crown, neck). Generated tufts get ids after the largest user id, in that order,
 //! so baking keeps them.
 struct Hairstyle {
-  std::vector<Tuft> tufts;         //!< all tufts
-  std::vector<FillSummary> fills;  //!< one per fill, in order
+  std::vector<Tuft> tufts;        //!< all tufts
+  std::vector<FillSummary> fills; //!< one per fill, in order
 };
 
 //! Runs every fill of `project` on `head`. Throws InvalidInput naming the fill

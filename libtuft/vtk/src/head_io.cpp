@@ -172,9 +172,26 @@ public:
 
   void run() {
     readHeader();
-    bool hasVertex = false;
-    for (const Element& e : elements_) hasVertex = hasVertex || e.name == "vertex";
-    if (!hasVertex) fail("the PLY header declares no vertex element");
+    // What vtkPLYReader looks up without checking: x, y, z of "vertex" and the index list of
+    // "face".
+    const auto find = [&](const std::string& name) -> const Element* {
+      for (const Element& e : elements_)
+        if (e.name == name) return &e;
+      return nullptr;
+    };
+    const auto has = [](const Element& e, const std::string& name, bool list) {
+      for (const Property& p : e.properties)
+        if (p.name == name && p.list == list) return true;
+      return false;
+    };
+    const Element* vertex = find("vertex");
+    if (!vertex) fail("the PLY header declares no vertex element");
+    for (const char* axis : {"x", "y", "z"})
+      if (!has(*vertex, axis, false)) fail(std::string("the PLY vertex has no ") + axis);
+    const Element* face = find("face");
+    if (!face) fail("not a triangle mesh (the PLY file has no face element)");
+    if (!has(*face, "vertex_indices", true) && !has(*face, "vertex_index", true))
+      fail("the PLY face has no vertex_indices list");
     for (const Element& e : elements_) {
       for (std::uint64_t i = 0; i < e.count; ++i) {
         for (const Property& p : e.properties) {
@@ -200,10 +217,16 @@ public:
   }
 
 private:
+  // A PLY scalar type, resolved once from its name.
+  struct Type {
+    int size = 0; // bytes; 0 for an unknown name
+    bool isSigned = false;
+    bool isFloat = false;
+  };
   struct Property {
     std::string name;
-    std::string type;      // value type (list: the item type)
-    std::string countType; // list length type; empty for a scalar
+    Type type;      // value type (list: the item type)
+    Type countType; // list length type
     bool list = false;
   };
   struct Element {
@@ -220,14 +243,16 @@ private:
     return text.str();
   }
 
-  static int typeSize(const std::string& t) {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" ||
-        t == "float32")
-      return 4;
-    if (t == "double" || t == "float64") return 8;
-    return 0;
+  Type parseType(const std::string& t) const {
+    if (t == "char" || t == "int8") return {1, true, false};
+    if (t == "uchar" || t == "uint8") return {1, false, false};
+    if (t == "short" || t == "int16") return {2, true, false};
+    if (t == "ushort" || t == "uint16") return {2, false, false};
+    if (t == "int" || t == "int32") return {4, true, false};
+    if (t == "uint" || t == "uint32") return {4, false, false};
+    if (t == "float" || t == "float32") return {4, true, true};
+    if (t == "double" || t == "float64") return {8, true, true};
+    fail("unknown PLY type \"" + t + "\"");
   }
 
   void readHeader() {
@@ -269,13 +294,14 @@ private:
         words >> type;
         if (type == "list") {
           p.list = true;
-          words >> p.countType >> p.type;
-          if (typeSize(p.countType) == 0) fail("unknown PLY type \"" + p.countType + "\"");
+          std::string countType, itemType;
+          words >> countType >> itemType;
+          p.countType = parseType(countType);
+          p.type = parseType(itemType);
         } else {
-          p.type = type;
+          p.type = parseType(type);
         }
         words >> p.name;
-        if (typeSize(p.type) == 0) fail("unknown PLY type \"" + p.type + "\"");
         elements_.back().properties.push_back(p);
       }
     }
@@ -291,7 +317,7 @@ private:
     }
   }
 
-  double scalar(const std::string& type, const Element& e, std::uint64_t i) {
+  double scalar(const Type& type, const Element& e, std::uint64_t i) {
     if (ascii_) {
       while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t')) ++pos_;
       const std::size_t start = pos_;
@@ -304,7 +330,7 @@ private:
         fail("PLY " + e.name + " " + std::to_string(i) + ": \"" + token + "\" is not a number");
       return v;
     }
-    const int size = typeSize(type);
+    const int size = type.size;
     if (data_.size() - pos_ < static_cast<std::size_t>(size)) truncated(e, i);
     unsigned char b[8];
     for (int k = 0; k < size; ++k)
@@ -312,20 +338,18 @@ private:
     pos_ += static_cast<std::size_t>(size);
     std::uint64_t bits = 0;
     for (int k = size - 1; k >= 0; --k) bits = bits << 8 | b[k];
-    if (type == "float" || type == "float32") {
+    if (type.isFloat && size == 4) {
       float f;
       const auto u = static_cast<std::uint32_t>(bits);
       std::memcpy(&f, &u, 4);
       return f;
     }
-    if (type == "double" || type == "float64") {
+    if (type.isFloat) {
       double d;
       std::memcpy(&d, &bits, 8);
       return d;
     }
-    const bool isSigned = type == "char" || type == "int8" || type == "short" ||
-                          type == "int16" || type == "int" || type == "int32";
-    if (isSigned) {
+    if (type.isSigned) {
       const int shift = 64 - 8 * size;
       return static_cast<double>(static_cast<std::int64_t>(bits << shift) >> shift);
     }
@@ -353,6 +377,79 @@ private:
   std::uint64_t vertexCount_ = 0;
   std::vector<Element> elements_;
 };
+
+// vtkOBJReader does not check the texture-coordinate and normal indices of faces: one out of
+// range, as a corrupted file easily has, makes it write past its arrays. So the text is
+// checked first: every v, vt and vn line must hold numbers, and every index of every f, l and
+// p line must name one of them (negative indices count back from the line, as OBJ says).
+void checkObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  std::size_t total[3] = {0, 0, 0}; // v, vt, vn in the whole file
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "v") ++total[0];
+    else if (keyword == "vt") ++total[1];
+    else if (keyword == "vn") ++total[2];
+  }
+  const auto fail = [&](std::size_t number, const std::string& reason) {
+    throw InvalidInput(path + ": line " + std::to_string(number + 1) + ": " + reason);
+  };
+  std::size_t sofar[3] = {0, 0, 0};
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    std::istringstream words(lines[n]);
+    std::string keyword;
+    words >> keyword;
+    const int kind = keyword == "v" ? 0 : keyword == "vt" ? 1 : keyword == "vn" ? 2 : -1;
+    if (kind >= 0) {
+      const int needed = kind == 1 ? 1 : 3;
+      for (int k = 0; k < needed; ++k) {
+        std::string word;
+        words >> word;
+        char* end = nullptr;
+        std::strtod(word.c_str(), &end);
+        if (word.empty() || *end != '\0') fail(n, "\"" + keyword + "\" needs " +
+                                                   std::to_string(needed) + " numbers");
+      }
+      ++sofar[kind];
+      continue;
+    }
+    if (keyword != "f" && keyword != "l" && keyword != "p") continue;
+    // vtkOBJReader reads indices with strtol, which skips any white space: "1/\v2" would give
+    // it a texture index. Only spaces and tabs separate corners here.
+    for (char c : lines[n])
+      if ((static_cast<unsigned char>(c) < 0x20 && c != ' ' && c != '\t' && c != '\r') || c == 0x7f)
+        fail(n, "control character in a \"" + keyword + "\" line");
+    for (std::string corner; words >> corner;) {
+      // The forms are v, v/vt, v//vn and v/vt/vn.
+      std::vector<std::string> parts(1);
+      for (char c : corner) {
+        if (c == '/') parts.emplace_back();
+        else parts.back() += c;
+      }
+      const bool wellFormed = parts.size() <= 3 && !parts[0].empty() &&
+                              !(parts.size() == 2 && parts[1].empty()) &&
+                              !(parts.size() == 3 && parts[2].empty());
+      if (!wellFormed) fail(n, "bad index \"" + corner + "\"");
+      for (std::size_t part = 0; part < parts.size(); ++part) {
+        const std::string& text = parts[part];
+        if (text.empty()) continue; // the vt of v//vn
+        char* end = nullptr;
+        const long long index = std::strtoll(text.c_str(), &end, 10);
+        if (*end != '\0' || index == 0 || !(std::isdigit(static_cast<unsigned char>(text.back()))))
+          fail(n, "bad index \"" + corner + "\"");
+        const bool inRange = index > 0 ? static_cast<std::size_t>(index) <= total[part]
+                                       : static_cast<std::size_t>(-index) <= sofar[part];
+        if (!inRange)
+          fail(n, "index \"" + corner + "\" refers to a missing " +
+                      (part == 0 ? "vertex" : part == 1 ? "texture coordinate" : "normal"));
+      }
+    }
+  }
+}
 
 // A binary STL has no magic number, so vtkSTLReader takes any bytes for triangles. Its size
 // is exact, though: an 80-byte header, a 4-byte count n, and 50 bytes per triangle. A file of
@@ -456,6 +553,7 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
       PlyCheck(path).run();
     }
     if (format == "STL") checkStlSize(path);
+    if (format == "OBJ") checkObj(path);
     reader->Update();
     if (!capture.empty() || reader->GetErrorCode() != 0)
       throw InvalidInput(path + ": cannot be read as " + format + ": " + capture.first());

@@ -10,7 +10,6 @@
 #include <vtkImageDifference.h>
 #include <vtkImageExtractComponents.h>
 #include <vtkLightKit.h>
-#include <vtkMath.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -18,7 +17,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -39,10 +37,10 @@ namespace {
 
 constexpr int kMaxPictureSide = 8192;
 
-// The hair colour when the polydata carries no per-tuft colours (the default tuft colour).
 struct Rgb {
   double r, g, b;
 };
+// The hair colour when the polydata carries no per-tuft colours (the default tuft colour).
 constexpr Rgb kDefaultHairColor{0x4a / 255.0, 0x3b / 255.0, 0x8c / 255.0};
 constexpr Rgb kSkinColor{1.0, 0.89, 0.80};
 constexpr Rgb kBackgroundTop{1.0, 1.0, 1.0};
@@ -64,6 +62,7 @@ ViewDirection viewDirection(const std::string& view) {
   if (view == "left") return {{1, 0, 0}, {0, 0, 1}};
   if (view == "right") return {{-1, 0, 0}, {0, 0, 1}};
   if (view == "top") return {{0, 0, 1}, {0, 1, 0}};
+  // 45 degrees round from the front towards the head's left (+X), 15 degrees above.
   if (view == "three-quarter") return {{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
   std::string names;
   for (const std::string& v : renderViews()) names += (names.empty() ? "" : ", ") + v;
@@ -128,9 +127,10 @@ Display* openDisplay(std::string* why) {
     if (why) *why = std::string("no X display (DISPLAY is not set); ") + kNoDisplayAdvice;
     return nullptr;
   }
-  for (int attempt = 0; attempt < 5; ++attempt) {
+  for (int attempt = 0;; ++attempt) {
     if (Display* display = XOpenDisplay(nullptr)) return display;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50 << attempt));
+    if (attempt == 4) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50 << attempt)); // 0.75 s in all
   }
   if (why) *why = std::string("cannot open the X display \"") + name + "\"; " + kNoDisplayAdvice;
   return nullptr;

@@ -1,0 +1,25 @@
+# tuft-modeler: the Qt5 desktop modeler. Everything but main.cpp goes into a library that the
+# QTest suite (tests/modeler) links, so that the tests drive the real main window.
+find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+
+add_library(tuft_modeler STATIC
+  commands.cpp commands.h
+  document.cpp document.h
+  hairview.cpp hairview.h
+  mainwindow.cpp mainwindow.h
+  panels.cpp panels.h
+  progress.cpp progress.h
+  recovery.cpp recovery.h
+  tools.cpp tools.h
+  toon.cpp toon.h)
+target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tuft_modeler
+  PUBLIC tuft::vtk Qt5::Widgets VTK::GUISupportQt Threads::Threads
+  PRIVATE tuft_warnings)
+vtk_module_autoinit(TARGETS tuft_modeler MODULES ${VTK_LIBRARIES})
+
+add_executable(tuft-modeler main.cpp)
+target_link_libraries(tuft-modeler PRIVATE tuft_modeler tuft_warnings)
+target_compile_definitions(tuft-modeler PRIVATE TUFT_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS tuft-modeler MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,1044 @@
+#include "mainwindow.h"
+
+#include "document.h"
+#include "hairview.h"
+#include "panels.h"
+#include "progress.h"
+#include "recovery.h"
+
+#include "tuft/error.h"
+#include "tuft/vtk/head_io.h"
+#include "tuft/vtk/render.h"
+#include "tuft/vtk/writers.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace tuft::modeler {
+
+namespace {
+
+constexpr int kAutosaveIntervalMs = 30000;
+// Written this long after the last change of a burst (a drag, a run of slider steps).
+constexpr int kBurstDelayMs = 2000;
+constexpr int kMaxRecentFiles = 8;
+constexpr const char* kRecentKey = "recentFiles";
+// A duplicate is turned this far about the vertical axis through H, so that it shows.
+constexpr double kDuplicateTurnDegrees = 10.0;
+
+enum TreeKind { kTreeTuft = 0, kTreeFill = 1, kTreeGenerated = 2 };
+constexpr int kKindRole = Qt::UserRole;
+constexpr int kIdRole = Qt::UserRole + 1;
+
+QString tuftLabel(const Tuft& tuft) {
+  const QString name = QString::fromStdString(tuft.name);
+  return name.isEmpty() ? QObject::tr("Tuft %1").arg(tuft.id)
+                        : QObject::tr("%1 (%2)").arg(name).arg(tuft.id);
+}
+
+QString fillLabel(const Project& project, const Fill& fill) {
+  auto name = [&](std::int32_t id) {
+    const Tuft* t = project.findTuft(id);
+    return t ? tuftLabel(*t) : QObject::tr("missing %1").arg(id);
+  };
+  const QString title = fill.name.empty() ? QObject::tr("Fill %1").arg(fill.id)
+                                          : QString::fromStdString(fill.name);
+  if (fill.start == fill.end) return QObject::tr("%1: around %2").arg(title, name(fill.start));
+  return QObject::tr("%1: %2 to %3").arg(title, name(fill.start), name(fill.end));
+}
+
+// The stroke moved rigidly so that its root lies on the scalp along the ray from H (the
+// spec's rule for generated roots, used for mirrored and duplicated tufts).
+void snapRootToScalp(Tuft& tuft, const HeadSurface& surface) {
+  if (tuft.points.empty()) return;
+  const Vec3 direction = tuft.points.front() - surface.center();
+  if (glm::length(direction) == 0) return;
+  const std::optional<SurfaceHit> hit = surface.scalpPoint(direction);
+  if (!hit) return;
+  const Vec3 shift = hit->point - tuft.points.front();
+  for (Vec3& p : tuft.points) p += shift;
+}
+
+QString formatFilter() {
+  QStringList filters;
+  for (const std::string& extension : vtk::hairFormats()) {
+    const QString ext = QString::fromStdString(extension).mid(1);
+    filters << QObject::tr("%1 files (*.%2)").arg(ext.toUpper(), ext);
+  }
+  return filters.join(";;");
+}
+
+} // namespace
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options), document_(new Document(this)),
+      view_(new HairView(this)), tools_(new ToolController(document_, view_, this)),
+      tree_(new QTreeWidget), defaultsPanel_(new DefaultsPanel), tuftPanel_(new TuftPanel),
+      fillPanel_(new FillPanel), statusLabel_(new QLabel), countLabel_(new QLabel) {
+  setObjectName("mainWindow");
+  setCentralWidget(view_);
+  view_->setHair(document_->hairPolyData());
+  buildActions();
+  buildMenus();
+  buildDocks();
+  statusBar()->addWidget(statusLabel_, 1);
+  statusBar()->addPermanentWidget(countLabel_);
+  connectDocument();
+  resize(1280, 800);
+
+  if (options_.autosave) {
+    recovery_ = std::make_unique<Recovery>(options_.recoveryFolder);
+    autosaveTimer_ = new QTimer(this);
+    autosaveTimer_->setInterval(kAutosaveIntervalMs);
+    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::writeRecovery);
+    autosaveTimer_->start();
+    burstTimer_ = new QTimer(this);
+    burstTimer_->setSingleShot(true);
+    burstTimer_->setInterval(kBurstDelayMs);
+    connect(burstTimer_, &QTimer::timeout, this, &MainWindow::writeRecovery);
+  }
+
+  tools_->setDefaults(defaultsPanel_->d(), defaultsPanel_->p(), defaultsPanel_->color());
+  updateRecentMenu();
+  updateTitle();
+  statusLabel_->setText(tr("Select: click a tuft to select it; press D to draw a new one"));
+}
+
+MainWindow::~MainWindow() {
+  // A clean exit leaves no recovery file behind.
+  if (recovery_) recovery_->discard();
+}
+
+QAction* MainWindow::action(const QString& name) const {
+  for (QAction* a : actions_)
+    if (a->objectName() == name) return a;
+  return nullptr;
+}
+
+QString MainWindow::statusText() const { return statusLabel_->text(); }
+
+void MainWindow::buildActions() {
+  auto add = [this](const QString& name, const QString& text, const QKeySequence& key,
+                    const std::function<void()>& run) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    if (run) connect(a, &QAction::triggered, this, [run] { run(); });
+    actions_.push_back(a);
+    return a;
+  };
+  add("new", tr("&New"), QKeySequence::New, [this] {
+    if (maybeDiscard()) newProject();
+  });
+  add("open", tr("&Open..."), QKeySequence::Open, [this] { openDialog(); });
+  add("save", tr("&Save"), QKeySequence::Save, [this] { save(); });
+  add("save-as", tr("Save &As..."), QKeySequence("Ctrl+Shift+S"), [this] { saveAsDialog(); });
+  add("import-head", tr("&Import Head..."), QKeySequence("Ctrl+I"), [this] { importHeadDialog(); });
+  add("export-hair", tr("&Export Hair..."), QKeySequence("Ctrl+E"), [this] { exportDialog(); });
+  add("screenshot", tr("Save Screens&hot..."), QKeySequence("Ctrl+Shift+P"),
+      [this] { screenshotDialog(); });
+  add("quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("undo");
+  undo->setShortcut(QKeySequence("Ctrl+Z"));
+  actions_.push_back(undo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("redo");
+  redo->setShortcuts({QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")});
+  actions_.push_back(redo);
+  add("delete", tr("&Delete"), QKeySequence::Delete, [this] { deleteSelection(); });
+  add("duplicate", tr("D&uplicate"), QKeySequence("Ctrl+D"), [this] { duplicateSelection(); });
+  add("mirror", tr("&Mirror"), QKeySequence("M"), [this] { mirrorSelection(); });
+  add("select-none", tr("Select &None"), QKeySequence("Ctrl+Shift+A"), [this] { tools_->select({}); });
+
+  auto* toolGroup = new QActionGroup(this);
+  QAction* select = add("select", tr("&Select Tool"), QKeySequence("S"),
+                        [this] { tools_->setTool(Tool::Select); });
+  QAction* draw = add("draw", tr("&Draw Tool"), QKeySequence("D"),
+                      [this] { tools_->setTool(Tool::Draw); });
+  for (QAction* a : {select, draw}) {
+    a->setCheckable(true);
+    toolGroup->addAction(a);
+  }
+  select->setChecked(true);
+  select->setStatusTip(tr("Click a tuft to select it, drag its handles"));
+  draw->setStatusTip(tr("Click the head for a root, then points on the plane"));
+  add("new-fill", tr("New &Fill"), QKeySequence("F"), [this] { createFill(fillPanel_->values()); });
+  add("bake-fill", tr("&Bake Fill"), QKeySequence(), [this] { bakeSelectedFill(); });
+  add("bake-all", tr("Bake &All Fills"), QKeySequence(), [this] { bakeAllFills(); });
+
+  const std::vector<std::pair<std::string, QString>> views = {
+      {"front", tr("&Front")}, {"back", tr("&Back")},  {"left", tr("&Left")},
+      {"right", tr("&Right")}, {"top", tr("&Top")},    {"three-quarter", tr("Three-&Quarter")}};
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const std::string name = views[i].first;
+    add(QString::fromStdString("view-" + name), views[i].second,
+        QKeySequence(QString::number(i + 1)), [this, name] {
+          view_->setStandardView(name);
+          view_->render();
+        });
+  }
+  add("reset-view", tr("&Reset View"), QKeySequence("Home"), [this] {
+    view_->resetView();
+    view_->render();
+  });
+  auto toggle = [&](const QString& name, const QString& text, const QKeySequence& key,
+                    bool on, const std::function<void(bool)>& set) {
+    QAction* a = add(name, text, key, {});
+    a->setCheckable(true);
+    a->setChecked(on);
+    connect(a, &QAction::toggled, this, [this, set](bool value) {
+      set(value);
+      view_->render();
+    });
+    return a;
+  };
+  toggle("show-head", tr("Show &Head"), QKeySequence("H"), true,
+         [this](bool on) { view_->setHeadVisible(on); });
+  toggle("show-points", tr("Show &Control Points"), QKeySequence("P"), true,
+         [this](bool on) { view_->setHandlesVisible(on); });
+  toggle("show-plane", tr("Show Projection &Plane"), QKeySequence("L"), true,
+         [this](bool on) { view_->setPlaneVisible(on); });
+  toggle("toon", tr("&Toon Shading"), QKeySequence("T"), false,
+         [this](bool on) { view_->setToon(on); });
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(action("new"));
+  file->addAction(action("open"));
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(action("save"));
+  file->addAction(action("save-as"));
+  file->addSeparator();
+  file->addAction(action("import-head"));
+  file->addAction(action("export-hair"));
+  file->addAction(action("screenshot"));
+  file->addSeparator();
+  file->addAction(action("quit"));
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(action("undo"));
+  edit->addAction(action("redo"));
+  edit->addSeparator();
+  edit->addAction(action("delete"));
+  edit->addAction(action("duplicate"));
+  edit->addAction(action("mirror"));
+  edit->addSeparator();
+  edit->addAction(action("select-none"));
+
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  for (const char* name : {"view-front", "view-back", "view-left", "view-right", "view-top",
+                           "view-three-quarter", "reset-view"})
+    viewMenu->addAction(action(name));
+  viewMenu->addSeparator();
+  for (const char* name : {"show-head", "show-points", "show-plane", "toon"})
+    viewMenu->addAction(action(name));
+
+  QMenu* toolsMenu = menuBar()->addMenu(tr("&Tools"));
+  toolsMenu->addAction(action("select"));
+  toolsMenu->addAction(action("draw"));
+  toolsMenu->addSeparator();
+  toolsMenu->addAction(action("new-fill"));
+  toolsMenu->addAction(action("bake-fill"));
+  toolsMenu->addAction(action("bake-all"));
+
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("toolbar");
+  bar->setMovable(false);
+  for (const char* name : {"select", "draw"}) bar->addAction(action(name));
+  bar->addSeparator();
+  bar->addAction(action("undo"));
+  bar->addAction(action("redo"));
+  bar->addSeparator();
+  for (const char* name : {"view-front", "view-back", "view-left", "view-right", "view-top",
+                           "view-three-quarter"})
+    bar->addAction(action(name));
+  bar->addSeparator();
+  bar->addAction(action("toon"));
+}
+
+void MainWindow::buildDocks() {
+  tree_->setObjectName("tuftTree");
+  tree_->setColumnCount(2);
+  tree_->setHeaderLabels({tr("Tuft"), tr("Info")});
+  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->header()->setStretchLastSection(false);
+  tree_->setUniformRowHeights(true);
+  tree_->setSelectionMode(QAbstractItemView::SingleSelection);
+  auto* left = new QDockWidget(tr("Tufts and fills"), this);
+  left->setObjectName("tuftDock");
+  left->setWidget(tree_);
+  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, left);
+  connect(tree_, &QTreeWidget::itemSelectionChanged, this, &MainWindow::treeSelectionChanged);
+
+  auto* panels = new QWidget;
+  auto* column = new QVBoxLayout(panels);
+  column->addWidget(defaultsPanel_);
+  column->addWidget(tuftPanel_);
+  column->addWidget(fillPanel_);
+  column->addStretch(1);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panels);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(330);
+  auto* right = new QDockWidget(tr("Properties"), this);
+  right->setObjectName("propertyDock");
+  right->setWidget(scroll);
+  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, right);
+  resizeDocks({left, right}, {260, 340}, Qt::Horizontal);
+
+  connect(defaultsPanel_, &DefaultsPanel::changed, this, [this] {
+    tools_->setDefaults(defaultsPanel_->d(), defaultsPanel_->p(), defaultsPanel_->color());
+  });
+  connect(defaultsPanel_, &DefaultsPanel::snapRequested, this, [this](int axis) {
+    tools_->snapPlane(static_cast<PlaneSnap>(axis));
+    view_->setFocus();
+  });
+
+  connect(tuftPanel_, &TuftPanel::dChanged, this, [this](int d) {
+    editSelectedTuft(tr("Change d"), "d", [d](Tuft& t) { t.d = d; });
+  });
+  connect(tuftPanel_, &TuftPanel::pChanged, this, [this](int p) {
+    editSelectedTuft(tr("Change p"), "p", [p](Tuft& t) { t.p = p; });
+  });
+  connect(tuftPanel_, &TuftPanel::profileChanged, this, [this](ProfileShape profile) {
+    editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) { t.profile = profile; });
+  });
+  connect(tuftPanel_, &TuftPanel::colorChosen, this, [this](const Color& color) {
+    editSelectedTuft(tr("Change colour"), "", [color](Tuft& t) { t.color = color; });
+  });
+  connect(tuftPanel_, &TuftPanel::nameEdited, this, [this](const QString& name) {
+    editSelectedTuft(tr("Rename tuft"), "", [name](Tuft& t) { t.name = name.toStdString(); });
+  });
+  connect(tuftPanel_, &TuftPanel::editingFinished, this, [this] { ++editSession_; });
+
+  connect(fillPanel_, &FillPanel::edited, this, &MainWindow::editSelectedFill);
+  connect(fillPanel_, &FillPanel::editingFinished, this, [this] { ++editSession_; });
+  connect(fillPanel_, &FillPanel::createRequested, this,
+          [this] { createFill(fillPanel_->values()); });
+  connect(fillPanel_, &FillPanel::deleteRequested, this, [this] {
+    const std::int32_t id = selectedFillId();
+    if (id == 0) return;
+    tools_->select({Selection::Kind::Fill, id});
+    deleteSelection();
+  });
+  connect(fillPanel_, &FillPanel::bakeRequested, this, [this] { bakeSelectedFill(); });
+}
+
+void MainWindow::connectDocument() {
+  connect(document_, &Document::projectChanged, this, &MainWindow::projectChanged);
+  connect(document_, &Document::headChanged, this, [this] {
+    view_->setHead(document_->head().polyData);
+  });
+  connect(document_, &Document::pathChanged, this, [this] {
+    updateTitle();
+    if (!document_->path().isEmpty()) addRecent(document_->path());
+  });
+  connect(document_, &Document::failed, this,
+          [this](const QString& message) { reportError(tr("Undo"), message); });
+  connect(document_->undoStack(), &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+  connect(tools_, &ToolController::status, statusLabel_, &QLabel::setText);
+  connect(tools_, &ToolController::selectionChanged, this, &MainWindow::selectionChanged);
+  connect(tools_, &ToolController::failed, this,
+          [this](const QString& message) { reportError(tr("Edit"), message); });
+  connect(tools_, &ToolController::toolChanged, this, [this](Tool tool) {
+    action(tool == Tool::Draw ? "draw" : "select")->setChecked(true);
+  });
+  connect(view_, &HairView::firstFrame, this, [this] {
+    if (options_.timing)
+      std::fprintf(stderr, "tuft-modeler: first frame after %lld ms\n",
+                   static_cast<long long>(view_->firstFrameTime()));
+  });
+}
+
+void MainWindow::projectChanged() {
+  view_->hairChanged();
+  tools_->refresh();
+  rebuildTree();
+  updatePanels();
+  updateCounts();
+  updateTitle();
+  view_->render();
+  if (recovery_) {
+    recoveryDirty_ = true;
+    burstTimer_->start();
+  }
+  if (options_.timing) {
+    const RebuildTiming& t = document_->lastTiming();
+    std::fprintf(stderr,
+                 "tuft-modeler: rebuild: fills %.2f ms, sweep %.2f ms (%d swept, %d cached), "
+                 "merge %.2f ms, polydata %.2f ms\n",
+                 t.expand, t.sweep, t.swept, t.reused, t.merge, t.convert);
+  }
+}
+
+void MainWindow::selectionChanged() {
+  const Selection& s = tools_->selection();
+  {
+    const QSignalBlocker block(tree_);
+    tree_->clearSelection();
+    for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+      const int kind = (*it)->data(0, kKindRole).toInt();
+      const std::int32_t id = (*it)->data(0, kIdRole).toInt();
+      const bool match = (s.kind == Selection::Kind::Fill && kind == kTreeFill && id == s.id) ||
+                         (s.kind == Selection::Kind::Tuft && kind != kTreeFill && id == s.id);
+      if (match) {
+        (*it)->setSelected(true);
+        tree_->setCurrentItem(*it);
+        tree_->scrollToItem(*it);
+        break;
+      }
+    }
+  }
+  updatePanels();
+}
+
+void MainWindow::treeSelectionChanged() {
+  const QList<QTreeWidgetItem*> items = tree_->selectedItems();
+  if (items.isEmpty()) {
+    tools_->select({});
+    return;
+  }
+  const int kind = items.front()->data(0, kKindRole).toInt();
+  const std::int32_t id = items.front()->data(0, kIdRole).toInt();
+  tools_->select({kind == kTreeFill ? Selection::Kind::Fill : Selection::Kind::Tuft, id});
+}
+
+void MainWindow::rebuildTree() {
+  const Project& project = document_->project();
+  const Hairstyle& hairstyle = document_->hairstyle();
+  // The structure as (kind, id) rows; the tree is rebuilt only when it changed, so that a
+  // slider drag does not reset the list's scrolling and expansion.
+  std::vector<std::pair<int, std::int32_t>> rows;
+  rows.reserve(hairstyle.tufts.size() + project.fills.size());
+  for (const Tuft& t : project.tufts) rows.emplace_back(kTreeTuft, t.id);
+  for (const Fill& f : project.fills) {
+    rows.emplace_back(kTreeFill, f.id);
+    for (std::int32_t id : document_->generatedTufts(f.id)) rows.emplace_back(kTreeGenerated, id);
+  }
+  const bool sameStructure = rows == treeRows_;
+  treeRows_ = std::move(rows);
+
+  const QSignalBlocker block(tree_);
+  std::set<std::int32_t> expanded;
+  if (!sameStructure) {
+    for (int i = 0; i < tree_->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = tree_->topLevelItem(i);
+      if (item->data(0, kKindRole).toInt() == kTreeFill && item->isExpanded())
+        expanded.insert(item->data(0, kIdRole).toInt());
+    }
+    tree_->clear();
+  }
+  int top = 0;
+  for (const Tuft& t : project.tufts) {
+    QTreeWidgetItem* item = sameStructure ? tree_->topLevelItem(top) : new QTreeWidgetItem(tree_);
+    ++top;
+    item->setText(0, tuftLabel(t));
+    QString info = tr("%1 pts, d %2, p %3").arg(t.points.size()).arg(t.d).arg(t.p);
+    if (t.fill) info += tr(", baked from fill %1").arg(*t.fill);
+    item->setText(1, info);
+    item->setData(0, kKindRole, kTreeTuft);
+    item->setData(0, kIdRole, t.id);
+    const QColor swatch(t.color.r, t.color.g, t.color.b);
+    item->setData(0, Qt::DecorationRole, swatch);
+  }
+  for (std::size_t f = 0; f < project.fills.size(); ++f) {
+    const Fill& fill = project.fills[f];
+    QTreeWidgetItem* item = sameStructure ? tree_->topLevelItem(top) : new QTreeWidgetItem(tree_);
+    ++top;
+    item->setText(0, fillLabel(project, fill));
+    const std::vector<std::int32_t> ids = document_->generatedTufts(fill.id);
+    item->setText(1, tr("%1 tufts").arg(ids.size()));
+    item->setData(0, kKindRole, kTreeFill);
+    item->setData(0, kIdRole, fill.id);
+    if (!sameStructure) {
+      QList<QTreeWidgetItem*> children;
+      children.reserve(static_cast<int>(ids.size()));
+      for (std::int32_t id : ids) {
+        auto* child = new QTreeWidgetItem;
+        child->setText(0, tr("Generated %1").arg(id));
+        child->setText(1, tr("fill %1").arg(fill.id));
+        child->setData(0, kKindRole, kTreeGenerated);
+        child->setData(0, kIdRole, id);
+        children.push_back(child);
+      }
+      item->addChildren(children);
+      item->setExpanded(expanded.count(fill.id) > 0);
+    }
+  }
+  if (!sameStructure) selectionChanged();
+}
+
+std::int32_t MainWindow::selectedFillId() const {
+  const Selection& s = tools_->selection();
+  if (s.kind == Selection::Kind::Fill) return s.id;
+  if (s.kind == Selection::Kind::Tuft) {
+    if (const auto fill = document_->generatingFill(s.id)) return *fill;
+  }
+  return 0;
+}
+
+void MainWindow::updatePanels() {
+  const Project& project = document_->project();
+  const Selection& s = tools_->selection();
+
+  std::vector<std::pair<std::int32_t, QString>> choices;
+  for (const Tuft& t : project.tufts)
+    choices.emplace_back(t.id, tr("%1 - %2 pts").arg(tuftLabel(t)).arg(t.points.size()));
+  fillPanel_->setTuftChoices(choices);
+
+  if (s.kind == Selection::Kind::Tuft) {
+    const Tuft* tuft = document_->findTuft(s.id);
+    const auto fill = document_->generatingFill(s.id);
+    tuftPanel_->setTuft(tuft, !fill,
+                        fill ? tr("Generated by fill %1: edit the fill or bake it").arg(*fill)
+                             : QString());
+  } else {
+    tuftPanel_->setTuft(nullptr, false);
+  }
+
+  const std::int32_t fillId = selectedFillId();
+  const Fill* fill = fillId ? project.findFill(fillId) : nullptr;
+  if (fill) {
+    QString summary;
+    for (const FillSummary& f : document_->hairstyle().fills) {
+      if (f.fillId != fill->id) continue;
+      summary = tr("%1 around, %2 towards the crown, %3 towards the neck")
+                    .arg(f.around)
+                    .arg(f.crown)
+                    .arg(f.neck);
+    }
+    fillPanel_->setFill(fill, summary);
+  } else {
+    fillPanel_->setFill(nullptr);
+    // A selected user tuft is the natural start of a new fill.
+    if (s.kind == Selection::Kind::Tuft && project.findTuft(s.id)) {
+      const Fill values = fillPanel_->values();
+      fillPanel_->setEnds(s.id, values.end);
+    }
+  }
+}
+
+void MainWindow::updateTitle() {
+  QString name = document_->path().isEmpty() ? QString::fromStdString(document_->project().name)
+                                             : QFileInfo(document_->path()).fileName();
+  if (name.isEmpty()) name = tr("Untitled");
+  setWindowTitle(tr("%1[*] - Tuft Modeler").arg(name));
+  setWindowModified(document_->isModified());
+}
+
+void MainWindow::updateCounts() {
+  const std::size_t user = document_->project().tufts.size();
+  const std::size_t all = document_->hairstyle().tufts.size();
+  countLabel_->setText(tr("%1 tufts (%2 drawn, %3 generated), %4 triangles")
+                           .arg(all)
+                           .arg(user)
+                           .arg(all - user)
+                           .arg(document_->mesh().triangleCount()));
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  lastError_ = message;
+  statusBar()->showMessage(message, 10000);
+  if (options_.interactive) QMessageBox::warning(this, title, message);
+}
+
+bool MainWindow::applyChange(const QString& text, const Project& after, const QString& mergeKey) {
+  try {
+    document_->change(text, after, mergeKey);
+    return true;
+  } catch (const tuft::Error& e) {
+    reportError(text, QString::fromStdString(e.what()));
+    // The panels show the refused value: put the document's back.
+    updatePanels();
+    return false;
+  }
+}
+
+void MainWindow::editSelectedTuft(const QString& text, const QString& property,
+                                  const std::function<void(Tuft&)>& edit) {
+  const Selection& s = tools_->selection();
+  if (s.kind != Selection::Kind::Tuft) return;
+  Project project = document_->project();
+  auto it = std::find_if(project.tufts.begin(), project.tufts.end(),
+                         [&](const Tuft& t) { return t.id == s.id; });
+  if (it == project.tufts.end()) return;
+  edit(*it);
+  if (project == document_->project()) return;
+  // The steps of one slider drag (or one spin box edit) are one undo step.
+  const QString key = property.isEmpty()
+                          ? QString()
+                          : QString("tuft:%1:%2:%3").arg(s.id).arg(property).arg(editSession_);
+  applyChange(text, project, key);
+}
+
+void MainWindow::editSelectedFill() {
+  const std::int32_t id = selectedFillId();
+  if (id == 0) return;
+  Project project = document_->project();
+  auto it = std::find_if(project.fills.begin(), project.fills.end(),
+                         [&](const Fill& f) { return f.id == id; });
+  if (it == project.fills.end()) return;
+  const Fill values = fillPanel_->values();
+  Fill edited = *it;
+  edited.start = values.start;
+  edited.end = values.end;
+  edited.mW = values.mW;
+  edited.mU = values.mU;
+  edited.mD = values.mD;
+  edited.random = values.random;
+  edited.seed = values.seed;
+  edited.resample = values.resample;
+  if (edited == *it) return;
+  *it = edited;
+  applyChange(tr("Change fill"), project, QString("fill:%1:%2").arg(id).arg(editSession_));
+}
+
+bool MainWindow::createFill(const Fill& values) {
+  Project project = document_->project();
+  if (!project.findTuft(values.start) || !project.findTuft(values.end)) {
+    reportError(tr("New fill"), tr("Choose a start and an end tuft for the fill first"));
+    return false;
+  }
+  Fill fill = values;
+  fill.id = project.nextFillId();
+  fill.name = tr("Fill %1").arg(fill.id).toStdString();
+  project.fills.push_back(fill);
+  if (!applyChange(tr("New fill"), project)) return false;
+  tools_->select({Selection::Kind::Fill, fill.id});
+  statusLabel_->setText(tr("Fill %1 made %2 tufts")
+                            .arg(fill.id)
+                            .arg(document_->generatedTufts(fill.id).size()));
+  return true;
+}
+
+bool MainWindow::deleteSelection() {
+  const Selection s = tools_->selection();
+  Project project = document_->project();
+  if (s.kind == Selection::Kind::Fill) {
+    project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
+                                       [&](const Fill& f) { return f.id == s.id; }),
+                        project.fills.end());
+    if (!applyChange(tr("Delete fill"), project)) return false;
+    tools_->select({});
+    return true;
+  }
+  if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) {
+    if (s.kind == Selection::Kind::Tuft)
+      reportError(tr("Delete"), tr("Generated tufts belong to their fill: delete or bake the fill"));
+    return false;
+  }
+  project.tufts.erase(std::remove_if(project.tufts.begin(), project.tufts.end(),
+                                     [&](const Tuft& t) { return t.id == s.id; }),
+                      project.tufts.end());
+  // Fills cannot outlive their tufts.
+  const std::size_t fills = project.fills.size();
+  project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
+                                     [&](const Fill& f) { return f.start == s.id || f.end == s.id; }),
+                      project.fills.end());
+  const std::size_t removedFills = fills - project.fills.size();
+  if (!applyChange(tr("Delete tuft"), project)) return false;
+  tools_->select({});
+  statusLabel_->setText(removedFills ? tr("Tuft %1 deleted, with the %2 fill(s) that used it")
+                                           .arg(s.id)
+                                           .arg(removedFills)
+                                     : tr("Tuft %1 deleted").arg(s.id));
+  return true;
+}
+
+bool MainWindow::duplicateSelection() {
+  const Selection s = tools_->selection();
+  Project project = document_->project();
+  const Tuft* source = s.kind == Selection::Kind::Tuft ? project.findTuft(s.id) : nullptr;
+  if (!source) {
+    reportError(tr("Duplicate"), tr("Select a drawn tuft to duplicate"));
+    return false;
+  }
+  Tuft copy = *source;
+  copy.id = project.nextTuftId();
+  copy.name = source->name + " copy";
+  copy.fill.reset();
+  const Vec3 h = document_->head().surface->center();
+  const double angle = kDuplicateTurnDegrees * M_PI / 180.0;
+  const double c = std::cos(angle), sn = std::sin(angle);
+  for (Vec3& p : copy.points) {
+    const Vec3 r = p - h;
+    p = h + Vec3(c * r.x - sn * r.y, sn * r.x + c * r.y, r.z);
+  }
+  snapRootToScalp(copy, *document_->head().surface);
+  project.tufts.push_back(copy);
+  if (!applyChange(tr("Duplicate tuft"), project)) return false;
+  tools_->select({Selection::Kind::Tuft, copy.id});
+  return true;
+}
+
+bool MainWindow::mirrorSelection() {
+  const Selection s = tools_->selection();
+  Project project = document_->project();
+  const Tuft* source = s.kind == Selection::Kind::Tuft ? project.findTuft(s.id) : nullptr;
+  if (!source) {
+    reportError(tr("Mirror"), tr("Select a drawn tuft to mirror"));
+    return false;
+  }
+  Tuft mirror = *source;
+  mirror.id = project.nextTuftId();
+  mirror.name = source->name + " mirrored";
+  mirror.fill.reset();
+  // The plane x = H.x: the head's plane of symmetry.
+  const double hx = document_->head().surface->center().x;
+  for (Vec3& p : mirror.points) p.x = 2 * hx - p.x;
+  snapRootToScalp(mirror, *document_->head().surface);
+  project.tufts.push_back(mirror);
+  if (!applyChange(tr("Mirror tuft"), project)) return false;
+  tools_->select({Selection::Kind::Tuft, mirror.id});
+  return true;
+}
+
+bool MainWindow::bakeSelectedFill() {
+  const std::int32_t id = selectedFillId();
+  if (id == 0) {
+    reportError(tr("Bake"), tr("Select a fill to bake"));
+    return false;
+  }
+  Project project = document_->project();
+  std::int32_t next = 1;
+  for (const Tuft& t : project.tufts) next = std::max(next, t.id + 1);
+  for (std::int32_t generated : document_->generatedTufts(id)) {
+    Tuft tuft = *document_->findTuft(generated);
+    tuft.id = next++;
+    tuft.fill = id;
+    tuft.name = tr("Fill %1 tuft %2").arg(id).arg(tuft.id).toStdString();
+    project.tufts.push_back(tuft);
+  }
+  project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
+                                     [&](const Fill& f) { return f.id == id; }),
+                      project.fills.end());
+  if (!applyChange(tr("Bake fill"), project)) return false;
+  tools_->select({});
+  return true;
+}
+
+bool MainWindow::bakeAllFills() {
+  if (document_->project().fills.empty()) return false;
+  std::unique_ptr<DocumentState> built;
+  try {
+    runWithProgress(this, tr("Baking the fills..."), [&] {
+      const Project baked = bakeFills(document_->project(), *document_->head().surface);
+      built = Document::build(baked, projectFolder(document_->path()), document_->state());
+    });
+  } catch (const tuft::Error& e) {
+    reportError(tr("Bake"), QString::fromStdString(e.what()));
+    return false;
+  }
+  document_->change(tr("Bake all fills"), std::move(built));
+  tools_->select({});
+  return true;
+}
+
+bool MainWindow::newProject() {
+  std::unique_ptr<DocumentState> built;
+  try {
+    runWithProgress(this, tr("Loading the head..."), [&] {
+      built = Document::build(Document::emptyProject(), "", document_->state());
+    });
+  } catch (const tuft::Error& e) {
+    reportError(tr("New project"), QString::fromStdString(e.what()));
+    return false;
+  }
+  tools_->setTool(Tool::Select);
+  tools_->select({});
+  document_->adopt(std::move(built), QString());
+  view_->resetView();
+  view_->render();
+  return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+  std::unique_ptr<DocumentState> built;
+  try {
+    runWithProgress(this, tr("Opening %1...").arg(QFileInfo(path).fileName()),
+                    [&] { built = Document::read(path.toStdString()); });
+  } catch (const tuft::Error& e) {
+    reportError(tr("Open"), QString::fromStdString(e.what()));
+    return false;
+  }
+  tools_->setTool(Tool::Select);
+  tools_->select({});
+  document_->adopt(std::move(built), QFileInfo(path).absoluteFilePath());
+  view_->resetView();
+  view_->render();
+  statusLabel_->setText(tr("Opened %1").arg(path));
+  return true;
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+  QString target = path;
+  if (!target.endsWith(".json", Qt::CaseInsensitive)) target += ".tuft.json";
+  try {
+    document_->save(QFileInfo(target).absoluteFilePath());
+  } catch (const tuft::Error& e) {
+    reportError(tr("Save"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (recovery_) recovery_->discard();
+  recoveryDirty_ = false;
+  statusBar()->showMessage(tr("Saved %1").arg(target), 5000);
+  return true;
+}
+
+bool MainWindow::save() {
+  if (document_->path().isEmpty()) {
+    saveAsDialog();
+    return !document_->isModified();
+  }
+  return saveProjectAs(document_->path());
+}
+
+bool MainWindow::importHead(const QString& path, const QString& up, const QString& front) {
+  Project project = document_->project();
+  HeadReference head;
+  head.builtin.clear();
+  head.path = QFileInfo(path).absoluteFilePath().toStdString();
+  head.up = up.toStdString();
+  head.front = front.toStdString();
+  project.head = head;
+  std::unique_ptr<DocumentState> built;
+  try {
+    runWithProgress(this, tr("Importing %1...").arg(QFileInfo(path).fileName()), [&] {
+      built = Document::build(project, projectFolder(document_->path()), document_->state());
+    });
+  } catch (const tuft::Error& e) {
+    reportError(tr("Import head"), QString::fromStdString(e.what()));
+    return false;
+  }
+  document_->change(tr("Import head"), std::move(built));
+  view_->resetView();
+  view_->render();
+  return true;
+}
+
+bool MainWindow::exportHair(const QString& path) {
+  try {
+    runWithProgress(this, tr("Exporting %1...").arg(QFileInfo(path).fileName()), [&] {
+      vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
+    });
+  } catch (const tuft::Error& e) {
+    reportError(tr("Export hair"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+  return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+  try {
+    vtk::writePng(view_->capture(), path.toStdString());
+  } catch (const tuft::Error& e) {
+    reportError(tr("Screenshot"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::offerRecovery() {
+  if (!recovery_) return;
+  const std::vector<RecoveryFile> orphans = recovery_->orphans();
+  if (orphans.empty()) return;
+  const RecoveryFile& file = orphans.front();
+  const QString what = file.originalPath.isEmpty() ? tr("an unsaved project")
+                                                   : QFileInfo(file.originalPath).fileName();
+  const bool recover =
+      !options_.interactive ||
+      QMessageBox::question(this, tr("Recover unsaved changes"),
+                            tr("The modeler did not exit cleanly. Recover the unsaved changes to "
+                               "%1 from %2?")
+                                .arg(what, file.written.toString(Qt::TextDate)),
+                            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) ==
+          QMessageBox::Yes;
+  if (!recover) {
+    Recovery::remove(file);
+    return;
+  }
+  try {
+    const Project recovered = Recovery::read(file);
+    const std::string recoveredFolder = projectFolder(file.path);
+    // The saved file (when there is one) is the state before: undo goes back to it.
+    std::unique_ptr<DocumentState> base;
+    if (!file.originalPath.isEmpty() && QFileInfo::exists(file.originalPath))
+      base = Document::read(file.originalPath.toStdString());
+    else
+      base = Document::build(Document::emptyProject(), "", nullptr);
+    document_->adopt(std::move(base), file.originalPath);
+    document_->change(tr("Recover unsaved changes"),
+                      Document::build(recovered, recoveredFolder, document_->state()));
+  } catch (const tuft::Error& e) {
+    reportError(tr("Recover"), QString::fromStdString(e.what()));
+    return;
+  }
+  Recovery::remove(file);
+  view_->resetView();
+  view_->render();
+  statusLabel_->setText(tr("Recovered the unsaved changes; save them to keep them"));
+}
+
+void MainWindow::writeRecovery() {
+  if (!recovery_ || !recoveryDirty_) return;
+  recoveryDirty_ = false;
+  if (!document_->isModified()) {
+    recovery_->discard();
+    return;
+  }
+  // Head paths relative to the recovery folder: the file must load like any project file.
+  recovery_->write(document_->projectForFolder(recovery_->folder().toStdString()),
+                   document_->path());
+}
+
+bool MainWindow::maybeDiscard() {
+  if (!document_->isModified()) return true;
+  if (!options_.interactive) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The hairstyle has unsaved changes. Save them first?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return save();
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeDiscard()) {
+    event->ignore();
+    return;
+  }
+  if (recovery_) recovery_->discard();
+  event->accept();
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(kRecentKey).toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecentFiles) recent.removeLast();
+  settings.setValue(kRecentKey, recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value(kRecentKey).toStringList();
+  for (const QString& path : recent) {
+    QAction* a = recentMenu_->addAction(QFileInfo(path).fileName());
+    a->setToolTip(path);
+    a->setStatusTip(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (maybeDiscard()) openProject(path);
+    });
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::openDialog() {
+  if (!maybeDiscard()) return;
+  const QString start = document_->path().isEmpty()
+                            ? QString::fromStdString(vtk::dataDirectory() + "/samples")
+                            : QFileInfo(document_->path()).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open hairstyle"), start, tr("Tuft projects (*.tuft.json *.json);;All files (*)"));
+  if (!path.isEmpty()) openProject(path);
+}
+
+void MainWindow::saveAsDialog() {
+  const QString start = document_->path().isEmpty()
+                            ? QString::fromStdString(document_->project().name) + ".tuft.json"
+                            : document_->path();
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save hairstyle"), start,
+                                                    tr("Tuft projects (*.tuft.json)"));
+  if (!path.isEmpty()) saveProjectAs(path);
+}
+
+void MainWindow::importHeadDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Import head"), QString(), tr("Meshes (*.obj *.ply *.stl *.vtp);;All files (*)"));
+  if (path.isEmpty()) return;
+  // The file's own axes: what is up in it and where its face looks.
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Head orientation"));
+  auto* form = new QFormLayout(&dialog);
+  auto* up = new QComboBox;
+  auto* front = new QComboBox;
+  const QStringList axes = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  up->addItems(axes);
+  front->addItems(axes);
+  up->setCurrentText("+z");
+  front->setCurrentText("-y");
+  form->addRow(new QLabel(tr("Axes of %1 as stored:").arg(QFileInfo(path).fileName())));
+  form->addRow(tr("Up axis"), up);
+  form->addRow(tr("Face looks towards"), front);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  importHead(path, up->currentText(), front->currentText());
+}
+
+void MainWindow::exportDialog() {
+  QString base = document_->path().isEmpty() ? QString::fromStdString(document_->project().name)
+                                             : document_->path();
+  if (base.endsWith(".tuft.json")) base.chop(10);
+  QString selected;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export hair"), base + ".vtp",
+                                                    formatFilter(), &selected);
+  if (path.isEmpty()) return;
+  QString target = path;
+  if (QFileInfo(target).suffix().isEmpty()) {
+    // The extension of the chosen filter, "VTP files (*.vtp)" -> ".vtp".
+    const int star = selected.indexOf("*.");
+    if (star >= 0) target += selected.mid(star + 1, selected.indexOf(')', star) - star - 1);
+  }
+  exportHair(target);
+}
+
+void MainWindow::screenshotDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "hair.png",
+                                                    tr("PNG pictures (*.png)"));
+  if (!path.isEmpty()) saveScreenshot(path);
+}
+
+} // namespace tuft::modeler

@@ -1,0 +1,114 @@
+#include "tuft/incremental.h"
+
+#include "tuft/error.h"
+
+#include <algorithm>
+#include <string>
+
+namespace tuft {
+
+namespace {
+
+// Checks that the tuft ranges tile the arrays in order, which the moves below rely on.
+void checkRanges(const HairMesh& mesh) {
+  std::size_t vertex = 0, triangle = 0;
+  for (std::size_t i = 0; i < mesh.tufts.size(); ++i) {
+    const TuftRange& r = mesh.tufts[i];
+    if (r.firstVertex != vertex || r.firstTriangle != triangle)
+      throw InvalidInput("resweepTuft: tufts[" + std::to_string(i) + "] (id " +
+                         std::to_string(r.tuftId) +
+                         ") does not start where the tuft before it ends");
+    vertex += r.vertexCount;
+    triangle += r.triangleCount;
+  }
+  if (vertex != mesh.vertexCount() || triangle != mesh.triangleCount() ||
+      mesh.triangleTuft.size() != mesh.triangleCount() ||
+      mesh.vertexTuft.size() != mesh.vertexCount())
+    throw InvalidInput("resweepTuft: the tuft ranges cover " + std::to_string(vertex) +
+                       " vertices and " + std::to_string(triangle) + " triangles of a mesh of " +
+                       std::to_string(mesh.vertexCount()) + " and " +
+                       std::to_string(mesh.triangleCount()));
+}
+
+// Replaces v[first, first + oldCount) by source[0, newCount), moving the tail once.
+template <class T>
+void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
+                  const std::vector<T>& source) {
+  const std::size_t newCount = source.size();
+  const auto at = v.begin() + std::ptrdiff_t(first);
+  if (newCount > oldCount)
+    v.insert(at + std::ptrdiff_t(oldCount), newCount - oldCount, T{});
+  else
+    v.erase(at + std::ptrdiff_t(newCount), at + std::ptrdiff_t(oldCount));
+  std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
+}
+
+// Copies source over v[first, first + source.size()).
+template <class T>
+void overwriteRange(std::vector<T>& v, std::size_t first, const std::vector<T>& source) {
+  std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
+}
+
+} // namespace
+
+ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec3& headCenter,
+                          double f, const SweepOptions& options, HairMesh& mesh,
+                          HairMesh& scratch) {
+  if (index >= mesh.tufts.size())
+    throw InvalidInput("resweepTuft: tuft index " + std::to_string(index) +
+                       " is outside a mesh of " + std::to_string(mesh.tufts.size()) + " tufts");
+  checkRanges(mesh);
+  // Sweep first: a tuft that cannot be swept throws before the mesh is touched.
+  scratch.clear();
+  sweepTuft(tuft, headCenter, f, options, scratch);
+
+  TuftRange& range = mesh.tufts[index];
+  const std::uint32_t firstVertex = range.firstVertex, firstTriangle = range.firstTriangle;
+  const auto vertices = static_cast<std::uint32_t>(scratch.vertexCount());
+  const auto triangles = static_cast<std::uint32_t>(scratch.triangleCount());
+  // The new tuft's triangles index its own vertices from 0.
+  for (std::uint32_t& v : scratch.triangles) v += firstVertex;
+
+  const bool inPlace = vertices == range.vertexCount && triangles == range.triangleCount;
+  if (inPlace) {
+    overwriteRange(mesh.positions, firstVertex, scratch.positions);
+    overwriteRange(mesh.normals, firstVertex, scratch.normals);
+    overwriteRange(mesh.texCoords, firstVertex, scratch.texCoords);
+    overwriteRange(mesh.radius, firstVertex, scratch.radius);
+    overwriteRange(mesh.arcFraction, firstVertex, scratch.arcFraction);
+    overwriteRange(mesh.vertexTuft, firstVertex, scratch.vertexTuft);
+    overwriteRange(mesh.triangles, 3 * std::size_t(firstTriangle), scratch.triangles);
+    overwriteRange(mesh.triangleTuft, firstTriangle, scratch.triangleTuft);
+  } else {
+    const std::size_t totalVertices = mesh.vertexCount() - range.vertexCount + vertices;
+    const std::size_t totalTriangles = mesh.triangleCount() - range.triangleCount + triangles;
+    if (totalVertices > 0xffffffffu / 2 || 3 * totalTriangles > 0xffffffffu)
+      throw InvalidInput("resweepTuft: the hairstyle would be too large for 32-bit indices");
+    replaceRange(mesh.positions, firstVertex, range.vertexCount, scratch.positions);
+    replaceRange(mesh.normals, firstVertex, range.vertexCount, scratch.normals);
+    replaceRange(mesh.texCoords, firstVertex, range.vertexCount, scratch.texCoords);
+    replaceRange(mesh.radius, firstVertex, range.vertexCount, scratch.radius);
+    replaceRange(mesh.arcFraction, firstVertex, range.vertexCount, scratch.arcFraction);
+    replaceRange(mesh.vertexTuft, firstVertex, range.vertexCount, scratch.vertexTuft);
+    replaceRange(mesh.triangles, 3 * std::size_t(firstTriangle), 3 * std::size_t(range.triangleCount),
+                 scratch.triangles);
+    replaceRange(mesh.triangleTuft, firstTriangle, range.triangleCount, scratch.triangleTuft);
+    // The later tufts moved by the difference in vertices (unsigned arithmetic wraps, so
+    // adding the difference works for a tuft that shrank as well).
+    const std::uint32_t vertexShift = vertices - range.vertexCount;
+    const std::uint32_t triangleShift = triangles - range.triangleCount;
+    for (auto it = mesh.triangles.begin() + 3 * (std::ptrdiff_t(firstTriangle) + triangles);
+         it != mesh.triangles.end(); ++it)
+      *it += vertexShift;
+    for (std::size_t i = index + 1; i < mesh.tufts.size(); ++i) {
+      mesh.tufts[i].firstVertex += vertexShift;
+      mesh.tufts[i].firstTriangle += triangleShift;
+    }
+  }
+  range = scratch.tufts.front();
+  range.firstVertex = firstVertex;
+  range.firstTriangle = firstTriangle;
+  return inPlace ? ResweepChange::InPlace : ResweepChange::Resized;
+}
+
+} // namespace tuft

@@ -1,0 +1,84 @@
+# Fuzz targets of the loaders (docs/reliability.md, "Fuzzing"). Each target is one
+# LLVMFuzzerTestOneInput: fuzz_project.cpp (tuft::parseProject) and fuzz_head.cpp compiled once
+# per head format (tuft::vtk::readHeadFile on a .obj, .ply, .stl or .vtp file). Two builds:
+#
+# - Always, with any compiler: fuzz_replay_<target>, the same function with replay_main.cpp's
+#   main(). ctest fuzz.replay.<target> feeds it every seed and every input of an earlier
+#   finding (regressions/<target>/), so each `make test` replays them.
+# - With -DTUFT_FUZZ=ON (clang only; the presets "asan" and "fuzz"): fuzz_<target>, a libFuzzer
+#   program with AddressSanitizer and UndefinedBehaviorSanitizer, and ctest fuzz.run.<target>,
+#   a short real fuzzing run (TUFT_FUZZ_SECONDS) from the seeds.
+
+option(TUFT_FUZZ "Build the libFuzzer targets (clang with libFuzzer; needs TUFT_SANITIZE)" OFF)
+set(TUFT_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz.run.<target> test")
+
+set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(hostile_projects ${TUFT_TEST_SOURCE_DIR}/hostile/projects)
+
+# Seeds: the shipped samples and test projects, the hostile catalogue, and small meshes of
+# every variant of each format (corpus/, made by make_seeds.cpp).
+set(seeds_project ${fuzz_dir}/corpus/project ${TUFT_TEST_DATA_DIR}/samples
+  ${TUFT_TEST_SOURCE_DIR}/cli/projects ${hostile_projects})
+foreach(format obj ply stl vtp)
+  set(seeds_head_${format} ${fuzz_dir}/corpus/head_${format} ${hostile_projects}/heads)
+endforeach()
+
+if(TUFT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TUFT_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+      "configure with CC=clang-14 CXX=clang++-14 or the preset \"fuzz\"")
+  endif()
+  if(NOT TUFT_SANITIZE)
+    message(FATAL_ERROR "TUFT_FUZZ needs TUFT_SANITIZE=ON (fuzzing without ASan and UBSan "
+      "finds only crashes)")
+  endif()
+  # Coverage feedback from our own code; Debian's VTK is built without it.
+  target_compile_options(tuft_core PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(tuft_vtk PRIVATE -fsanitize=fuzzer-no-link)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/found)
+endif()
+
+# tuft_fuzz_target(<name> SOURCE <file> LIBS <libs>... [DEFINITIONS <defs>...])
+function(tuft_fuzz_target name)
+  cmake_parse_arguments(ARG "" "SOURCE" "LIBS;DEFINITIONS" ${ARGN})
+  set(seeds ${seeds_${name}})
+  set(regressions ${fuzz_dir}/regressions/${name})
+
+  add_executable(fuzz_replay_${name} ${ARG_SOURCE} ${fuzz_dir}/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${name} PRIVATE ${ARG_LIBS} tuft_warnings)
+  target_compile_definitions(fuzz_replay_${name} PRIVATE ${ARG_DEFINITIONS})
+  add_test(NAME fuzz.replay.${name} COMMAND fuzz_replay_${name} ${seeds} ${regressions})
+  set_tests_properties(fuzz.replay.${name} PROPERTIES LABELS "fuzz" TIMEOUT 300)
+
+  if(TUFT_FUZZ)
+    add_executable(fuzz_${name} ${ARG_SOURCE})
+    target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS} tuft_warnings)
+    target_compile_definitions(fuzz_${name} PRIVATE ${ARG_DEFINITIONS})
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    # New inputs go to found/<name> in the build tree (the first folder); the seeds are read
+    # only. A crash writes crash-<sha1> there too and fails the test.
+    set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
+    file(MAKE_DIRECTORY ${found})
+    add_test(NAME fuzz.run.${name}
+      COMMAND fuzz_${name} -max_total_time=${TUFT_FUZZ_SECONDS} -rss_limit_mb=2048
+        -timeout=20 -print_final_stats=1 -artifact_prefix=${found}/ ${found} ${seeds} ${regressions})
+    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+  endif()
+endfunction()
+
+tuft_fuzz_target(project SOURCE ${fuzz_dir}/fuzz_project.cpp LIBS tuft::core)
+foreach(format obj ply stl vtp)
+  tuft_fuzz_target(head_${format} SOURCE ${fuzz_dir}/fuzz_head.cpp LIBS tuft::vtk
+    DEFINITIONS TUFT_FUZZ_HEAD_EXTENSION=".${format}")
+  vtk_module_autoinit(TARGETS fuzz_replay_head_${format} MODULES ${VTK_LIBRARIES})
+  if(TUFT_FUZZ)
+    vtk_module_autoinit(TARGETS fuzz_head_${format} MODULES ${VTK_LIBRARIES})
+  endif()
+endforeach()
+
+# The generator of the head seeds (corpus/head_*); run by hand when the variants change:
+#   cmake --build <build> --target fuzz_make_seeds && <build>/tests/fuzz/fuzz_make_seeds tests/fuzz/corpus
+add_executable(fuzz_make_seeds EXCLUDE_FROM_ALL ${fuzz_dir}/make_seeds.cpp)
+target_link_libraries(fuzz_make_seeds PRIVATE tuft::vtk tuft_warnings)
+vtk_module_autoinit(TARGETS fuzz_make_seeds MODULES ${VTK_LIBRARIES})

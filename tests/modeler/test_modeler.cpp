@@ -1,0 +1,1011 @@
+//! QTest suite of tuft-modeler: drives the real main window with simulated mouse and key
+//! input (clicks at the screen positions of known head points), and checks the project, the
+//! swept hair and the picture that come out. Needs an X display (the ctest fixture's Xvfb);
+//! the xcb platform is forced, since the offscreen one draws black framebuffers.
+
+#include "document.h"
+#include "hairview.h"
+#include "mainwindow.h"
+#include "panels.h"
+#include "recovery.h"
+#include "tools.h"
+
+#include "tuft/error.h"
+#include "tuft/fill.h"
+#include "tuft/vtk/head_io.h"
+#include "tuft/vtk/polydata.h"
+#include "tuft/vtk/render.h"
+#include "tuft/vtk/writers.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+
+using namespace tuft;
+using namespace tuft::modeler;
+
+namespace {
+
+// The view's size in the screenshot test: fixed, so that the picture does not depend on
+// the fonts that size the docks.
+constexpr int kShotSize = 480;
+
+MainWindowOptions quietOptions(const QString& recoveryFolder = {}) {
+  MainWindowOptions options;
+  options.interactive = false;
+  options.autosave = !recoveryFolder.isEmpty();
+  options.recoveryFolder = recoveryFolder;
+  return options;
+}
+
+// Mouse input as an X server delivers it: press, release and, for a double click, a
+// double-click event and a second release. Sent straight to the view (QTest::mouseMove would
+// move the real pointer and deliver later).
+void send(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
+          Qt::MouseButtons buttons) {
+  QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
+                    Qt::NoModifier);
+  QApplication::sendEvent(widget, &event);
+}
+
+void click(QWidget* widget, const QPoint& at) {
+  send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton);
+  send(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  send(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+}
+
+void doubleClick(QWidget* widget, const QPoint& at) {
+  click(widget, at);
+  send(widget, QEvent::MouseButtonDblClick, at, Qt::LeftButton, Qt::LeftButton);
+  send(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+}
+
+void drag(QWidget* widget, const QPoint& from, const QPoint& to, int steps = 8) {
+  send(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton);
+  send(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i) {
+    const QPoint at = from + (to - from) * i / steps;
+    send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+  }
+  send(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+}
+
+QPoint screenPoint(HairView* view, const Vec3& world) {
+  return view->widgetPosition(world).toPoint();
+}
+
+// A point on the scalp: the ray from H in `direction` leaves the head there.
+Vec3 scalp(const Document& document, const Vec3& direction) {
+  const auto hit = document.head().surface->scalpPoint(direction);
+  if (!hit) qFatal("no scalp point in that direction");
+  return hit->point;
+}
+
+double headSize(const Document& document) {
+  const Bounds b = headBounds(document.head().mesh);
+  return glm::length(b.max - b.min);
+}
+
+// Distance from `p` to the head surface along the view ray through it: 0 when `p` is the
+// first surface point the camera sees there.
+double distanceToHeadAlongView(const Document& document, HairView* view, const Vec3& p) {
+  double position[3];
+  view->renderer()->GetActiveCamera()->GetPosition(position);
+  const Vec3 eye(position[0], position[1], position[2]);
+  const auto hit = document.head().surface->firstHit(eye, p - eye);
+  if (!hit) return 1e300;
+  return glm::length(hit->point - p);
+}
+
+// The largest Radius of the swept vertices of one tuft.
+double maxRadius(const Document& document, std::int32_t id) {
+  const HairMesh* mesh = document.tuftMesh(id);
+  if (!mesh || mesh->radius.empty()) return 0;
+  return *std::max_element(mesh->radius.begin(), mesh->radius.end());
+}
+
+std::set<int> cellTuftIds(vtkPolyData* hair) {
+  std::set<int> ids;
+  vtkDataArray* array = hair->GetCellData()->GetArray(tuft::vtk::arrays::kTuftId);
+  if (!array) return ids;
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    ids.insert(static_cast<int>(array->GetTuple1(i)));
+  return ids;
+}
+
+int treeChildren(QTreeWidget* tree, int kindFill, std::int32_t fillId) {
+  for (int i = 0; i < tree->topLevelItemCount(); ++i) {
+    QTreeWidgetItem* item = tree->topLevelItem(i);
+    if (item->data(0, Qt::UserRole).toInt() == kindFill &&
+        item->data(0, Qt::UserRole + 1).toInt() == fillId)
+      return item->childCount();
+  }
+  return -1;
+}
+
+} // namespace
+
+class ModelerTest : public QObject {
+  Q_OBJECT
+
+private:
+  //! A shown main window on an empty project (the builtin head), front view.
+  std::unique_ptr<MainWindow> makeWindow(const MainWindowOptions& options = quietOptions());
+  //! Draws a tuft through the view: a click on the head at the scalp point in `direction`,
+  //! then clicks at `offsets` (pixels from the root) on the camera-facing plane, then Enter.
+  //! Returns the new tuft's id.
+  std::int32_t drawTuft(MainWindow& window, const Vec3& direction,
+                        const std::vector<QPoint>& offsets);
+  //! The scripted session of the screenshot test and of the undo test.
+  std::vector<Project> scriptedSession(MainWindow& window);
+
+  QTemporaryDir temp_;
+
+private slots:
+  void initTestCase();
+  void drawTuftRootOnHeadPointsOnPlane();
+  void rotatePlaneWithItsArrow();
+  void snapPlaneToAxes();
+  void clickOffHeadCreatesNothing();
+  void backspaceAndEscape();
+  void doubleClickFinishes();
+  void dSliderChangesDiameter();
+  void fillMadeThroughPanelsAppears();
+  void fillBetweenDifferentCountsIsRefused();
+  void undoRedoRestoreEachState();
+  void saveAndOpenInNewWindow();
+  void selectTuftByClickingIt();
+  void dragRootStaysOnHead();
+  void mirrorDuplicateDelete();
+  void bakeFill();
+  void corruptProjectLeavesWorkUntouched();
+  void unreadableHeadLeavesWorkUntouched();
+  void importHeadFile();
+  void exportEveryFormat();
+  void recoveryAfterCrash();
+  void toonShadingChangesPicture();
+  void sessionMatchesBaseline();
+  void editOneTuftOfThousand();
+};
+
+void ModelerTest::initTestCase() {
+  QVERIFY(temp_.isValid());
+  // The view must really render (not the offscreen platform) for picking and pictures.
+  QCOMPARE(QGuiApplication::platformName(), QString("xcb"));
+}
+
+std::unique_ptr<MainWindow> ModelerTest::makeWindow(const MainWindowOptions& options) {
+  auto window = std::make_unique<MainWindow>(options);
+  window->resize(1400, 900);
+  if (!window->newProject()) qFatal("no builtin head: %s", qPrintable(window->lastError()));
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) qFatal("window not exposed");
+  // Keyboard shortcuts go to the active window only.
+  window->activateWindow();
+  if (!QTest::qWaitForWindowActive(window.get())) qWarning("the window did not become active");
+  window->view()->setStandardView("front");
+  window->view()->render();
+  QApplication::processEvents();
+  return window;
+}
+
+std::int32_t ModelerTest::drawTuft(MainWindow& window, const Vec3& direction,
+                                   const std::vector<QPoint>& offsets) {
+  HairView* view = window.view();
+  window.action("draw")->trigger();
+  const std::size_t before = window.document()->project().tufts.size();
+  const QPoint root = screenPoint(view, scalp(*window.document(), direction));
+  click(view, root);
+  if (window.tools()->draftPoints().size() != 1) return 0;
+  for (const QPoint& offset : offsets) click(view, root + offset);
+  QTest::keyClick(view, Qt::Key_Return);
+  if (window.document()->project().tufts.size() != before + 1) return 0;
+  return window.document()->project().tufts.back().id;
+}
+
+void ModelerTest::drawTuftRootOnHeadPointsOnPlane() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  Document* document = window->document();
+  window->action("draw")->trigger();
+  QVERIFY(window->statusText().contains("click on the head"));
+
+  const Vec3 target = scalp(*document, {0.35, -0.45, 0.8});
+  const QPoint root = screenPoint(view, target);
+  click(view, root);
+  QCOMPARE(window->tools()->draftPoints().size(), std::size_t(1));
+  const Vec3 s1 = window->tools()->draftPoints().front();
+  // The root is the head point under the click: near the target, and on the surface.
+  QVERIFY(glm::length(s1 - target) < 0.02 * headSize(*document));
+  QVERIFY(distanceToHeadAlongView(*document, view, s1) < 1e-6 * headSize(*document));
+  QVERIFY(view->planeShown());
+  // The plane faces the camera and passes through the root.
+  QVERIFY(glm::length(view->planeNormal() - view->towardsCamera()) < 1e-9);
+  double origin[3];
+  view->planeRepresentation()->GetOrigin(origin);
+  QVERIFY(glm::length(Vec3(origin[0], origin[1], origin[2]) - s1) < 1e-9);
+  QVERIFY(window->statusText().contains("plane"));
+
+  // Each further click adds the ray/plane intersection.
+  const std::vector<QPoint> offsets = {{25, -40}, {60, -10}, {90, 45}};
+  std::vector<Vec3> expected = {s1};
+  for (const QPoint& offset : offsets) {
+    const QPoint at = root + offset;
+    const auto hit = intersectPlane(view->ray(at), s1, view->planeNormal());
+    QVERIFY(hit.has_value());
+    expected.push_back(*hit);
+    click(view, at);
+  }
+  QCOMPARE(window->tools()->draftPoints().size(), std::size_t(4));
+  QVERIFY(document->project().tufts.empty());
+
+  QTest::keyClick(view, Qt::Key_Return);
+  QCOMPARE(document->project().tufts.size(), std::size_t(1));
+  const Tuft tuft = document->project().tufts.front();
+  QCOMPARE(tuft.points.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    QVERIFY(glm::length(tuft.points[i] - expected[i]) < 1e-9);
+    QVERIFY(std::abs(glm::dot(tuft.points[i] - s1, view->planeNormal())) < 1e-9);
+  }
+  QCOMPARE(tuft.d, 50);
+  QCOMPARE(tuft.p, 50);
+  // It is swept at once, into the one hair polydata, and selected.
+  QVERIFY(document->mesh().triangleCount() > 100);
+  QCOMPARE(cellTuftIds(document->hairPolyData()), std::set<int>{tuft.id});
+  QCOMPARE(window->tools()->selection().kind, Selection::Kind::Tuft);
+  QCOMPARE(window->tools()->selection().id, tuft.id);
+  QVERIFY(!view->planeShown());
+  QCOMPARE(window->tuftTree()->topLevelItemCount(), 1);
+  QVERIFY(window->isWindowModified());
+}
+
+void ModelerTest::rotatePlaneWithItsArrow() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  window->action("draw")->trigger();
+  const Vec3 target = scalp(*window->document(), {-0.3, -0.5, 0.8});
+  click(view, screenPoint(view, target));
+  QVERIFY(view->planeShown());
+  const Vec3 s1 = window->tools()->draftPoints().front();
+
+  // Facing the camera the arrow points at the viewer; turn the camera to see it.
+  view->renderer()->GetActiveCamera()->Azimuth(50);
+  view->renderer()->GetActiveCamera()->Elevation(20);
+  view->render();
+  const Vec3 before = view->planeNormal();
+  tuft::vtk::writePng(view->capture(), "/tmp/arrow-debug.png");
+
+  // Find the arrow on the screen: walk from the root along the normal's image until the
+  // representation says the pointer would rotate the plane.
+  vtkImplicitPlaneRepresentation* rep = view->planeRepresentation();
+  const QPointF from = view->widgetPosition(s1);
+  const QPointF towards = view->widgetPosition(s1 + before * (0.3 * headSize(*window->document())));
+  QPoint grab;
+  bool found = false;
+  const int height = view->renderWindow()->GetSize()[1];
+  for (int i = 1; i <= 400 && !found; ++i) {
+    const QPointF at = from + (towards - from) * (i / 200.0);
+    const int x = static_cast<int>(std::lround(at.x()));
+    const int y = static_cast<int>(std::lround(at.y()));
+    const int st = rep->ComputeInteractionState(x, height - y - 1, 0);
+    if (i % 10 == 0) qInfo("DEBUG %d %d -> %d", x, y, st);
+    if (st == vtkImplicitPlaneRepresentation::Rotating) {
+      grab = QPoint(x, y);
+      found = true;
+    }
+  }
+  rep->SetInteractionState(vtkImplicitPlaneRepresentation::Outside);
+  QVERIFY2(found, "the plane's arrow was not found on the screen");
+
+  drag(view, grab, grab + QPoint(70, 40), 12);
+  const Vec3 after = view->planeNormal();
+  QVERIFY2(glm::length(after - before) > 0.05, "the plane did not turn");
+  QVERIFY(std::abs(glm::length(after) - 1.0) < 1e-9);
+  // Still through the root, and a drag on the arrow adds no point.
+  double origin[3];
+  rep->GetOrigin(origin);
+  QVERIFY(glm::length(Vec3(origin[0], origin[1], origin[2]) - s1) < 1e-9);
+  QCOMPARE(window->tools()->draftPoints().size(), std::size_t(1));
+
+  // Later points lie on the turned plane.
+  view->setStandardView("front");
+  view->render();
+  const QPoint root = screenPoint(view, s1);
+  click(view, root + QPoint(40, -30));
+  click(view, root + QPoint(80, 20));
+  QTest::keyClick(view, Qt::Key_Return);
+  QCOMPARE(window->document()->project().tufts.size(), std::size_t(1));
+  for (const Vec3& p : window->document()->project().tufts.front().points)
+    QVERIFY(std::abs(glm::dot(p - s1, after)) < 1e-9);
+}
+
+void ModelerTest::snapPlaneToAxes() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  window->action("draw")->trigger();
+  click(view, screenPoint(view, scalp(*window->document(), {0.0, -0.6, 0.7})));
+  QVERIFY(view->planeShown());
+  QTest::keyClick(view, Qt::Key_X);
+  QCOMPARE(view->planeNormal(), Vec3(1, 0, 0));
+  QTest::keyClick(view, Qt::Key_Z);
+  QCOMPARE(view->planeNormal(), Vec3(0, 0, 1));
+  QTest::keyClick(view, Qt::Key_Y);
+  QCOMPARE(view->planeNormal(), Vec3(0, 1, 0));
+  QTest::keyClick(view, Qt::Key_C);
+  QVERIFY(glm::length(view->planeNormal() - view->towardsCamera()) < 1e-12);
+}
+
+void ModelerTest::clickOffHeadCreatesNothing() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  const Project before = window->document()->project();
+  window->action("draw")->trigger();
+  // The top-left corner shows only the background.
+  click(view, QPoint(5, 5));
+  QVERIFY(window->tools()->draftPoints().empty());
+  QVERIFY(!view->planeShown());
+  QVERIFY(window->statusText().contains("Missed the head"));
+  QTest::keyClick(view, Qt::Key_Return);
+  QVERIFY(window->document()->project() == before);
+  QCOMPARE(window->document()->undoStack()->count(), 0);
+  QCOMPARE(window->document()->mesh().triangleCount(), std::size_t(0));
+}
+
+void ModelerTest::backspaceAndEscape() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  window->action("draw")->trigger();
+  const QPoint root = screenPoint(view, scalp(*window->document(), {0.2, -0.5, 0.8}));
+  click(view, root);
+  click(view, root + QPoint(30, -30));
+  click(view, root + QPoint(60, 0));
+  QCOMPARE(window->tools()->draftPoints().size(), std::size_t(3));
+  QTest::keyClick(view, Qt::Key_Backspace);
+  QCOMPARE(window->tools()->draftPoints().size(), std::size_t(2));
+  QTest::keyClick(view, Qt::Key_Escape);
+  QVERIFY(window->tools()->draftPoints().empty());
+  QVERIFY(!view->planeShown());
+  QVERIFY(window->document()->project().tufts.empty());
+
+  // Enter with the root alone makes nothing and says why.
+  click(view, root);
+  QTest::keyClick(view, Qt::Key_Return);
+  QVERIFY(window->document()->project().tufts.empty());
+  QVERIFY(window->statusText().contains("at least 2 points"));
+  // Backspace on the root leaves nothing drawn.
+  QTest::keyClick(view, Qt::Key_Backspace);
+  QVERIFY(window->tools()->draftPoints().empty());
+  QVERIFY(!view->planeShown());
+}
+
+void ModelerTest::doubleClickFinishes() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  window->action("draw")->trigger();
+  const QPoint root = screenPoint(view, scalp(*window->document(), {-0.2, -0.5, 0.8}));
+  click(view, root);
+  click(view, root + QPoint(-30, 30));
+  doubleClick(view, root + QPoint(-50, 80));
+  QCOMPARE(window->document()->project().tufts.size(), std::size_t(1));
+  // The double click's first click added the last point; the second added none.
+  QCOMPARE(window->document()->project().tufts.front().points.size(), std::size_t(3));
+  QVERIFY(window->tools()->draftPoints().empty());
+}
+
+void ModelerTest::dSliderChangesDiameter() {
+  auto window = makeWindow();
+  const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {50, 10}});
+  QVERIFY(id != 0);
+  Document* document = window->document();
+  const double scale = document->project().settings.diameterScale;
+  // Radius peaks at D/2 = d * scale / 2 (the sweep samples the profile's peak).
+  QVERIFY(std::abs(maxRadius(*document, id) - 50 * scale / 2) < 1e-3 * scale);
+
+  QSlider* slider = window->tuftPanel()->dControl()->slider();
+  QVERIFY(slider->isEnabled());
+  QCOMPARE(slider->value(), 50);
+  slider->setValue(80);
+  QCOMPARE(document->project().findTuft(id)->d, 80);
+  QCOMPARE(window->tuftPanel()->dControl()->spinBox()->value(), 80);
+  QVERIFY(std::abs(maxRadius(*document, id) - 80 * scale / 2) < 1e-3 * scale);
+  // The merged hair follows.
+  double range[2];
+  document->hairPolyData()->GetPointData()->GetArray(tuft::vtk::arrays::kRadius)->GetRange(range);
+  QVERIFY(std::abs(range[1] - 80 * scale / 2) < 1e-3 * scale);
+
+  // The steps of one drag are one undo step; the spin box sets p.
+  slider->setValue(81);
+  slider->setValue(82);
+  QCOMPARE(document->undoStack()->count(), 2); // draw + the d drag
+  window->tuftPanel()->pControl()->spinBox()->setValue(20);
+  QCOMPARE(document->project().findTuft(id)->p, 20);
+  QCOMPARE(document->undoStack()->count(), 3);
+  document->undoStack()->undo();
+  QCOMPARE(document->project().findTuft(id)->p, 50);
+  document->undoStack()->undo();
+  QCOMPARE(document->project().findTuft(id)->d, 50);
+  QCOMPARE(slider->value(), 50);
+}
+
+void ModelerTest::fillMadeThroughPanelsAppears() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
+  const std::int32_t a = drawTuft(*window, {0.55, -0.55, 0.6}, shape);
+  const std::int32_t b = drawTuft(*window, {-0.55, -0.55, 0.6}, shape);
+  QVERIFY(a != 0 && b != 0);
+
+  FillPanel* panel = window->fillPanel();
+  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
+  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  panel->mWControl()->slider()->setValue(80);
+  panel->mUControl()->spinBox()->setValue(30);
+  QTest::mouseClick(panel->createButton(), Qt::LeftButton);
+
+  QCOMPARE(document->project().fills.size(), std::size_t(1));
+  const Fill fill = document->project().fills.front();
+  QCOMPARE(fill.start, a);
+  QCOMPARE(fill.end, b);
+  QCOMPARE(fill.mW, 80);
+  QCOMPARE(fill.mU, 30);
+  QCOMPARE(fill.mD, 1);
+  const std::vector<std::int32_t> generated = document->generatedTufts(fill.id);
+  QVERIFY(generated.size() >= 2);
+  // Exactly what the generator makes for these inputs.
+  const FillResult expected =
+      generateFill(fill, *document->project().findTuft(a), *document->project().findTuft(b),
+                   *document->head().surface, document->project().settings);
+  QCOMPARE(generated.size(),
+           expected.around.size() + expected.crown.size() + expected.neck.size());
+  // They are in the one hair polydata and in the list under their fill.
+  const std::set<int> ids = cellTuftIds(document->hairPolyData());
+  for (std::int32_t id : generated) QVERIFY(ids.count(id) == 1);
+  QCOMPARE(ids.size(), generated.size() + 2);
+  QCOMPARE(treeChildren(window->tuftTree(), 1, fill.id), static_cast<int>(generated.size()));
+  QCOMPARE(window->tools()->selection().kind, Selection::Kind::Fill);
+
+  // Editing a density in the panel regenerates the fill live.
+  const std::size_t count = generated.size();
+  panel->mWControl()->slider()->setValue(20);
+  QCOMPARE(document->project().fills.front().mW, 20);
+  QVERIFY(document->generatedTufts(fill.id).size() < count);
+  // So does editing its start tuft: only the changed tuft and the fill are swept again.
+  window->tools()->select({Selection::Kind::Tuft, a});
+  const std::size_t now = document->generatedTufts(fill.id).size();
+  window->tuftPanel()->dControl()->slider()->setValue(70);
+  QCOMPARE(document->lastTiming().swept, static_cast<int>(1 + now));
+  QCOMPARE(document->lastTiming().reused, 1);
+}
+
+void ModelerTest::fillBetweenDifferentCountsIsRefused() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::int32_t a = drawTuft(*window, {0.5, -0.5, 0.7}, {{0, -40}, {10, -80}});
+  const std::int32_t b = drawTuft(*window, {-0.5, -0.5, 0.7}, {{0, -40}});
+  QVERIFY(a != 0 && b != 0);
+  const Project before = document->project();
+  const int steps = document->undoStack()->count();
+  FillPanel* panel = window->fillPanel();
+  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
+  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  QTest::mouseClick(panel->createButton(), Qt::LeftButton);
+  QVERIFY(document->project() == before);
+  QCOMPARE(document->undoStack()->count(), steps);
+  // The message names both counts.
+  QVERIFY2(window->lastError().contains("3") && window->lastError().contains("2"),
+           qPrintable(window->lastError()));
+  // With resampling the same fill is accepted.
+  panel->resampleBox()->setChecked(true);
+  QTest::mouseClick(panel->createButton(), Qt::LeftButton);
+  QCOMPARE(document->project().fills.size(), std::size_t(1));
+  QVERIFY(document->project().fills.front().resample);
+}
+
+std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
+  std::vector<Project> states = {window.document()->project()};
+  const std::int32_t a = drawTuft(window, {0.6, -0.5, 0.6}, {{0, -40}, {15, -85}});
+  states.push_back(window.document()->project());
+  const std::int32_t b = drawTuft(window, {-0.6, -0.5, 0.6}, {{0, -40}, {-15, -85}});
+  states.push_back(window.document()->project());
+  if (a == 0 || b == 0) return {};
+  FillPanel* panel = window.fillPanel();
+  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
+  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  panel->mWControl()->spinBox()->setValue(60);
+  QTest::mouseClick(panel->createButton(), Qt::LeftButton);
+  states.push_back(window.document()->project());
+  window.tools()->select({Selection::Kind::Tuft, a});
+  window.tuftPanel()->dControl()->slider()->setValue(75);
+  states.push_back(window.document()->project());
+  window.tools()->select({});
+  return states;
+}
+
+void ModelerTest::undoRedoRestoreEachState() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::vector<Project> states = scriptedSession(*window);
+  QCOMPARE(states.size(), std::size_t(5));
+  for (std::size_t i = 1; i < states.size(); ++i) QVERIFY(!(states[i] == states[i - 1]));
+  QCOMPARE(document->undoStack()->count(), 4);
+
+  std::vector<std::size_t> triangles;
+  for (std::size_t i = states.size(); i-- > 0;) {
+    QVERIFY(document->project() == states[i]);
+    triangles.insert(triangles.begin(), document->mesh().triangleCount());
+    QCOMPARE(static_cast<std::size_t>(document->hairPolyData()->GetNumberOfCells()),
+             document->mesh().triangleCount());
+    if (i > 0) window->action("undo")->trigger();
+  }
+  QCOMPARE(triangles.front(), std::size_t(0));
+  QVERIFY(!window->isWindowModified());
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    qInfo("DEBUG index %d count %d", document->undoStack()->index(), document->undoStack()->count());
+    QVERIFY2(document->project() == states[i], qPrintable(QString("redo to state %1").arg(i)));
+    QCOMPARE(document->mesh().triangleCount(), triangles[i]);
+  }
+  // Ctrl+Z from the keyboard too.
+  QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(document->project() == states[3]);
+}
+
+void ModelerTest::saveAndOpenInNewWindow() {
+  auto window = makeWindow();
+  const std::vector<Project> states = scriptedSession(*window);
+  QVERIFY(!states.empty());
+  const QString path = temp_.filePath("session.tuft.json");
+  QVERIFY(window->saveProjectAs(path));
+  QVERIFY(!window->isWindowModified());
+  QCOMPARE(window->document()->path(), QFileInfo(path).absoluteFilePath());
+
+  auto other = makeWindow();
+  QVERIFY(other->openProject(path));
+  QVERIFY(other->document()->project() == window->document()->project());
+  QCOMPARE(other->document()->mesh().triangleCount(), window->document()->mesh().triangleCount());
+  QVERIFY(other->document()->mesh().positions == window->document()->mesh().positions);
+  QCOMPARE(other->tuftTree()->topLevelItemCount(), window->tuftTree()->topLevelItemCount());
+  // And it is the file the CLI reads.
+  QVERIFY(loadProject(path.toStdString()) == other->document()->project());
+}
+
+void ModelerTest::selectTuftByClickingIt() {
+  auto window = makeWindow();
+  const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {50, 10}});
+  QVERIFY(id != 0);
+  window->action("select")->trigger();
+  window->tools()->select({});
+  HairView* view = window->view();
+  // A vertex half way along the tuft, where it is widest: its screen position hits the tuft.
+  const HairMesh* mesh = window->document()->tuftMesh(id);
+  std::size_t widest = 0;
+  for (std::size_t i = 0; i < mesh->radius.size(); ++i)
+    if (mesh->radius[i] > mesh->radius[widest]) widest = i;
+  // The ring's centre: the mean of the vertices with that radius and arc fraction.
+  Vec3 centre(0.0);
+  int n = 0;
+  for (std::size_t i = 0; i < mesh->positions.size(); ++i) {
+    if (mesh->arcFraction[i] == mesh->arcFraction[widest]) {
+      centre += Vec3(mesh->positions[i]);
+      ++n;
+    }
+  }
+  centre /= n;
+  click(view, screenPoint(view, centre));
+  QCOMPARE(window->tools()->selection().kind, Selection::Kind::Tuft);
+  QCOMPARE(window->tools()->selection().id, id);
+  QCOMPARE(window->tuftTree()->selectedItems().size(), 1);
+  QCOMPARE(window->tuftPanel()->dControl()->value(), 50);
+  // A click on the background selects nothing.
+  click(view, QPoint(5, 5));
+  QCOMPARE(window->tools()->selection().kind, Selection::Kind::None);
+  // Selecting in the list selects in the view.
+  window->tuftTree()->topLevelItem(0)->setSelected(true);
+  QCOMPARE(window->tools()->selection().id, id);
+}
+
+void ModelerTest::dragRootStaysOnHead() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {50, 10}});
+  QVERIFY(id != 0);
+  window->action("select")->trigger();
+  HairView* view = window->view();
+  const Tuft before = *document->project().findTuft(id);
+
+  // Drag the root 30 pixels to the left: it moves over the head.
+  const QPoint root = screenPoint(view, before.points[0]);
+  drag(view, root, root + QPoint(-30, 10));
+  const Tuft moved = *document->project().findTuft(id);
+  QVERIFY(glm::length(moved.points[0] - before.points[0]) > 0.01 * headSize(*document));
+  QVERIFY(distanceToHeadAlongView(*document, view, moved.points[0]) < 1e-6 * headSize(*document));
+  for (std::size_t i = 1; i < before.points.size(); ++i)
+    QCOMPARE(moved.points[i], before.points[i]);
+
+  // Drag the tip: it moves in the plane through it that faces the camera.
+  const Vec3 normal = view->towardsCamera();
+  const QPoint tip = screenPoint(view, before.points.back());
+  drag(view, tip, tip + QPoint(20, 25));
+  const Tuft shaped = *document->project().findTuft(id);
+  QVERIFY(glm::length(shaped.points.back() - before.points.back()) > 0.01 * headSize(*document));
+  QVERIFY(std::abs(glm::dot(shaped.points.back() - before.points.back(), normal)) < 1e-9);
+  // Each drag is one undo step.
+  QCOMPARE(document->undoStack()->count(), 3);
+  document->undoStack()->undo();
+  document->undoStack()->undo();
+  QVERIFY(*document->project().findTuft(id) == before);
+}
+
+void ModelerTest::mirrorDuplicateDelete() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::int32_t id = drawTuft(*window, {0.5, -0.5, 0.7}, {{20, -40}, {50, 10}});
+  QVERIFY(id != 0);
+  const Tuft source = *document->project().findTuft(id);
+  const double hx = document->head().surface->center().x;
+
+  window->action("mirror")->trigger();
+  QCOMPARE(document->project().tufts.size(), std::size_t(2));
+  const Tuft mirror = document->project().tufts.back();
+  QVERIFY(mirror.id != id);
+  QCOMPARE(window->tools()->selection().id, mirror.id);
+  // Mirrored about x = H.x (the root then moved onto the scalp along its ray from H, with
+  // the stroke carried along), so the shape mirrors exactly.
+  const Vec3 shift = mirror.points[0] - Vec3(2 * hx - source.points[0].x, source.points[0].y,
+                                             source.points[0].z);
+  QVERIFY(glm::length(shift) < 0.02 * headSize(*document));
+  for (std::size_t i = 0; i < source.points.size(); ++i) {
+    const Vec3 m(2 * hx - source.points[i].x, source.points[i].y, source.points[i].z);
+    QVERIFY(glm::length(mirror.points[i] - (m + shift)) < 1e-9);
+  }
+  const auto onScalp = document->head().surface->scalpPoint(mirror.points[0] - document->head().surface->center());
+  QVERIFY(onScalp && glm::length(onScalp->point - mirror.points[0]) < 1e-6 * headSize(*document));
+
+  window->action("duplicate")->trigger();
+  QCOMPARE(document->project().tufts.size(), std::size_t(3));
+  const Tuft copy = document->project().tufts.back();
+  QCOMPARE(copy.points.size(), mirror.points.size());
+  QCOMPARE(copy.d, mirror.d);
+
+  // Delete removes the selected tuft, and with it the fills that use it.
+  Fill fill;
+  fill.start = id;
+  fill.end = mirror.id;
+  QVERIFY(window->createFill(fill));
+  window->tools()->select({Selection::Kind::Tuft, mirror.id});
+  window->action("delete")->trigger();
+  QCOMPARE(document->project().tufts.size(), std::size_t(2));
+  QVERIFY(document->project().fills.empty());
+  QVERIFY(!document->project().findTuft(mirror.id));
+  window->action("undo")->trigger();
+  QCOMPARE(document->project().fills.size(), std::size_t(1));
+}
+
+void ModelerTest::bakeFill() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::int32_t a = drawTuft(*window, {0.5, -0.5, 0.7}, {{0, -40}});
+  const std::int32_t b = drawTuft(*window, {-0.5, -0.5, 0.7}, {{0, -40}});
+  Fill values;
+  values.start = a;
+  values.end = b;
+  values.mW = 70;
+  QVERIFY(window->createFill(values));
+  const std::int32_t fillId = document->project().fills.front().id;
+  const std::vector<std::int32_t> generated = document->generatedTufts(fillId);
+  QVERIFY(!generated.empty());
+  const std::size_t triangles = document->mesh().triangleCount();
+  std::vector<std::vector<Vec3>> points;
+  for (std::int32_t id : generated) points.push_back(document->findTuft(id)->points);
+
+  QTest::mouseClick(window->fillPanel()->bakeButton(), Qt::LeftButton);
+  QVERIFY(document->project().fills.empty());
+  QCOMPARE(document->project().tufts.size(), 2 + generated.size());
+  for (std::size_t i = 0; i < generated.size(); ++i) {
+    const Tuft& baked = document->project().tufts[2 + i];
+    QVERIFY(baked.fill && *baked.fill == fillId);
+    QVERIFY(baked.points == points[i]);
+  }
+  // Same hair as before the bake.
+  QCOMPARE(document->mesh().triangleCount(), triangles);
+}
+
+void ModelerTest::corruptProjectLeavesWorkUntouched() {
+  auto window = makeWindow();
+  const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}});
+  QVERIFY(id != 0);
+  const Project before = window->document()->project();
+  const QString path = temp_.filePath("corrupt.tuft.json");
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write("{\"format\": \"tuft\", \"version\": 1, \"tufts\": [ {\"id\": 1, ");
+  file.close();
+  QVERIFY(!window->openProject(path));
+  QVERIFY(window->lastError().contains("corrupt.tuft.json"));
+  QVERIFY(window->document()->project() == before);
+  QCOMPARE(window->document()->undoStack()->count(), 1);
+  QVERIFY(window->isWindowModified());
+
+  // A valid file with a bad value: the message names the JSON path.
+  Project bad = before;
+  const QString badPath = temp_.filePath("bad-d.tuft.json");
+  saveProject(bad, badPath.toStdString());
+  QString text;
+  {
+    QFile f(badPath);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    text = QString::fromUtf8(f.readAll());
+  }
+  text.replace("\"d\": 50", "\"d\": 0");
+  {
+    QFile f(badPath);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text.toUtf8());
+  }
+  QVERIFY(!window->openProject(badPath));
+  QVERIFY2(window->lastError().contains("tufts[0].d"), qPrintable(window->lastError()));
+  QVERIFY(window->document()->project() == before);
+}
+
+void ModelerTest::unreadableHeadLeavesWorkUntouched() {
+  auto window = makeWindow();
+  const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}});
+  QVERIFY(id != 0);
+  const Project before = window->document()->project();
+  const QString path = temp_.filePath("broken-head.obj");
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write("this is not a mesh\n");
+  file.close();
+  QVERIFY(!window->importHead(path));
+  QVERIFY(window->lastError().contains("broken-head.obj"));
+  QVERIFY(window->document()->project() == before);
+  QVERIFY(!window->importHead(temp_.filePath("missing.ply")));
+  QVERIFY(window->lastError().contains("missing.ply"));
+  QVERIFY(window->document()->project() == before);
+  QCOMPARE(window->document()->undoStack()->count(), 1);
+}
+
+void ModelerTest::importHeadFile() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  // The builtin head written as a PLY file, lying on its back (up = -y, face towards +z).
+  const HeadMesh builtin = tuft::vtk::loadBuiltinHead("mannequin");
+  const QString path = temp_.filePath("head.vtp");
+  tuft::HairMesh asMesh;
+  for (const Vec3& v : builtin.vertices) {
+    asMesh.positions.emplace_back(static_cast<float>(v.x), static_cast<float>(v.z),
+                                  static_cast<float>(-v.y));
+  }
+  // Written through the hair writer, triangles and all, to get a VTP file.
+  asMesh.normals.assign(asMesh.positions.size(), glm::vec3(0, 0, 1));
+  asMesh.texCoords.assign(asMesh.positions.size(), glm::vec2(0));
+  asMesh.radius.assign(asMesh.positions.size(), 0.f);
+  asMesh.arcFraction.assign(asMesh.positions.size(), 0.f);
+  asMesh.vertexTuft.assign(asMesh.positions.size(), 0);
+  for (const auto& t : builtin.triangles) asMesh.triangles.insert(asMesh.triangles.end(), t.begin(), t.end());
+  asMesh.triangleTuft.assign(builtin.triangles.size(), 0);
+  tuft::vtk::writeHair(asMesh, path.toStdString(), "head");
+
+  QVERIFY2(window->importHead(path, "+y", "+z"), qPrintable(window->lastError()));
+  QCOMPARE(document->project().head.builtin, std::string());
+  QCOMPARE(QString::fromStdString(document->project().head.path), QFileInfo(path).absoluteFilePath());
+  const Bounds a = headBounds(builtin);
+  const Bounds b = headBounds(document->head().mesh);
+  // Back in the modelling frame: the same extents (float precision of the file).
+  for (int axis = 0; axis < 3; ++axis) {
+    QVERIFY(std::abs((a.max[axis] - a.min[axis]) - (b.max[axis] - b.min[axis])) < 1e-4);
+  }
+  // Tufts can be drawn on it.
+  window->view()->setStandardView("front");
+  window->view()->render();
+  QVERIFY(drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}}) != 0);
+  // Saved with a path relative to the project.
+  const QString project = temp_.filePath("on-imported.tuft.json");
+  QVERIFY(window->saveProjectAs(project));
+  QCOMPARE(loadProject(project.toStdString()).head.path, std::string("head.vtp"));
+  // Undo brings the builtin head back.
+  document->undoStack()->undo();
+  document->undoStack()->undo();
+  QCOMPARE(document->project().head.builtin, std::string("mannequin"));
+  QCOMPARE(document->head().mesh.vertices.size(), builtin.vertices.size());
+}
+
+void ModelerTest::exportEveryFormat() {
+  auto window = makeWindow();
+  QVERIFY(!scriptedSession(*window).empty());
+  for (const std::string& extension : tuft::vtk::hairFormats()) {
+    const QString path = temp_.filePath(QString::fromStdString("hair" + extension));
+    QVERIFY2(window->exportHair(path), qPrintable(window->lastError()));
+    QVERIFY(QFileInfo(path).size() > 1000);
+  }
+  QVERIFY(!window->exportHair(temp_.filePath("hair.xyz")));
+  QVERIFY(window->lastError().contains(".xyz"));
+  QVERIFY(!QFileInfo::exists(temp_.filePath("hair.xyz")));
+  const QString png = temp_.filePath("view.png");
+  QVERIFY(window->saveScreenshot(png));
+  vtkSmartPointer<vtkImageData> image = tuft::vtk::readPng(png.toStdString());
+  int dims[3];
+  image->GetDimensions(dims);
+  QCOMPARE(dims[0], window->view()->renderWindow()->GetSize()[0]);
+}
+
+void ModelerTest::recoveryAfterCrash() {
+  const QString folder = temp_.filePath("recovery-a");
+  Project edited;
+  QString recoveryPath;
+  {
+    auto window = makeWindow(quietOptions(folder));
+    QVERIFY(drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {40, 0}}) != 0);
+    window->writeRecovery();
+    recoveryPath = window->recovery()->path();
+    QVERIFY(QFileInfo::exists(recoveryPath));
+    edited = window->document()->project();
+    // A running modeler's recovery file is not offered to another one.
+    auto other = makeWindow(quietOptions(folder));
+    QVERIFY(other->recovery()->orphans().empty());
+
+    // A crash leaves the file without its owner: copy it to another folder, with no lock.
+    const QString crashed = temp_.filePath("recovery-b");
+    QDir().mkpath(crashed);
+    const QString base = QFileInfo(recoveryPath).fileName().chopped(QString(".tuft.json").size());
+    for (const QString& suffix : {QString(".tuft.json"), QString(".info.json")})
+      QVERIFY(QFile::copy(QDir(folder).filePath(base + suffix), QDir(crashed).filePath(base + suffix)));
+
+    auto next = makeWindow(quietOptions(crashed));
+    QCOMPARE(next->recovery()->orphans().size(), std::size_t(1));
+    next->offerRecovery();
+    QVERIFY(next->document()->project() == edited);
+    QVERIFY(next->isWindowModified());
+    // Undo goes back to what was saved (nothing: a new project).
+    next->document()->undoStack()->undo();
+    QVERIFY(next->document()->project().tufts.empty());
+    QVERIFY(next->recovery()->orphans().empty());
+  }
+  // A clean exit removed the recovery file.
+  QVERIFY(!QFileInfo::exists(recoveryPath));
+}
+
+void ModelerTest::toonShadingChangesPicture() {
+  auto window = makeWindow();
+  QVERIFY(!scriptedSession(*window).empty());
+  window->view()->setStandardView("three-quarter");
+  vtkSmartPointer<vtkImageData> shaded = window->view()->capture();
+  window->action("toon")->trigger();
+  QVERIFY(window->view()->toon());
+  vtkSmartPointer<vtkImageData> toon = window->view()->capture();
+  const tuft::vtk::ImageComparison difference = tuft::vtk::compareImages(toon, shaded, 0.0);
+  QVERIFY2(difference.error > 1.0, qPrintable(QString::number(difference.error)));
+  const QString out = QString(TUFT_TEST_OUTPUT_DIR) + "/modeler-toon.png";
+  tuft::vtk::writePng(toon, out.toStdString());
+  window->action("toon")->trigger();
+  const tuft::vtk::ImageComparison back =
+      tuft::vtk::compareImages(window->view()->capture(), shaded, 0.0);
+  QCOMPARE(back.error, 0.0);
+}
+
+void ModelerTest::sessionMatchesBaseline() {
+  auto window = makeWindow();
+  window->view()->setFixedSize(kShotSize, kShotSize);
+  QApplication::processEvents();
+  window->view()->setStandardView("front");
+  window->view()->render();
+  QVERIFY(!scriptedSession(*window).empty());
+  window->view()->setStandardView("three-quarter");
+  vtkSmartPointer<vtkImageData> picture = window->view()->capture();
+  const QString out = QString(TUFT_TEST_OUTPUT_DIR) + "/modeler-session.png";
+  tuft::vtk::writePng(picture, out.toStdString());
+  const QString baseline = QString(TUFT_TEST_SOURCE_DIR) + "/baselines/modeler-session.png";
+  if (!QFileInfo::exists(baseline))
+    QFAIL(qPrintable("no baseline " + baseline + "; the picture is " + out +
+                     ": look at it, then copy it there"));
+  const tuft::vtk::ImageComparison result =
+      tuft::vtk::compareImages(picture, baseline.toStdString(), 0.15);
+  QVERIFY2(result.passed, qPrintable(QString("error %1 > threshold %2, picture %3x%4, baseline "
+                                             "%5x%6; the picture is %7")
+                                         .arg(result.error)
+                                         .arg(result.threshold)
+                                         .arg(result.width)
+                                         .arg(result.height)
+                                         .arg(result.baselineWidth)
+                                         .arg(result.baselineHeight)
+                                         .arg(out)));
+}
+
+void ModelerTest::editOneTuftOfThousand() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  // 1000 user tufts on a grid of directions over the upper head.
+  Project project = document->project();
+  int id = 1;
+  for (int row = 0; row < 20; ++row) {
+    for (int column = 0; column < 50; ++column) {
+      const double theta = 2 * M_PI * column / 50.0;
+      const double phi = 0.1 + 1.2 * row / 20.0;
+      const Vec3 direction(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta),
+                           std::sin(phi));
+      const auto root = document->head().surface->scalpPoint(direction);
+      QVERIFY(root.has_value());
+      Tuft tuft;
+      tuft.id = id++;
+      tuft.points = {root->point, root->point + direction * 1.5 - Vec3(0, 0, 1.0),
+                     root->point + direction * 2.0 - Vec3(0, 0, 3.0)};
+      tuft.d = 30;
+      project.tufts.push_back(tuft);
+    }
+  }
+  QElapsedTimer clock;
+  clock.start();
+  document->change("Make 1000 tufts", project);
+  window->view()->render();
+  const qint64 full = clock.elapsed();
+  QCOMPARE(document->hairstyle().tufts.size(), std::size_t(1000));
+  QCOMPARE(document->lastTiming().swept, 1000);
+
+  window->tools()->select({Selection::Kind::Tuft, 500});
+  QSlider* slider = window->tuftPanel()->dControl()->slider();
+  std::vector<qint64> times;
+  for (int d : {31, 32, 33, 34, 35}) {
+    clock.restart();
+    slider->setValue(d);
+    window->view()->render();
+    times.push_back(clock.elapsed());
+    QCOMPARE(document->lastTiming().swept, 1);
+    QCOMPARE(document->lastTiming().reused, 999);
+  }
+  QCOMPARE(document->project().findTuft(500)->d, 35);
+  std::sort(times.begin(), times.end());
+  const RebuildTiming& t = document->lastTiming();
+  qInfo("1000 tufts, %zu triangles: first build and render %lld ms; one d change, re-sweep "
+        "and redraw: median %lld ms (fills %.2f, sweep %.2f, merge %.2f, polydata %.2f ms)",
+        document->mesh().triangleCount(), static_cast<long long>(full),
+        static_cast<long long>(times[times.size() / 2]), t.expand, t.sweep, t.merge, t.convert);
+}
+
+int main(int argc, char* argv[]) {
+  // The xcb platform: the offscreen one draws black framebuffers for VTK.
+  qputenv("QT_QPA_PLATFORM", "xcb");
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  // Recent files and settings of the tests stay out of the user's.
+  QApplication::setOrganizationName("tuft-tests");
+  QApplication::setApplicationName("tuft-modeler-tests");
+  QTest::setMainSourcePath(__FILE__);
+  ModelerTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_modeler.moc"

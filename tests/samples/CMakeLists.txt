@@ -1,0 +1,17 @@
+# The bundled sample hairstyles are what their tool makes now: a change to the tool or to the
+# head shows up here, and the samples are remade with `tuft-make-samples data/samples`.
+set(out ${CMAKE_CURRENT_BINARY_DIR}/remade)
+add_test(NAME samples.remake
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${out})
+add_test(NAME samples.run-tool COMMAND $<TARGET_FILE:tuft-make-samples> ${out})
+set_tests_properties(samples.remake PROPERTIES FIXTURES_SETUP samples-dir LABELS samples)
+set_tests_properties(samples.run-tool PROPERTIES FIXTURES_REQUIRED samples-dir
+  FIXTURES_SETUP samples-remade LABELS samples
+  ENVIRONMENT "TUFT_DATA_DIR=${TUFT_TEST_DATA_DIR}")
+foreach(sample fig9 anime-bob)
+  add_test(NAME samples.${sample}-is-current
+    COMMAND ${CMAKE_COMMAND} -E compare_files
+      ${TUFT_TEST_DATA_DIR}/samples/${sample}.tuft.json ${out}/${sample}.tuft.json)
+  set_tests_properties(samples.${sample}-is-current PROPERTIES
+    FIXTURES_REQUIRED samples-remade LABELS samples)
+endforeach()
