@@ -48,8 +48,9 @@ endfunction()
 # read the display from $TUFT_TEST_XVFB_STATE/display (the GoogleTest render tests do).
 function(tuft_require_display)
   tuft_add_xvfb_fixture()
-  set_tests_properties(${ARGN} PROPERTIES FIXTURES_REQUIRED xvfb
-    ENVIRONMENT "TUFT_TEST_XVFB_STATE=${TUFT_XVFB_STATE}")
+  # Appended, so that fixtures and environment the tests already have are kept.
+  set_property(TEST ${ARGN} APPEND PROPERTY FIXTURES_REQUIRED xvfb)
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT "TUFT_TEST_XVFB_STATE=${TUFT_XVFB_STATE}")
 endfunction()
 
 # tuft_add_cli_test(NAME <name> ARGS <arg>... [EXPECT_EXIT <code>] [EXPECT_STDERR <regex>]

@@ -19,6 +19,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -27,6 +28,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
@@ -293,6 +295,7 @@ void MainWindow::buildDocks() {
   tree_->setColumnCount(2);
   tree_->setHeaderLabels({tr("Tuft"), tr("Info")});
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   tree_->header()->setStretchLastSection(false);
   tree_->setUniformRowHeights(true);
   tree_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -313,13 +316,15 @@ void MainWindow::buildDocks() {
   scroll->setWidget(panels);
   scroll->setWidgetResizable(true);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(330);
+  // As wide as the panels want, with room for the vertical scroll bar.
+  scroll->setMinimumWidth(panels->sizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width() + 2);
   auto* right = new QDockWidget(tr("Properties"), this);
   right->setObjectName("propertyDock");
   right->setWidget(scroll);
   right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::RightDockWidgetArea, right);
-  resizeDocks({left, right}, {260, 340}, Qt::Horizontal);
+  resizeDocks({left}, {300}, Qt::Horizontal);
 
   connect(defaultsPanel_, &DefaultsPanel::changed, this, [this] {
     tools_->setDefaults(defaultsPanel_->d(), defaultsPanel_->p(), defaultsPanel_->color());
@@ -386,13 +391,17 @@ void MainWindow::connectDocument() {
 }
 
 void MainWindow::projectChanged() {
+  QElapsedTimer clock;
+  clock.start();
   view_->hairChanged();
   tools_->refresh();
   rebuildTree();
   updatePanels();
   updateCounts();
   updateTitle();
+  const qint64 widgets = clock.elapsed();
   view_->render();
+  const qint64 frame = clock.elapsed() - widgets;
   if (recovery_) {
     recoveryDirty_ = true;
     burstTimer_->start();
@@ -401,8 +410,9 @@ void MainWindow::projectChanged() {
     const RebuildTiming& t = document_->lastTiming();
     std::fprintf(stderr,
                  "tuft-modeler: rebuild: fills %.2f ms, sweep %.2f ms (%d swept, %d cached), "
-                 "merge %.2f ms, polydata %.2f ms\n",
-                 t.expand, t.sweep, t.swept, t.reused, t.merge, t.convert);
+                 "merge %.2f ms, polydata %.2f ms; panels %lld ms; render %lld ms\n",
+                 t.expand, t.sweep, t.swept, t.reused, t.merge, t.convert,
+                 static_cast<long long>(widgets), static_cast<long long>(frame));
   }
 }
 
@@ -468,7 +478,7 @@ void MainWindow::rebuildTree() {
     QTreeWidgetItem* item = sameStructure ? tree_->topLevelItem(top) : new QTreeWidgetItem(tree_);
     ++top;
     item->setText(0, tuftLabel(t));
-    QString info = tr("%1 pts, d %2, p %3").arg(t.points.size()).arg(t.d).arg(t.p);
+    QString info = tr("%1 pts  d %2  p %3").arg(t.points.size()).arg(t.d).arg(t.p);
     if (t.fill) info += tr(", baked from fill %1").arg(*t.fill);
     item->setText(1, info);
     item->setData(0, kKindRole, kTreeTuft);

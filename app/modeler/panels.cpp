@@ -222,6 +222,10 @@ FillPanel::FillPanel(QWidget* parent)
 }
 
 void FillPanel::setTuftChoices(const std::vector<std::pair<std::int32_t, QString>>& choices) {
+  // Refilling two combo boxes of a thousand tufts on every slider step would cost more
+  // than the re-sweep.
+  if (choices == choices_) return;
+  choices_ = choices;
   for (QComboBox* box : {start_, end_}) {
     const QSignalBlocker block(box);
     const QVariant current = box->currentData();

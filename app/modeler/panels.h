@@ -164,6 +164,7 @@ private:
   QPushButton* create_;
   QPushButton* delete_;
   QPushButton* bake_;
+  std::vector<std::pair<std::int32_t, QString>> choices_;
   bool hasFill_ = false;
 };
 

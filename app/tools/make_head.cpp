@@ -20,8 +20,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -93,7 +93,9 @@ double smin(double a, double b, double k) {
   return std::min(a, b) - h * h * k * 0.25;
 }
 // Smooth maximum: the intersection (or, with -b, the subtraction) with a fillet of about k.
-double smax(double a, double b, double k) { return -smin(-a, -b, k); }
+double smax(double a, double b, double k) {
+  return -smin(-a, -b, k);
+}
 
 // Rotation about X by `angle` (radians), for the tilt of the ears.
 Vec3 rotateX(const Vec3& p, double angle) {
@@ -238,8 +240,7 @@ vtkSmartPointer<vtkPolyData> makeMannequin(const MannequinOptions& options) {
 double signedVolume6(const tuft::HeadMesh& head) {
   double volume6 = 0;
   for (const auto& t : head.triangles)
-    volume6 += glm::dot(head.vertices[t[0]],
-                        glm::cross(head.vertices[t[1]], head.vertices[t[2]]));
+    volume6 += glm::dot(head.vertices[t[0]], glm::cross(head.vertices[t[1]], head.vertices[t[2]]));
   return volume6;
 }
 
@@ -306,9 +307,8 @@ void writeJson(const std::string& path, const tuft::HeadMesh& head) {
       << "  \"units\": \"cm\",\n"
       << "  \"triangles\": " << head.triangles.size() << ",\n"
       << "  \"vertices\": " << head.vertices.size() << ",\n"
-      << "  \"bounds\": [[" << number(b.min.x) << ", " << number(b.min.y) << ", "
-      << number(b.min.z) << "], [" << number(b.max.x) << ", " << number(b.max.y) << ", "
-      << number(b.max.z) << "]],\n"
+      << "  \"bounds\": [[" << number(b.min.x) << ", " << number(b.min.y) << ", " << number(b.min.z)
+      << "], [" << number(b.max.x) << ", " << number(b.max.y) << ", " << number(b.max.z) << "]],\n"
       << "  \"description\": \"A smooth, stylised mannequin head with neck, ears, nose and chin, "
          "made by tuft-make-head. Z up, the face looks towards -Y, centimetres; center is H, the "
          "centre of the cranium.\"\n"

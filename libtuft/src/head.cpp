@@ -61,12 +61,18 @@ Axis parseAxis(const std::string& text, const std::string& what) {
 
 std::string axisName(Axis axis) {
   switch (axis) {
-  case Axis::PosX: return "+x";
-  case Axis::NegX: return "-x";
-  case Axis::PosY: return "+y";
-  case Axis::NegY: return "-y";
-  case Axis::PosZ: return "+z";
-  case Axis::NegZ: return "-z";
+  case Axis::PosX:
+    return "+x";
+  case Axis::NegX:
+    return "-x";
+  case Axis::PosY:
+    return "+y";
+  case Axis::NegY:
+    return "-y";
+  case Axis::PosZ:
+    return "+z";
+  case Axis::NegZ:
+    return "-z";
   }
   return "?";
 }
@@ -75,12 +81,18 @@ namespace {
 
 Vec3 axisVector(Axis axis) {
   switch (axis) {
-  case Axis::PosX: return {1, 0, 0};
-  case Axis::NegX: return {-1, 0, 0};
-  case Axis::PosY: return {0, 1, 0};
-  case Axis::NegY: return {0, -1, 0};
-  case Axis::PosZ: return {0, 0, 1};
-  case Axis::NegZ: return {0, 0, -1};
+  case Axis::PosX:
+    return {1, 0, 0};
+  case Axis::NegX:
+    return {-1, 0, 0};
+  case Axis::PosY:
+    return {0, 1, 0};
+  case Axis::NegY:
+    return {0, -1, 0};
+  case Axis::PosZ:
+    return {0, 0, 1};
+  case Axis::NegZ:
+    return {0, 0, -1};
   }
   return {0, 0, 1};
 }
@@ -196,10 +208,10 @@ struct PackedTriangle {
   std::uint32_t index = 0; //!< index in HeadMesh::triangles
 };
 
-constexpr int kBins = 16;          // SAH bins per axis
-constexpr std::uint32_t kLeafSize = 4; // a node with this many triangles or fewer is a leaf
+constexpr int kBins = 16;               // SAH bins per axis
+constexpr std::uint32_t kLeafSize = 4;  // a node with this many triangles or fewer is a leaf
 constexpr std::uint32_t kSahDepth = 40; // from this depth on, median splits bound the depth
-constexpr int kStackSize = 96;     // more than the deepest tree the build makes (40 + 32 + 1)
+constexpr int kStackSize = 96;          // more than the deepest tree the build makes (40 + 32 + 1)
 
 struct Box {
   Vec3 lo{std::numeric_limits<double>::max()};
@@ -405,7 +417,9 @@ void HeadSurface::Impl::build() {
       // Deep in the tree (or all centroids equal): the median along the widest axis, which
       // halves the count and so bounds the depth whatever the input.
       const Vec3 extent = centroidBounds.hi - centroidBounds.lo;
-      const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+      const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0
+                       : extent.y >= extent.z                       ? 1
+                                                                    : 2;
       mid = task.first + task.count / 2;
       auto begin = order.begin() + task.first;
       std::nth_element(begin, order.begin() + mid, begin + task.count,
@@ -520,8 +534,12 @@ std::optional<SurfaceHit> HeadSurface::scalpPoint(const Vec3& direction) const {
   return impl_->query(impl_->mesh.center, direction, true);
 }
 
-const Vec3& HeadSurface::center() const { return impl_->mesh.center; }
+const Vec3& HeadSurface::center() const {
+  return impl_->mesh.center;
+}
 
-const HeadMesh& HeadSurface::mesh() const { return impl_->mesh; }
+const HeadMesh& HeadSurface::mesh() const {
+  return impl_->mesh;
+}
 
 } // namespace tuft

@@ -25,6 +25,54 @@ std::string truncateUtf8(const std::string& text, std::size_t bytes) {
   return text.substr(0, end);
 }
 
+// Length of the valid UTF-8 sequence at text[i], or 0 when the byte there does not start one
+// (overlong forms, surrogates and code points past U+10FFFF are not valid).
+std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned lowest = 0, code = 0;
+  if ((c & 0xE0) == 0xC0) {
+    length = 2, lowest = 0x80, code = c & 0x1F;
+  } else if ((c & 0xF0) == 0xE0) {
+    length = 3, lowest = 0x800, code = c & 0x0F;
+  } else if ((c & 0xF8) == 0xF0) {
+    length = 4, lowest = 0x10000, code = c & 0x07;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (byte(i + k) & 0x3F);
+  }
+  if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return length;
+}
+
+// The text with each byte that is not part of valid UTF-8 written as \xHH. nlohmann quotes the
+// bytes it stopped at, which in a binary file are anything; a message must stay text that a
+// terminal or a dialog shows as it is.
+std::string printableUtf8(const std::string& text) {
+  static const char* const digits = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8SequenceLength(text, i);
+    if (length > 0) {
+      out.append(text, i, length);
+      i += length;
+      continue;
+    }
+    const auto c = static_cast<unsigned char>(text[i++]);
+    out += "\\x";
+    out += digits[c >> 4];
+    out += digits[c & 0xF];
+  }
+  return out;
+}
+
 std::string displayPath(const std::string& path) {
   return path.empty() ? "top level" : path;
 }
@@ -192,7 +240,7 @@ std::string syntaxReason(const std::string& what) {
     reason = what.substr(bracket + 2);
   }
   if (reason.size() > kReasonBytes) reason = truncateUtf8(reason, kReasonBytes) + "...";
-  return reason;
+  return printableUtf8(reason);
 }
 
 bool isScalar(const Json& value) {

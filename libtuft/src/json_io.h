@@ -23,7 +23,8 @@ constexpr int kMaxNesting = 64;
 //! than kMaxNesting, "<source>: <json path>: duplicate key" for a key given twice in one
 //! object, and "<source>: <json path>: expected a finite number" for a number that overflows
 //! a double (1e999). An empty (or all-whitespace) text is "<source>: top level: the file is
-//! empty".
+//! empty". Messages are valid UTF-8 whatever the text: a byte of the text quoted in a reason
+//! that is not part of valid UTF-8 is written as \xHH.
 Json parseText(const std::string& text, const std::string& source);
 
 //! "line L, column C" of the 1-based byte position `position` (nlohmann's count of bytes read

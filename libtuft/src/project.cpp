@@ -679,11 +679,18 @@ std::string errorText(int error) {
   return std::generic_category().message(error);
 }
 
-// The current file name for a temporary in the same folder: unique per process and call, so
-// that two saves of one project (two threads, two programs) never write the same temporary.
+// A temporary beside `path`: ".<name>.tmp-<pid>-<n>", unique per process and call, so that two
+// saves of one project (two threads, two programs) never write the same temporary. Hidden,
+// and named after its target like the exporters' temporaries, because a process killed
+// between creating and renaming it cannot remove it: it must be recognisable for what it is
+// and can never be mistaken for a project file (it does not end in .tuft.json).
 std::string temporaryName(const std::string& path) {
   static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const fs::path target(path);
+  const std::string name =
+      "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+      std::to_string(counter++);
+  return (target.parent_path() / name).string();
 }
 
 bool writeAll(int fd, const std::string& text) {

@@ -321,6 +321,31 @@ struct RingTables {
   }
 };
 
+// out[i] = pattern[i] + offset for i < n, four at a time where SSE2 is there (the compiler's
+// default optimisation level leaves this loop scalar, and it writes a third of the mesh).
+void addOffset(std::uint32_t* out, const std::uint32_t* pattern, std::size_t n,
+               std::uint32_t offset) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i add = _mm_set1_epi32(static_cast<int>(offset));
+  for (; i + 4 <= n; i += 4)
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
+                     _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(pattern + i)),
+                                   add));
+#endif
+  for (; i < n; ++i) out[i] = pattern[i] + offset;
+}
+
+// out[i] = value for i < n, four at a time where SSE2 is there.
+void fillInt32(std::int32_t* out, std::size_t n, std::int32_t value) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i v = _mm_set1_epi32(value);
+  for (; i + 4 <= n; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), v);
+#endif
+  for (; i < n; ++i) out[i] = value;
+}
+
 // Where one tuft's vertices and triangles are written: its part of every output array.
 struct TuftArrays {
   glm::vec3* positions;
@@ -384,7 +409,7 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     position += sides, normal += sides, texCoord += sides, radius += sides, arcFraction += sides;
   }
   apex(s[last], frames[last].tangent);
-  std::fill_n(out.vertexTuft, plan.vertexCount, tuft.id);
+  fillInt32(out.vertexTuft, plan.vertexCount, tuft.id);
 
   // Rings k = 0..rings-1 start at firstVertex + 1 + k M; the index after j wraps to 0.
   const std::uint32_t M = sides;
@@ -400,14 +425,14 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
   const std::uint32_t* band = tables.band.data();
   for (std::uint32_t k = 0; k + 1 < rings; ++k, tri += 6 * M) {
     const std::uint32_t here = firstRing + k * M;
-    for (std::uint32_t i = 0; i < 6 * M; ++i) tri[i] = band[i] + here;
+    addOffset(tri, band, 6 * M, here);
   }
   for (std::uint32_t j = 0; j < M; ++j, tri += 3) {
     tri[0] = lastRing + j;
     tri[1] = lastRing + (j + 1 == M ? 0 : j + 1);
     tri[2] = tipApex;
   }
-  std::fill_n(out.triangleTuft, plan.triangleCount, tuft.id);
+  fillInt32(out.triangleTuft, plan.triangleCount, tuft.id);
 }
 
 // Copies `bytes` to memory that is not read again soon. The 16-byte-aligned middle goes

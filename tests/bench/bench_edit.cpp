@@ -71,7 +71,7 @@ const FillCase& fullHeadFill() {
     f.project.tufts = {base};
     f.project.fills = {fill};
     // k (eq. 3) chosen so that the fill makes about a thousand tufts on the mannequin.
-    f.project.settings.k = 2.3;
+    f.project.settings.k = 2.05;
     return f;
   }();
   return c;

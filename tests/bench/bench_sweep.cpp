@@ -10,7 +10,10 @@
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -18,6 +21,7 @@
 #include <vtkSplineFilter.h>
 #include <vtkTriangleFilter.h>
 #include <vtkTubeFilter.h>
+#include <vtkTypeInt32Array.h>
 
 #include <cstring>
 #include <map>
@@ -100,6 +104,82 @@ void HairToPolyData(benchmark::State& state) {
   for (auto _ : state) {
     vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(mesh, "bench");
     benchmark::DoNotOptimize(polyData.Get());
+  }
+  meshCounters(state, mesh);
+}
+
+// What the conversion costs without fresh VTK arrays each time (hairToPolyData allocates new
+// ones, and page faults are most of its time): the mesh's arrays wrapped by VTK arrays
+// without a copy (SetArray with save = 1, the HairMesh keeping ownership), or copied into the
+// arrays of a vtkPolyData kept from the previous frame. Neither is part of the bridge; they
+// show what it could cost.
+template <class Array, class T>
+vtkSmartPointer<Array> wrap(const char* name, int components, const std::vector<T>& v,
+                            std::size_t tuples) {
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  using Value = typename Array::ValueType;
+  array->SetArray(reinterpret_cast<Value*>(const_cast<T*>(v.data())),
+                  vtkIdType(tuples) * components, 1);
+  return array;
+}
+
+vtkSmartPointer<vtkPolyData> wrapMesh(const HairMesh& m, const std::vector<std::int32_t>& offsets) {
+  const std::size_t n = m.vertexCount(), t = m.triangleCount();
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(wrap<vtkFloatArray>("Points", 3, m.positions, n));
+  polyData->SetPoints(points);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(wrap<vtkTypeInt32Array>("Offsets", 1, offsets, t + 1),
+                 wrap<vtkTypeInt32Array>("Connectivity", 1, m.triangles, 3 * t));
+  polyData->SetPolys(polys);
+  vtkPointData* pd = polyData->GetPointData();
+  pd->SetNormals(wrap<vtkFloatArray>("Normals", 3, m.normals, n));
+  pd->SetTCoords(wrap<vtkFloatArray>("TCoords", 2, m.texCoords, n));
+  pd->AddArray(wrap<vtkFloatArray>("Radius", 1, m.radius, n));
+  pd->AddArray(wrap<vtkFloatArray>("ArcFraction", 1, m.arcFraction, n));
+  pd->AddArray(wrap<vtkIntArray>("TuftId", 1, m.vertexTuft, n));
+  polyData->GetCellData()->AddArray(wrap<vtkIntArray>("TuftId", 1, m.triangleTuft, t));
+  return polyData;
+}
+
+std::vector<std::int32_t> triangleOffsets(std::size_t triangles) {
+  std::vector<std::int32_t> offsets(triangles + 1);
+  for (std::size_t i = 0; i <= triangles; ++i) offsets[i] = std::int32_t(3 * i);
+  return offsets;
+}
+
+void PolyData_Wrap(benchmark::State& state) {
+  const HairMesh& mesh = sweptHairstyle(std::size_t(state.range(0)));
+  const std::vector<std::int32_t> offsets = triangleOffsets(mesh.triangleCount());
+  for (auto _ : state) {
+    vtkSmartPointer<vtkPolyData> polyData = wrapMesh(mesh, offsets);
+    benchmark::DoNotOptimize(polyData.Get());
+  }
+  meshCounters(state, mesh);
+}
+
+// Copies every array into a polydata made once (same sizes: VTK keeps its allocations).
+void PolyData_CopyIntoReused(benchmark::State& state) {
+  const HairMesh& mesh = sweptHairstyle(std::size_t(state.range(0)));
+  const vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(mesh, "bench");
+  const auto copy = [](vtkDataArray* array, const auto& v) {
+    std::memcpy(array->GetVoidPointer(0), v.data(), v.size() * sizeof(v[0]));
+    array->Modified();
+  };
+  vtkPointData* pd = polyData->GetPointData();
+  for (auto _ : state) {
+    copy(polyData->GetPoints()->GetData(), mesh.positions);
+    copy(polyData->GetPolys()->GetConnectivityArray(), mesh.triangles);
+    copy(pd->GetNormals(), mesh.normals);
+    copy(pd->GetTCoords(), mesh.texCoords);
+    copy(pd->GetArray("Radius"), mesh.radius);
+    copy(pd->GetArray("ArcFraction"), mesh.arcFraction);
+    copy(pd->GetArray("TuftId"), mesh.vertexTuft);
+    copy(polyData->GetCellData()->GetArray("TuftId"), mesh.triangleTuft);
+    benchmark::ClobberMemory();
   }
   meshCounters(state, mesh);
 }
@@ -268,6 +348,8 @@ BENCHMARK(Sweep_Reuse)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(c
 BENCHMARK(Sweep_Fresh)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(common);
 BENCHMARK(Sweep_ToPolyData)->Apply(sizes)->Apply(common);
 BENCHMARK(HairToPolyData)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(PolyData_Wrap)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(PolyData_CopyIntoReused)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(VtkPipeline_Strips)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(VtkPipeline_Triangles)->Arg(1000)->Apply(common);
 BENCHMARK(Memcpy_Warm)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);

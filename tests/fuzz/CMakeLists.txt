@@ -62,7 +62,8 @@ function(tuft_fuzz_target name)
     file(MAKE_DIRECTORY ${found})
     add_test(NAME fuzz.run.${name}
       COMMAND fuzz_${name} -max_total_time=${TUFT_FUZZ_SECONDS} -rss_limit_mb=2048
-        -timeout=20 -print_final_stats=1 -artifact_prefix=${found}/ ${found} ${seeds} ${regressions})
+        -timeout=20 -print_final_stats=1 -dict=${fuzz_dir}/dict/${name}.dict
+        -artifact_prefix=${found}/ ${found} ${seeds} ${regressions})
     set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT 600)
   endif()
 endfunction()

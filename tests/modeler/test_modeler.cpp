@@ -306,10 +306,9 @@ void ModelerTest::rotatePlaneWithItsArrow() {
   view->renderer()->GetActiveCamera()->Elevation(20);
   view->render();
   const Vec3 before = view->planeNormal();
-  tuft::vtk::writePng(view->capture(), "/tmp/arrow-debug.png");
-
   // Find the arrow on the screen: walk from the root along the normal's image until the
-  // representation says the pointer would rotate the plane.
+  // representation says a press there would rotate the plane (it classifies a press the way
+  // the widget does: from the Moving state).
   vtkImplicitPlaneRepresentation* rep = view->planeRepresentation();
   const QPointF from = view->widgetPosition(s1);
   const QPointF towards = view->widgetPosition(s1 + before * (0.3 * headSize(*window->document())));
@@ -320,9 +319,9 @@ void ModelerTest::rotatePlaneWithItsArrow() {
     const QPointF at = from + (towards - from) * (i / 200.0);
     const int x = static_cast<int>(std::lround(at.x()));
     const int y = static_cast<int>(std::lround(at.y()));
-    const int st = rep->ComputeInteractionState(x, height - y - 1, 0);
-    if (i % 10 == 0) qInfo("DEBUG %d %d -> %d", x, y, st);
-    if (st == vtkImplicitPlaneRepresentation::Rotating) {
+    rep->SetInteractionState(vtkImplicitPlaneRepresentation::Moving);
+    if (rep->ComputeInteractionState(x, height - y - 1, 0) ==
+        vtkImplicitPlaneRepresentation::Rotating) {
       grab = QPoint(x, y);
       found = true;
     }
@@ -574,7 +573,6 @@ void ModelerTest::undoRedoRestoreEachState() {
   QVERIFY(!window->isWindowModified());
   for (std::size_t i = 1; i < states.size(); ++i) {
     QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-    qInfo("DEBUG index %d count %d", document->undoStack()->index(), document->undoStack()->count());
     QVERIFY2(document->project() == states[i], qPrintable(QString("redo to state %1").arg(i)));
     QCOMPARE(document->mesh().triangleCount(), triangles[i]);
   }
@@ -976,6 +974,20 @@ void ModelerTest::editOneTuftOfThousand() {
   QCOMPARE(document->lastTiming().swept, 1000);
 
   window->tools()->select({Selection::Kind::Tuft, 500});
+  for (int i = 0; i < 3; ++i) {
+    clock.restart();
+    window->view()->render();
+    qInfo("DEBUG plain render %lld ms", static_cast<long long>(clock.elapsed()));
+  }
+  clock.restart();
+  window->tuftPanel()->dControl()->slider()->setValue(40);
+  qInfo("DEBUG setValue %lld ms", static_cast<long long>(clock.elapsed()));
+  clock.restart();
+  window->view()->render();
+  qInfo("DEBUG render after %lld ms", static_cast<long long>(clock.elapsed()));
+  clock.restart();
+  window->view()->render();
+  qInfo("DEBUG render again %lld ms", static_cast<long long>(clock.elapsed()));
   QSlider* slider = window->tuftPanel()->dControl()->slider();
   std::vector<qint64> times;
   for (int d : {31, 32, 33, 34, 35}) {

@@ -32,8 +32,7 @@ template <class F> std::string invalidInputMessage(F&& f) {
 double signedVolume6(const HeadMesh& mesh) {
   double v = 0;
   for (const auto& t : mesh.triangles)
-    v += glm::dot(mesh.vertices[t[0]],
-                  glm::cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    v += glm::dot(mesh.vertices[t[0]], glm::cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
   return v;
 }
 
@@ -337,7 +336,8 @@ TEST(HeadSurface, LastHitFindsTheOutermostLayer) {
   const HeadMesh outer = tuft::test::uvSphere(16, 8, 2.0);
   const auto offset = static_cast<std::uint32_t>(m.vertices.size());
   m.vertices.insert(m.vertices.end(), outer.vertices.begin(), outer.vertices.end());
-  for (auto t : outer.triangles) m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (auto t : outer.triangles)
+    m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   const HeadSurface surface(m);
   const auto scalp = surface.scalpPoint(Vec3(0, 0, 1));
   ASSERT_TRUE(scalp);
@@ -350,7 +350,7 @@ TEST(HeadSurface, LastHitFindsTheOutermostLayer) {
 
 TEST(HeadSurface, MissesAreNullopt) {
   const HeadSurface surface(tuft::test::icosphere(2, 1.0));
-  EXPECT_FALSE(surface.firstHit(Vec3(0, 0, 5), Vec3(0, 0, 1)));  // pointing away
+  EXPECT_FALSE(surface.firstHit(Vec3(0, 0, 5), Vec3(0, 0, 1))); // pointing away
   EXPECT_FALSE(surface.lastHit(Vec3(0, 0, 5), Vec3(0, 0, 1)));
   EXPECT_FALSE(surface.firstHit(Vec3(3, 0, -5), Vec3(0, 0, 1))); // passing beside
   EXPECT_FALSE(surface.lastHit(Vec3(3, 0, -5), Vec3(0, 0, 1)));
@@ -415,7 +415,8 @@ TEST(HeadSurface, AgreesWithBruteForceOnRandomRays) {
   auto append = [&](const HeadMesh& part) {
     const auto offset = static_cast<std::uint32_t>(m.vertices.size());
     m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
-    for (auto t : part.triangles) m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    for (auto t : part.triangles)
+      m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   };
   append(tuft::test::icosphere(3, 1.0, Vec3(0, 0, 0)));
   append(tuft::test::icosphere(2, 0.6, Vec3(0.8, 0.1, 0.3)));
@@ -430,8 +431,8 @@ TEST(HeadSurface, AgreesWithBruteForceOnRandomRays) {
     const Vec3 origin = i % 3 == 0 ? Vec3(0.1 * box(rng), 0.1 * box(rng), 0.1 * box(rng))
                                    : Vec3(box(rng), box(rng), box(rng));
     // Aim every other ray at the cluster so that most of them hit something.
-    const Vec3 dir = i % 2 == 0 ? randomUnit(rng)
-                                : glm::normalize(0.5 * randomUnit(rng) - origin + Vec3(1e-3));
+    const Vec3 dir =
+        i % 2 == 0 ? randomUnit(rng) : glm::normalize(0.5 * randomUnit(rng) - origin + Vec3(1e-3));
     for (bool farthest : {false, true}) {
       const BruteHit expected = bruteForce(m, origin, dir, farthest);
       const auto got = farthest ? surface.lastHit(origin, dir) : surface.firstHit(origin, dir);

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -515,9 +516,31 @@ TEST(ProjectSyntax, TruncatedFile) {
 }
 
 TEST(ProjectSyntax, InvalidUtf8) {
+  // The byte is quoted as text, so that the message itself is valid UTF-8.
   EXPECT_EQ(parseError(std::string("{\"name\": \"a\xff\"}")),
             "x.tuft.json: line 1, column 12: syntax error while parsing value - invalid string: "
-            "ill-formed UTF-8 byte; last read: '\"a\xff'");
+            "ill-formed UTF-8 byte; last read: '\"a\\xFF'");
+  // Valid multi-byte characters stay as they are; a lone continuation byte, an overlong form
+  // and a surrogate do not.
+  EXPECT_EQ(parseError(std::string("{\"name\": \"\xc3\xa9\x01")), "PRINT");
+}
+
+TEST(ProjectSyntax, BinaryGarbageGivesATextMessage) {
+  // The first bytes of tests/hostile/projects/garbage.tuft.json.
+  EXPECT_EQ(parseError(std::string("\xa5\x4d\xca\x18\x25\x30")),
+            "x.tuft.json: line 1, column 1: syntax error while parsing value - invalid literal; "
+            "last read: '\\xA5'");
+  const std::string control = parseError(std::string("\x01\x02"));
+  EXPECT_EQ(control, "x.tuft.json: line 1, column 1: syntax error while parsing value - invalid "
+                     "literal; last read: '<U+0001>'");
+  // Every message is valid UTF-8, whatever bytes the file holds.
+  for (int byte = 0x80; byte <= 0xff; ++byte) {
+    const std::string error = parseError(std::string(1, static_cast<char>(byte)) + "xyz");
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02X", byte);
+    EXPECT_NE(error.find(hex), std::string::npos) << error;
+    for (const char c : error) EXPECT_LT(static_cast<unsigned char>(c), 0x80) << error;
+  }
 }
 
 TEST(ProjectSyntax, DeepNesting) {

@@ -99,23 +99,29 @@ void writeMesh(const HeadMesh& mesh, const std::string& path, bool binary = true
     vtkNew<vtkPLYWriter> w;
     w->SetInputData(data);
     w->SetFileName(lower.c_str());
-    if (binary) w->SetFileTypeToBinary();
-    else w->SetFileTypeToASCII();
+    if (binary)
+      w->SetFileTypeToBinary();
+    else
+      w->SetFileTypeToASCII();
     ok = w->Write();
     fs::rename(lower, path);
   } else if (ext == ".stl") {
     vtkNew<vtkSTLWriter> w;
     w->SetInputData(data);
     w->SetFileName(path.c_str());
-    if (binary) w->SetFileTypeToBinary();
-    else w->SetFileTypeToASCII();
+    if (binary)
+      w->SetFileTypeToBinary();
+    else
+      w->SetFileTypeToASCII();
     ok = w->Write();
   } else if (ext == ".vtp") {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(data);
     w->SetFileName(path.c_str());
-    if (binary) w->SetDataModeToBinary();
-    else w->SetDataModeToAscii();
+    if (binary)
+      w->SetDataModeToBinary();
+    else
+      w->SetDataModeToAscii();
     ok = w->Write();
   }
   ASSERT_EQ(ok, 1) << path;
@@ -136,8 +142,10 @@ public:
     setenv(name, value.c_str(), 1);
   }
   ~ScopedEnv() {
-    if (old_.empty()) unsetenv(name_);
-    else setenv(name_, old_.c_str(), 1);
+    if (old_.empty())
+      unsetenv(name_);
+    else
+      setenv(name_, old_.c_str(), 1);
   }
 
 private:
@@ -229,8 +237,9 @@ TEST(ReadHeadFile, MissingDirectoryEmptyAndUnknownAreNamed) {
             dir.file("head.xyz") +
                 ": unknown extension \".xyz\" (supported: .obj, .ply, .stl, .vtp)");
   writeText(dir.file("noextension"), "1 2 3\n");
-  EXPECT_TRUE(contains(invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("noextension")); }),
-                       "unknown extension \"\""));
+  EXPECT_TRUE(
+      contains(invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("noextension")); }),
+               "unknown extension \"\""));
 }
 
 TEST(ReadHeadFile, NoTrianglesIsNotATriangleMesh) {
@@ -290,8 +299,8 @@ TEST(ReadHeadFile, TruncatedAndCorruptedFilesNeverCrash) {
   const HeadMesh sphere = tuft::test::icosphere(2, 1.0);
   std::mt19937 rng(17);
   int refused = 0, salvaged = 0;
-  for (const char* name : {"b.ply", "a_ascii.ply", "b.stl", "a_ascii.stl", "b.vtp", "a_ascii.vtp",
-                           "a.obj"}) {
+  for (const char* name :
+       {"b.ply", "a_ascii.ply", "b.stl", "a_ascii.stl", "b.vtp", "a_ascii.vtp", "a.obj"}) {
     const std::string good = dir.file(std::string("good_") + name);
     writeMesh(sphere, good, !contains(name, "ascii"));
     const std::string bytes = readBytes(good);
@@ -328,7 +337,8 @@ TEST(ReadHeadFile, ReaderMessagesBecomeOurs) {
   EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("bad.ply")); }),
             dir.file("bad.ply") + ": not a PLY file (bad header)");
   writeText(dir.file("bad.vtp"), "<VTKFile type=\"PolyData\"><broken");
-  const std::string vtp = invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("bad.vtp")); });
+  const std::string vtp =
+      invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("bad.vtp")); });
   EXPECT_TRUE(contains(vtp, dir.file("bad.vtp") + ": cannot be read as VTP: ")) << vtp;
   EXPECT_FALSE(contains(vtp, "0x")) << vtp; // no object addresses from VTK's prefix
 }
@@ -469,15 +479,20 @@ TEST(Mannequin, HIsInsideTheCranium) {
   }
 }
 
+TEST(Mannequin, FittedCraniumAgreesWithTheStoredH) {
+  // What an imported copy of the mannequin would get as H lies within 1 cm of the real one.
+  const Vec3 fitted = tuft::fitCraniumCenter(mannequin());
+  EXPECT_LT(glm::length(fitted - mannequin().center), 1.0);
+}
+
 TEST(Mannequin, IsClosedAnd2Manifold) {
   const HeadMesh& head = mannequin();
   using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
   Mesh mesh;
   std::vector<Mesh::VertexHandle> handles;
   for (const Vec3& v : head.vertices)
-    handles.push_back(mesh.add_vertex(Mesh::Point(static_cast<float>(v.x),
-                                                  static_cast<float>(v.y),
-                                                  static_cast<float>(v.z))));
+    handles.push_back(mesh.add_vertex(
+        Mesh::Point(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z))));
   std::size_t rejected = 0;
   for (const auto& t : head.triangles) {
     // add_face refuses a face that would make an edge or vertex non-manifold (or flip it).

@@ -42,8 +42,7 @@ namespace {
 class CapturingOutputWindow : public vtkOutputWindow {
 public:
   static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
-  void DisplayText(const char* text) override {
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow) void DisplayText(const char* text) override {
     if (text) messages.emplace_back(text);
   }
   std::vector<std::string> messages;
@@ -207,8 +206,8 @@ public:
           for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
             const double index = scalar(p.type, e, i);
             if (indices && !(index >= 0 && index < static_cast<double>(vertexCount_)))
-              fail("PLY face " + std::to_string(i) + " refers to vertex " + number(index) +
-                   " of " + std::to_string(vertexCount_));
+              fail("PLY face " + std::to_string(i) + " refers to vertex " + number(index) + " of " +
+                   std::to_string(vertexCount_));
           }
         }
         if (ascii_) endOfLine(e, i);
@@ -235,7 +234,9 @@ private:
     std::vector<Property> properties;
   };
 
-  [[noreturn]] void fail(const std::string& reason) const { throw InvalidInput(path_ + ": " + reason); }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw InvalidInput(path_ + ": " + reason);
+  }
 
   static std::string number(double v) {
     std::ostringstream text;
@@ -276,10 +277,14 @@ private:
       if (word == "format") {
         std::string format;
         words >> format;
-        if (format == "ascii") ascii_ = true;
-        else if (format == "binary_little_endian") bigEndian_ = false;
-        else if (format == "binary_big_endian") bigEndian_ = true;
-        else fail("unknown PLY format \"" + format + "\"");
+        if (format == "ascii")
+          ascii_ = true;
+        else if (format == "binary_little_endian")
+          bigEndian_ = false;
+        else if (format == "binary_big_endian")
+          bigEndian_ = true;
+        else
+          fail("unknown PLY format \"" + format + "\"");
       } else if (word == "element") {
         Element e;
         long double count = -1;
@@ -334,7 +339,8 @@ private:
     if (data_.size() - pos_ < static_cast<std::size_t>(size)) truncated(e, i);
     unsigned char b[8];
     for (int k = 0; k < size; ++k)
-      b[k] = static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(bigEndian_ ? size - 1 - k : k)]);
+      b[k] = static_cast<unsigned char>(
+          data_[pos_ + static_cast<std::size_t>(bigEndian_ ? size - 1 - k : k)]);
     pos_ += static_cast<std::size_t>(size);
     std::uint64_t bits = 0;
     for (int k = size - 1; k >= 0; --k) bits = bits << 8 | b[k];
@@ -357,7 +363,8 @@ private:
   }
 
   void endOfLine(const Element& e, std::uint64_t i) {
-    while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\r'))
+    while (pos_ < data_.size() &&
+           (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\r'))
       ++pos_;
     if (pos_ < data_.size() && data_[pos_] != '\n')
       fail("PLY " + e.name + " " + std::to_string(i) + " has more values than its properties");
@@ -391,15 +398,25 @@ void checkObj(const std::string& path) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "v") ++total[0];
-    else if (keyword == "vt") ++total[1];
-    else if (keyword == "vn") ++total[2];
+    if (keyword == "v")
+      ++total[0];
+    else if (keyword == "vt")
+      ++total[1];
+    else if (keyword == "vn")
+      ++total[2];
   }
   const auto fail = [&](std::size_t number, const std::string& reason) {
     throw InvalidInput(path + ": line " + std::to_string(number + 1) + ": " + reason);
   };
   std::size_t sofar[3] = {0, 0, 0};
   for (std::size_t n = 0; n < lines.size(); ++n) {
+    // vtkOBJReader splits words and reads numbers in its own way (strtol skips any white
+    // space, so "1/\v2" would give it a texture index): a line with control characters could
+    // be read differently there than here, so none is accepted outside comments.
+    if (lines[n].rfind('#', 0) != 0)
+      for (char c : lines[n])
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+          fail(n, "control character in the line");
     std::istringstream words(lines[n]);
     std::string keyword;
     words >> keyword;
@@ -411,24 +428,21 @@ void checkObj(const std::string& path) {
         words >> word;
         char* end = nullptr;
         std::strtod(word.c_str(), &end);
-        if (word.empty() || *end != '\0') fail(n, "\"" + keyword + "\" needs " +
-                                                   std::to_string(needed) + " numbers");
+        if (word.empty() || *end != '\0')
+          fail(n, "\"" + keyword + "\" needs " + std::to_string(needed) + " numbers");
       }
       ++sofar[kind];
       continue;
     }
     if (keyword != "f" && keyword != "l" && keyword != "p") continue;
-    // vtkOBJReader reads indices with strtol, which skips any white space: "1/\v2" would give
-    // it a texture index. Only spaces and tabs separate corners here.
-    for (char c : lines[n])
-      if ((static_cast<unsigned char>(c) < 0x20 && c != ' ' && c != '\t' && c != '\r') || c == 0x7f)
-        fail(n, "control character in a \"" + keyword + "\" line");
     for (std::string corner; words >> corner;) {
       // The forms are v, v/vt, v//vn and v/vt/vn.
       std::vector<std::string> parts(1);
       for (char c : corner) {
-        if (c == '/') parts.emplace_back();
-        else parts.back() += c;
+        if (c == '/')
+          parts.emplace_back();
+        else
+          parts.back() += c;
       }
       const bool wellFormed = parts.size() <= 3 && !parts[0].empty() &&
                               !(parts.size() == 2 && parts[1].empty()) &&
@@ -445,7 +459,9 @@ void checkObj(const std::string& path) {
                                        : static_cast<std::size_t>(-index) <= sofar[part];
         if (!inRange)
           fail(n, "index \"" + corner + "\" refers to a missing " +
-                      (part == 0 ? "vertex" : part == 1 ? "texture coordinate" : "normal"));
+                      (part == 0   ? "vertex"
+                       : part == 1 ? "texture coordinate"
+                                   : "normal"));
       }
     }
   }
@@ -461,10 +477,11 @@ void checkStlSize(const std::string& path) {
   const auto got = static_cast<std::uintmax_t>(in.gcount());
   const std::uintmax_t size = fs::file_size(path);
   if (got == sizeof header) {
-    const std::uint32_t count = static_cast<std::uint32_t>(static_cast<unsigned char>(header[80])) |
-                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[81])) << 8 |
-                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[82])) << 16 |
-                                static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24;
+    const std::uint32_t count =
+        static_cast<std::uint32_t>(static_cast<unsigned char>(header[80])) |
+        static_cast<std::uint32_t>(static_cast<unsigned char>(header[81])) << 8 |
+        static_cast<std::uint32_t>(static_cast<unsigned char>(header[82])) << 16 |
+        static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24;
     if (size == 84 + 50 * static_cast<std::uintmax_t>(count)) return;
   }
   if (std::string(header, std::min<std::uintmax_t>(got, 5)) == "solid") return;
@@ -564,8 +581,7 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
     triangulate->PassVertsOff();
     triangulate->PassLinesOff();
     triangulate->Update();
-    if (!capture.empty())
-      throw InvalidInput(path + ": cannot be triangulated: " + capture.first());
+    if (!capture.empty()) throw InvalidInput(path + ": cannot be triangulated: " + capture.first());
     head = toHeadMesh(triangulate->GetOutput(), path);
   }
   if (head.triangles.empty())
@@ -621,8 +637,7 @@ tuft::HeadMesh loadBuiltinHead(const std::string& name) {
   const tuft::Axis up = axis("up", "+z");
   const tuft::Axis front = axis("front", "-y");
   const nlohmann::json& c = meta["center"];
-  if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() ||
-      !c[2].is_number())
+  if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
     throw InvalidInput(jsonPath + ": center: expected an array of 3 numbers");
 
   tuft::HeadMesh head = readHeadFile((dir / (name + ".ply")).string(), up, front);

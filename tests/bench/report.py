@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""Turns the benchmark results (Google Benchmark JSON, run with repetitions) into the tables
+of docs/performance.md: medians of the repetitions, the fastest repetition beside them, the
+ratios, and each target of issue 6 with whether it was met.
+
+Usage: report.py results.json [results.md]
+"""
+import json
+import os
+import platform
+import sys
+
+
+def load(path):
+    with open(path) as f:
+        data = json.load(f)
+    stats = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") != "aggregate" or b.get("error_occurred"):
+            continue
+        name = b["run_name"].replace("/process_time", "").replace("/real_time", "")
+        name = name.replace("/iterations:1", "")
+        scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+        entry = stats.setdefault(name, {})
+        entry[b["aggregate_name"]] = {
+            "real": b["real_time"] * scale,
+            "cpu": b["cpu_time"] * scale,
+            "counters": {k: v for k, v in b.items() if isinstance(v, (int, float))},
+        }
+    return data["context"], stats
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+class Report:
+    def __init__(self, stats):
+        self.stats = stats
+        self.lines = []
+
+    def has(self, name):
+        return name in self.stats and "median" in self.stats[name]
+
+    def ms(self, name, which="median", kind="real"):
+        return self.stats[name][which][kind]
+
+    def counter(self, name, key):
+        return self.stats[name]["median"]["counters"].get(key)
+
+    def cell(self, name):
+        """'median (min)' in ms, or a dash when the benchmark did not run."""
+        if not self.has(name):
+            return "-"
+        return "%s (%s)" % (fmt(self.ms(name)), fmt(self.ms(name, "min")))
+
+    def ratio(self, a, b, which="median"):
+        if not (self.has(a) and self.has(b)):
+            return None
+        return self.ms(a, which) / self.ms(b, which)
+
+    def add(self, line=""):
+        self.lines.append(line)
+
+
+def fmt(ms):
+    if ms >= 100:
+        return "%.0f" % ms
+    if ms >= 10:
+        return "%.1f" % ms
+    if ms >= 1:
+        return "%.2f" % ms
+    if ms >= 0.01:
+        return "%.3f" % ms
+    return "%.5f" % ms
+
+
+def fmt_ratio(r):
+    return "-" if r is None else "%.2f" % r
+
+
+def verdict(ok):
+    return "-" if ok is None else ("met" if ok else "**missed**")
+
+
+def build(context, stats):
+    r = Report(stats)
+    r.add("Machine: %s, %s logical CPUs (nproc), %s; load average at the start %s."
+          % (cpu_model(), context.get("num_cpus"), platform.platform(),
+             ", ".join("%.2f" % x for x in context.get("load_avg", []))))
+    r.add("Times in ms: median of the repetitions (fastest repetition in brackets), wall clock.")
+    r.add("")
+
+    r.add("### Sweep and merge, against VTK's pipeline and memcpy (one thread)")
+    r.add("")
+    r.add("| tufts | vertices | triangles | output MB | sweep, reused buffers | sweep, fresh buffers "
+          "| sweep + hairToPolyData | hairToPolyData alone | VTK spline+tube+append "
+          "| **VTK / ours** | memcpy warm | memcpy fresh | reused / memcpy warm "
+          "| fresh / memcpy fresh |")
+    r.add("|" + "---|" * 14)
+    for n in (100, 1000, 10000):
+        reuse, fresh = "Sweep_Reuse/%d/1" % n, "Sweep_Fresh/%d/1" % n
+        poly, conv = "Sweep_ToPolyData/%d/1" % n, "HairToPolyData/%d" % n
+        vtk, warm, cold = "VtkPipeline_Strips/%d" % n, "Memcpy_Warm/%d" % n, "Memcpy_Fresh/%d" % n
+        if not r.has(reuse):
+            continue
+        r.add("| %d | %.0f | %.0f | %.1f | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            n, r.counter(reuse, "vertices"), r.counter(reuse, "triangles"),
+            r.counter(reuse, "bytes") / 1e6, r.cell(reuse), r.cell(fresh), r.cell(poly),
+            r.cell(conv), r.cell(vtk), fmt_ratio(r.ratio(vtk, poly)), r.cell(warm), r.cell(cold),
+            fmt_ratio(r.ratio(reuse, warm)), fmt_ratio(r.ratio(fresh, cold))))
+    if r.has("VtkPipeline_Triangles/1000"):
+        r.add("")
+        r.add("VTK's pipeline with vtkTriangleFilter at the end (triangles like ours instead of "
+              "strips), 1000 tufts: %s ms, %s times sweep + hairToPolyData."
+              % (r.cell("VtkPipeline_Triangles/1000"),
+                 fmt_ratio(r.ratio("VtkPipeline_Triangles/1000", "Sweep_ToPolyData/1000/1"))))
+    r.add("")
+
+    r.add("### Threads")
+    r.add("")
+    r.add("| case | 1 thread | 2 threads | speed-up (medians) | speed-up (fastest) |")
+    r.add("|---|---|---|---|---|")
+    for label, one, two in (
+            ("sweep 1000, reused", "Sweep_Reuse/1000/1", "Sweep_Reuse/1000/2"),
+            ("sweep 10000, reused", "Sweep_Reuse/10000/1", "Sweep_Reuse/10000/2"),
+            ("sweep 1000, fresh", "Sweep_Fresh/1000/1", "Sweep_Fresh/1000/2"),
+            ("sweep 10000, fresh", "Sweep_Fresh/10000/1", "Sweep_Fresh/10000/2"),
+            ("fill generated + swept", "Fill_GenerateAndSweep/1", "Fill_GenerateAndSweep/2")):
+        if r.has(one) and r.has(two):
+            r.add("| %s | %s | %s | %s | %s |" % (label, r.cell(one), r.cell(two),
+                                                 fmt_ratio(r.ratio(one, two)),
+                                                 fmt_ratio(r.ratio(one, two, "min"))))
+    r.add("")
+
+    r.add("### Interactive work")
+    r.add("")
+    r.add("| case | time | notes |")
+    r.add("|---|---|---|")
+    if r.has("Fill_Generate"):
+        r.add("| full-head fill, generated (generateFill) | %s | %.0f tufts (%.0f around, %.0f crown, "
+              "%.0f neck) |" % (r.cell("Fill_Generate"), r.counter("Fill_Generate", "tufts"),
+                                r.counter("Fill_Generate", "around"),
+                                r.counter("Fill_Generate", "crown"),
+                                r.counter("Fill_Generate", "neck")))
+    for t in (1, 2):
+        name = "Fill_GenerateAndSweep/%d" % t
+        if r.has(name):
+            r.add("| full-head fill, generated + swept, %d thread%s | %s | %.0f vertices |"
+                  % (t, "s" if t > 1 else "", r.cell(name), r.counter(name, "vertices")))
+    for name, label in (("Edit_ResweepInPlace", "edit of one tuft of 1000, same vertex count"),
+                        ("Edit_ResweepResized", "edit of one tuft of 1000, vertex count changes"),
+                        ("Edit_SweepOneTuft", "sweepTuft of that tuft alone")):
+        if r.has(name):
+            r.add("| %s | %s | resweepTuft |" % (label, r.cell(name)))
+    if r.has("Sweep_Reuse/1000/1"):
+        r.add("| the same edit by sweeping all 1000 again | %s | sweepHairstyle, reused |"
+              % r.cell("Sweep_Reuse/1000/1"))
+    for split in (1, 4):
+        vtk, ours = "Pick_VtkCellPicker/%d" % split, "Pick_HeadSurfaceFirstHit/%d" % split
+        if r.has(vtk):
+            tris = r.counter(vtk, "triangles")
+            r.add("| pick, vtkCellPicker + vtkStaticCellLocator, %.0f triangles | %s | |"
+                  % (tris, r.cell(vtk)))
+            r.add("| pick, HeadSurface::firstHit, %.0f triangles | %s | %s times faster |"
+                  % (tris, r.cell(ours), fmt_ratio(r.ratio(vtk, ours))))
+            r.add("| building vtkStaticCellLocator / HeadSurface, %.0f triangles | %s / %s | once "
+                  "per head |" % (tris, r.cell("Pick_BuildStaticCellLocator/%d" % split),
+                                  r.cell("Pick_BuildHeadSurface/%d" % split)))
+    r.add("")
+
+    r.add("### Memory")
+    r.add("")
+    for t in (1, 2):
+        name = "Sweep_PeakMemory/10000/%d" % t
+        if r.has(name):
+            r.add("- 10000 tufts, %d thread%s: peak heap %.0f MB for an output of %.0f MB "
+                  "(%.3f times)." % (t, "s" if t > 1 else "", r.counter(name, "peak_bytes") / 1e6,
+                                     r.counter(name, "output_bytes") / 1e6,
+                                     r.counter(name, "peak_over_output")))
+    r.add("")
+
+    r.add("### Targets (issue 6)")
+    r.add("")
+    r.add("| target | measured (medians) | |")
+    r.add("|---|---|---|")
+
+    def target(label, value, ok):
+        r.add("| %s | %s | %s |" % (label, value, verdict(ok)))
+
+    v = r.ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1")
+    target("sweep + merge >= 10x faster than VTK (1000 tufts, to vtkPolyData)",
+           fmt_ratio(v) + "x", None if v is None else v >= 10)
+    if r.has("Sweep_Reuse/1000/1"):
+        t1 = r.ms("Sweep_Reuse/1000/1")
+        target("1000 tufts <= 15 ms on one thread (reused buffers)", fmt(t1) + " ms", t1 <= 15)
+    v = r.ratio("Sweep_Reuse/1000/1", "Memcpy_Warm/1000")
+    target("1000 tufts <= 3x memcpy, warm buffers", fmt_ratio(v) + "x", None if v is None else v <= 3)
+    v = r.ratio("Sweep_Fresh/1000/1", "Memcpy_Fresh/1000")
+    target("1000 tufts <= 3x memcpy, fresh buffers", fmt_ratio(v) + "x", None if v is None else v <= 3)
+    v = r.ratio("Sweep_Reuse/10000/1", "Sweep_Reuse/1000/1")
+    target("10000 tufts <= 10.5x the 1000-tuft time", fmt_ratio(v) + "x",
+           None if v is None else v <= 10.5)
+    v = r.ratio("Sweep_Reuse/10000/1", "Sweep_Reuse/10000/2")
+    target("2 threads >= 1.7x faster (10000 tufts, reused)", fmt_ratio(v) + "x",
+           None if v is None else v >= 1.7)
+    v = r.ratio("Sweep_Reuse/1000/1", "Sweep_Reuse/1000/2")
+    target("2 threads >= 1.7x faster (1000 tufts, reused)", fmt_ratio(v) + "x",
+           None if v is None else v >= 1.7)
+    for name, label, limit in (("Edit_ResweepInPlace", "incremental edit <= 2 ms (same count)", 2),
+                               ("Edit_ResweepResized", "incremental edit <= 2 ms (count changes)", 2),
+                               ("Pick_VtkCellPicker/4", "pick <= 1 ms, 152k triangles, VTK", 1),
+                               ("Pick_HeadSurfaceFirstHit/4", "pick <= 1 ms, 152k triangles, ours", 1),
+                               ("Fill_Generate", "fill of ~1000 tufts generated <= 2 ms", 2),
+                               ("Fill_GenerateAndSweep/1", "fill generated + swept <= 20 ms", 20)):
+        if r.has(name):
+            target(label, fmt(r.ms(name)) + " ms", r.ms(name) <= limit)
+    name = "Sweep_PeakMemory/10000/1"
+    if r.has(name):
+        v = r.counter(name, "peak_over_output")
+        target("peak memory, 10000 tufts <= 1.5x the output", "%.3fx" % v, v <= 1.5)
+    return "\n".join(r.lines) + "\n"
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    context, stats = load(sys.argv[1])
+    text = build(context, stats)
+    if len(sys.argv) > 2:
+        with open(sys.argv[2], "w") as f:
+            f.write(text)
+        print("wrote " + os.path.abspath(sys.argv[2]))
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,299 @@
+# The catalogue of hostile inputs (docs/reliability.md, "Hostile inputs"): project files and
+# head meshes that are broken, absurd or malicious, each run through the real `tuft` program.
+# Every case gets three ctest entries:
+#   hostile.<case>.<command>.prepare    copies the inputs into a fresh folder of their own
+#   hostile.<case>.<command>            tuft_add_cli_test: exit status 2, the one-line message,
+#                                       no output file and no temporary file left
+#   hostile.<case>.<command>.unchanged  the folder holds exactly the inputs, byte for byte
+# Inputs: projects/*.tuft.json and projects/heads/* (made by make_heads.py), the head cases'
+# projects from head-case.tuft.json.in, and the large inputs written below at configure time.
+
+set(sources ${CMAKE_CURRENT_SOURCE_DIR}/projects)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${work} ${generated})
+
+# tuft_hostile_case(<case> PROJECT <file> [FILES <name>=<source>...] [SYMLINKS <name>=<target>...]
+#                   [COMMANDS <command>...] [EXPECT_EXIT <status>] STDERR <regex>)
+# Runs `tuft <command>` (export, bake or info; default export and bake) on a copy of PROJECT,
+# named <case>.tuft.json in the case folder, with FILES beside it (default: the sound sphere
+# as heads/sphere.obj). With EXPECT_EXIT 0 the case is one the program accepts: the output
+# must be written, and is the one file allowed to appear.
+function(tuft_hostile_case case)
+  cmake_parse_arguments(ARG "" "PROJECT;EXPECT_EXIT;STDERR" "FILES;SYMLINKS;COMMANDS" ${ARGN})
+  if(NOT DEFINED ARG_EXPECT_EXIT)
+    set(ARG_EXPECT_EXIT 2)
+  endif()
+  if(NOT ARG_COMMANDS)
+    set(ARG_COMMANDS export bake)
+  endif()
+  if(NOT ARG_FILES)
+    set(ARG_FILES heads/sphere.obj=${sources}/heads/sphere.obj)
+  endif()
+  set(files ${case}.tuft.json=${ARG_PROJECT} ${ARG_FILES})
+  string(REPLACE ";" "|" files "${files}")
+  string(REPLACE ";" "|" symlinks "${ARG_SYMLINKS}")
+
+  foreach(command IN LISTS ARG_COMMANDS)
+    set(name hostile.${case}.${command})
+    set(dir ${work}/${case}.${command})
+    set(project ${dir}/${case}.tuft.json)
+    if(command STREQUAL "export")
+      set(output out.vtp)
+    elseif(command STREQUAL "bake")
+      set(output out.tuft.json)
+    else()
+      set(output "")
+    endif()
+    set(args ${command} ${project})
+    set(checks "")
+    if(output)
+      list(APPEND args -o ${dir}/${output})
+      if(ARG_EXPECT_EXIT EQUAL 0)
+        set(checks EXPECT_FILE ${dir}/${output})
+      else()
+        set(checks NO_FILE ${dir}/${output})
+      endif()
+    endif()
+
+    add_test(NAME ${name}.prepare COMMAND ${CMAKE_COMMAND}
+      "-DDIR=${dir}" "-DFILES=${files}" "-DSYMLINKS=${symlinks}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/prepare_case.cmake)
+    tuft_add_cli_test(NAME ${name} ARGS ${args} EXPECT_EXIT ${ARG_EXPECT_EXIT}
+      EXPECT_STDERR "${ARG_STDERR}" ${checks} LABELS hostile)
+    set(allowed "")
+    if(ARG_EXPECT_EXIT EQUAL 0)
+      set(allowed ${output})
+    endif()
+    add_test(NAME ${name}.unchanged COMMAND ${CMAKE_COMMAND}
+      "-DDIR=${dir}" "-DFILES=${files}" "-DSYMLINKS=${symlinks}" "-DALLOWED=${allowed}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
+    set_tests_properties(${name}.prepare PROPERTIES FIXTURES_SETUP ${name} LABELS hostile)
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${name})
+    set_tests_properties(${name}.unchanged PROPERTIES FIXTURES_REQUIRED ${name} DEPENDS ${name}
+      LABELS hostile)
+  endforeach()
+endfunction()
+
+# The file named in a message: "tuft: <path of the case's project>: <where>: <reason>".
+function(project_message out case text)
+  string(REPLACE "." "\\." escaped "${case}")
+  set(${out} "^tuft: [^\n]*/${escaped}\\.tuft\\.json: ${text}\n$" PARENT_SCOPE)
+endfunction()
+
+# --- Broken files ------------------------------------------------------------------------------
+project_message(m empty "top level: the file is empty")
+tuft_hostile_case(empty PROJECT ${sources}/empty.tuft.json STDERR "${m}")
+project_message(m truncated "line 28, column 55: syntax error while parsing array - unexpected end of input. expected '\\]'")
+tuft_hostile_case(truncated PROJECT ${sources}/truncated.tuft.json STDERR "${m}")
+project_message(m garbage "line 1, column 1: syntax error while parsing value - invalid literal. last read: '[^\n]*'")
+tuft_hostile_case(garbage PROJECT ${sources}/garbage.tuft.json STDERR "${m}")
+project_message(m not-an-object "top level: expected an object, got an array")
+tuft_hostile_case(not-an-object PROJECT ${sources}/not-an-object.tuft.json STDERR "${m}")
+project_message(m wrong-format "format: expected \"tuft-project\", got \"blender-scene\"")
+tuft_hostile_case(wrong-format PROJECT ${sources}/wrong-format.tuft.json STDERR "${m}")
+project_message(m future-version "version: unknown format version 2 \\(this program reads 1\\)")
+tuft_hostile_case(future-version PROJECT ${sources}/future-version.tuft.json STDERR "${m}")
+project_message(m misspelt-key "tufts\\[0\\]\\.pionts: unknown key \\(did you mean \"points\"\\?\\)")
+tuft_hostile_case(misspelt-key PROJECT ${sources}/misspelt-key.tuft.json STDERR "${m}")
+project_message(m duplicate-key "tufts\\[1\\]\\.d: duplicate key")
+tuft_hostile_case(duplicate-key PROJECT ${sources}/duplicate-key.tuft.json STDERR "${m}")
+
+# --- Absurd numbers ----------------------------------------------------------------------------
+project_message(m coordinate-1e308 "tufts\\[1\\]\\.points\\[1\\]\\[0\\]: 1e308 is outside -1e9\\.\\.1e9")
+tuft_hostile_case(coordinate-1e308 PROJECT ${sources}/coordinate-1e308.tuft.json STDERR "${m}")
+project_message(m coordinate-overflow "tufts\\[1\\]\\.points\\[1\\]\\[1\\]: expected a finite number")
+tuft_hostile_case(coordinate-overflow PROJECT ${sources}/coordinate-overflow.tuft.json
+  STDERR "${m}")
+# JSON has no NaN: the bare word is a syntax error, the string is not a number.
+project_message(m coordinate-nan-literal "line 8, column 71: syntax error while parsing value - invalid literal. last read: '8\\.9518, N'")
+tuft_hostile_case(coordinate-nan-literal PROJECT ${sources}/coordinate-nan-literal.tuft.json
+  STDERR "${m}")
+project_message(m coordinate-nan-string "tufts\\[1\\]\\.points\\[1\\]\\[2\\]: expected a finite number")
+tuft_hostile_case(coordinate-nan-string PROJECT ${sources}/coordinate-nan-string.tuft.json
+  STDERR "${m}")
+project_message(m d-zero "tufts\\[1\\]\\.d: 0 is outside 1\\.\\.100")
+tuft_hostile_case(d-zero PROJECT ${sources}/d-zero.tuft.json STDERR "${m}")
+project_message(m d-billion "tufts\\[1\\]\\.d: 1000000000 is outside 1\\.\\.100")
+tuft_hostile_case(d-billion PROJECT ${sources}/d-billion.tuft.json STDERR "${m}")
+
+# --- Ids ---------------------------------------------------------------------------------------
+project_message(m duplicate-tuft-id "tufts\\[1\\]\\.id: duplicate id 1 \\(also tufts\\[0\\]\\)")
+tuft_hostile_case(duplicate-tuft-id PROJECT ${sources}/duplicate-tuft-id.tuft.json STDERR "${m}")
+project_message(m duplicate-fill-id "fills\\[1\\]\\.id: duplicate id 1 \\(also fills\\[0\\]\\)")
+tuft_hostile_case(duplicate-fill-id PROJECT ${sources}/duplicate-fill-id.tuft.json STDERR "${m}")
+project_message(m dangling-fill-start "fills\\[0\\]\\.start: no tuft with id 99")
+tuft_hostile_case(dangling-fill-start PROJECT ${sources}/dangling-fill-start.tuft.json
+  STDERR "${m}")
+project_message(m dangling-fill-end "fills\\[0\\]\\.end: no tuft with id 3")
+tuft_hostile_case(dangling-fill-end PROJECT ${sources}/dangling-fill-end.tuft.json STDERR "${m}")
+
+# --- Head paths --------------------------------------------------------------------------------
+project_message(m head-outside "head\\.path: '\\.\\./sphere\\.obj' leaves the project folder \\('\\.\\.' is not allowed\\)")
+tuft_hostile_case(head-outside PROJECT ${sources}/head-outside.tuft.json STDERR "${m}")
+project_message(m head-absolute "head\\.path: '/etc/passwd' is absolute \\(give it relative to the project folder\\)")
+tuft_hostile_case(head-absolute PROJECT ${sources}/head-absolute.tuft.json STDERR "${m}")
+project_message(m head-symlink-outside "head\\.path: 'heads/outside\\.obj' points outside the project folder")
+tuft_hostile_case(head-symlink-outside PROJECT ${sources}/head-symlink-outside.tuft.json
+  SYMLINKS heads/outside.obj=${sources}/heads/sphere.obj STDERR "${m}")
+project_message(m head-directory "head\\.path: 'heads' is a directory")
+tuft_hostile_case(head-directory PROJECT ${sources}/head-directory.tuft.json STDERR "${m}")
+project_message(m head-missing "head\\.path: no such file 'heads/no-such-head\\.obj'")
+tuft_hostile_case(head-missing PROJECT ${sources}/head-missing.tuft.json STDERR "${m}")
+project_message(m head-nul "head\\.path: contains a NUL character")
+tuft_hostile_case(head-nul PROJECT ${sources}/head-nul.tuft.json STDERR "${m}")
+
+# --- Large inputs, written here rather than kept in the repository ------------------------------
+# Each is written once per build tree (40 MB in all); delete generated/ to write them again.
+function(tuft_hostile_write name)
+  if(NOT EXISTS ${generated}/${name})
+    file(WRITE ${generated}/${name} ${ARGN})
+  endif()
+endfunction()
+set(sphere_head "\"head\": {\"path\": \"heads/sphere.obj\"}")
+# 100 000 levels of arrays: a recursive reader would overflow its stack.
+if(NOT EXISTS ${generated}/deep-nesting.tuft.json)
+  string(REPEAT "[" 100000 open)
+  string(REPEAT "]" 100000 close)
+  tuft_hostile_write(deep-nesting.tuft.json
+    "{\"format\": \"tuft-project\", \"version\": 1, \"name\": ${open}${close}}\n")
+endif()
+project_message(m deep-nesting "line 1, column 113: arrays and objects nest deeper than 64 levels")
+tuft_hostile_case(deep-nesting PROJECT ${generated}/deep-nesting.tuft.json STDERR "${m}")
+# An array of ten million numbers where the tufts go (20 MB).
+if(NOT EXISTS ${generated}/huge-array.tuft.json)
+  string(REPEAT "0," 9999999 zeros)
+  tuft_hostile_write(huge-array.tuft.json
+    "{\"format\": \"tuft-project\", \"version\": 1, \"tufts\": [${zeros}0]}\n")
+endif()
+project_message(m huge-array "tufts: 10000000 tufts, at most 100000 are allowed")
+tuft_hostile_case(huge-array PROJECT ${generated}/huge-array.tuft.json STDERR "${m}")
+# One tuft of a million control points (kMaxControlPoints is 1000; 16 MB).
+if(NOT EXISTS ${generated}/million-points.tuft.json)
+  string(REPEAT "[0.5, 0.5, 11], " 999999 points)
+  tuft_hostile_write(million-points.tuft.json
+    "{\"format\": \"tuft-project\", \"version\": 1, ${sphere_head},\n"
+    " \"tufts\": [{\"id\": 1, \"points\": [${points}[0.5, 0.5, 12]]}]}\n")
+endif()
+project_message(m million-points "tufts\\[0\\]\\.points: 1000000 control points, at most 1000 are allowed")
+tuft_hostile_case(million-points PROJECT ${generated}/million-points.tuft.json STDERR "${m}")
+# One tuft more than kMaxTufts (5 MB).
+if(NOT EXISTS ${generated}/too-many-tufts.tuft.json)
+  string(REPEAT "{\"id\": 1, \"points\": [[0, 0, 11], [0, 0, 12]]},\n" 100000 tufts)
+  tuft_hostile_write(too-many-tufts.tuft.json
+    "{\"format\": \"tuft-project\", \"version\": 1, ${sphere_head},\n"
+    " \"tufts\": [${tufts}{\"id\": 1, \"points\": [[0, 0, 11], [0, 0, 12]]}]}\n")
+endif()
+project_message(m too-many-tufts "tufts: 100001 tufts, at most 100000 are allowed")
+tuft_hostile_case(too-many-tufts PROJECT ${generated}/too-many-tufts.tuft.json STDERR "${m}")
+# Exactly kMaxControlPoints points along a zigzag climbing out of the sphere: the limit itself
+# is accepted and swept.
+if(NOT EXISTS ${generated}/points-at-limit.tuft.json)
+  set(zigzag "")
+  foreach(i RANGE 999)
+    math(EXPR x "1100 + (${i} % 7) * 10")
+    math(EXPR y "(${i} % 5) * 10")
+    math(EXPR z "${i} * 3")
+    string(APPEND zigzag "[${x}e-2, ${y}e-2, ${z}e-2]")
+    if(i LESS 999)
+      string(APPEND zigzag ", ")
+    endif()
+  endforeach()
+  tuft_hostile_write(points-at-limit.tuft.json
+    "{\"format\": \"tuft-project\", \"version\": 1, ${sphere_head},\n"
+    " \"tufts\": [{\"id\": 1, \"points\": [${zigzag}]}]}\n")
+endif()
+tuft_hostile_case(points-at-limit PROJECT ${generated}/points-at-limit.tuft.json EXPECT_EXIT 0
+  COMMANDS export STDERR "^$")
+
+# --- Limits of what a project may make -------------------------------------------------------------
+# kMaxTuftsPerFill: k = 1e6 asks for 62 million tufts around the head.
+# (The message names the fill but not the file: see docs/reliability.md, "Known gaps".)
+tuft_hostile_case(fill-too-many-tufts PROJECT ${sources}/fill-too-many-tufts.tuft.json
+  STDERR "^tuft: [^\n]*fills\\[0\\]: the fill would make 62832240 tufts around the head alone, more than the limit of 20000 per fill. lower mW\n$")
+
+# Triangles per export: sampling settings at their extremes (64 sides, 64 samples per segment,
+# 12 refinements, tolerances of 1e-9) make two short tufts ask for about 256 million triangles
+# (10 GB). This must be refused before anything that large is allocated. The program runs with
+# its address space capped at 4 GiB, so that a build without the limit fails this test with
+# "out of memory" instead of taking the machine's memory; the cap cannot be used under
+# AddressSanitizer, whose shadow memory alone is larger.
+if(NOT TUFT_SANITIZE)
+  find_program(TUFT_PRLIMIT prlimit)
+endif()
+if(TUFT_PRLIMIT)
+  set(case sweep-too-many-triangles)
+  set(dir ${work}/${case}.export)
+  set(files "${case}.tuft.json=${sources}/${case}.tuft.json|heads/sphere.obj=${sources}/heads/sphere.obj")
+  add_test(NAME hostile.${case}.export.prepare COMMAND ${CMAKE_COMMAND}
+    "-DDIR=${dir}" "-DFILES=${files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/prepare_case.cmake)
+  # tuft_add_cli_test's own script, run under the cap (the function has no room for a prefix).
+  add_test(NAME hostile.${case}.export
+    COMMAND ${TUFT_PRLIMIT} --as=4294967296 ${CMAKE_COMMAND}
+      "-DTUFT=$<TARGET_FILE:tuft>"
+      "-DARGS=export|${dir}/${case}.tuft.json|-o|${dir}/out.vtp"
+      "-DEXPECT_EXIT=2"
+      "-DEXPECT_STDERR=^tuft: [^\n]*${case}\\.tuft\\.json: .*triangles, at most [0-9]+ are allowed"
+      "-DNO_FILE=${dir}/out.vtp"
+      -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
+  add_test(NAME hostile.${case}.export.unchanged COMMAND ${CMAKE_COMMAND}
+    "-DDIR=${dir}" "-DFILES=${files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
+  set_tests_properties(hostile.${case}.export.prepare PROPERTIES
+    FIXTURES_SETUP hostile.${case}.export LABELS hostile)
+  set_tests_properties(hostile.${case}.export PROPERTIES
+    FIXTURES_REQUIRED hostile.${case}.export LABELS "cli;hostile" TIMEOUT 300)
+  set_tests_properties(hostile.${case}.export.unchanged PROPERTIES
+    FIXTURES_REQUIRED hostile.${case}.export DEPENDS hostile.${case}.export LABELS hostile)
+endif()
+
+# --- Hostile heads -----------------------------------------------------------------------------
+# Each is the project head-case.tuft.json.in (two tufts and a fill, so the generator casts rays
+# at the head) with heads/<file>.
+function(tuft_hostile_head file)
+  cmake_parse_arguments(ARG "" "EXPECT_EXIT;STDERR" "" ${ARGN})
+  string(REPLACE "." "-" case "head-${file}")
+  set(HEAD ${file})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/head-case.tuft.json.in ${generated}/${case}.tuft.json
+    @ONLY)
+  set(exit 2)
+  if(DEFINED ARG_EXPECT_EXIT)
+    set(exit ${ARG_EXPECT_EXIT})
+  endif()
+  string(REPLACE "." "\\." escaped "${file}")
+  set(stderr "${ARG_STDERR}")
+  if(exit EQUAL 2)
+    set(stderr "^tuft: [^\n]*/heads/${escaped}: ${ARG_STDERR}\n$")
+  endif()
+  tuft_hostile_case(${case} PROJECT ${generated}/${case}.tuft.json
+    FILES heads/${file}=${sources}/heads/${file} EXPECT_EXIT ${exit} STDERR "${stderr}")
+endfunction()
+
+foreach(format obj ply stl vtp)
+  tuft_hostile_head(empty.${format} STDERR "empty file")
+endforeach()
+tuft_hostile_head(garbage.obj STDERR "cannot be read as OBJ: Line longer than 262144: [^\n]*")
+tuft_hostile_head(garbage.ply STDERR "not a PLY file \\(bad header\\)")
+tuft_hostile_head(garbage.stl STDERR "not an STL file \\(neither ASCII \"solid\" nor a binary STL of the size its triangle count gives. truncated\\?\\)")
+tuft_hostile_head(garbage.vtp STDERR "cannot be read as VTP: Error parsing XML in stream at line 1, column 2, byte index 2: not well-formed \\(invalid token\\)")
+tuft_hostile_head(header-then-garbage.ply STDERR "PLY face 0 refers to vertex 1\\.21084e\\+09 of 162")
+tuft_hostile_head(truncated.obj STDERR "cannot be read as OBJ: Error reading file near line 212 while processing the 'f' command")
+tuft_hostile_head(truncated.ply STDERR "truncated PLY: the file ends inside face 125 of 320")
+tuft_hostile_head(truncated.stl STDERR "not an STL file \\(neither ASCII \"solid\" nor a binary STL of the size its triangle count gives. truncated\\?\\)")
+tuft_hostile_head(truncated.vtp STDERR "cannot be read as VTP: Error parsing XML in stream at line 12, column 980, byte index 5464: no element found")
+foreach(format obj ply vtp)
+  tuft_hostile_head(no-triangles.${format}
+    STDERR "not a triangle mesh \\(the [A-Z]+ file has no polygons\\)")
+endforeach()
+# An 84-byte binary STL that says it holds no triangles.
+tuft_hostile_head(no-triangles.stl STDERR "[^\n]*")
+foreach(format obj ply stl vtp)
+  tuft_hostile_head(nan-vertices.${format} STDERR "[^\n]*(not finite|not a finite number)")
+endforeach()
+tuft_hostile_head(huge-vertices.obj STDERR "[^\n]+")
+# Degenerate faces are skipped by the ray queries and a non-manifold head still answers them:
+# both are common in scanned and hand-edited meshes, and the hair on them is what it would be
+# without the defect. A head made of nothing but degenerate faces has no surface at all.
+tuft_hostile_head(degenerate.obj EXPECT_EXIT 0
+  STDERR "^$")
+tuft_hostile_head(non-manifold.obj EXPECT_EXIT 0 STDERR "^$")
+tuft_hostile_head(only-degenerate.obj STDERR "[^\n]*degenerate")

@@ -1,0 +1,20 @@
+# Makes the folder of one hostile case afresh before its run (tests/hostile/CMakeLists.txt):
+#   DIR       the case folder (emptied first)
+#   FILES     "name=source" pairs joined by "|": copies of the inputs, names relative to DIR
+#   SYMLINKS  "name=target" pairs joined by "|": symbolic links to make in DIR
+string(REPLACE "|" ";" files "${FILES}")
+string(REPLACE "|" ";" symlinks "${SYMLINKS}")
+file(REMOVE_RECURSE "${DIR}")
+file(MAKE_DIRECTORY "${DIR}")
+foreach(pair IN LISTS files)
+  string(REGEX REPLACE "=.*" "" name "${pair}")
+  string(REGEX REPLACE "^[^=]*=" "" source "${pair}")
+  get_filename_component(folder "${DIR}/${name}" DIRECTORY)
+  file(MAKE_DIRECTORY "${folder}")
+  configure_file("${source}" "${DIR}/${name}" COPYONLY)
+endforeach()
+foreach(pair IN LISTS symlinks)
+  string(REGEX REPLACE "=.*" "" name "${pair}")
+  string(REGEX REPLACE "^[^=]*=" "" target "${pair}")
+  file(CREATE_LINK "${target}" "${DIR}/${name}" SYMBOLIC)
+endforeach()
