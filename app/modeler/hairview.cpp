@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTimer>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -173,6 +174,9 @@ HairMesh mergeMeshes(const std::vector<const HairMesh*>& tufts) {
 } // namespace
 
 HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  QElapsedTimer made;
+  made.start();
+  startTime_ = made.msecsSinceReference();
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(320, 240);
@@ -592,8 +596,17 @@ vtkSmartPointer<vtkImageData> HairView::capture() {
 }
 
 void HairView::render() {
+  renderScheduled_ = false;
   renderer_->ResetCameraClippingRange();
   renderWindow()->Render();
+}
+
+void HairView::scheduleRender() {
+  if (renderScheduled_) return;
+  renderScheduled_ = true;
+  QTimer::singleShot(0, this, [this] {
+    if (renderScheduled_) render();
+  });
 }
 
 bool HairView::event(QEvent* event) {

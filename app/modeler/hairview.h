@@ -129,12 +129,16 @@ public:
   vtkSmartPointer<vtkImageData> capture();
   //! Renders now.
   void render();
+  //! Renders once control is back in the event loop; requests made before then are served
+  //! by that one frame (an edit that changes the hair, the selection and the panels draws
+  //! once).
+  void scheduleRender();
   //! The renderer of the scene.
   vtkRenderer* renderer() const { return renderer_; }
   //! Milliseconds from `since` (a QElapsedTimer's msecsSinceReference) to the first frame,
   //! or -1 before it.
   qint64 firstFrameTime() const { return firstFrame_; }
-  //! Sets the clock start for firstFrameTime.
+  //! Sets the clock start for firstFrameTime (by default: when the view was made).
   void setStartTime(qint64 msecsSinceReference) { startTime_ = msecsSinceReference; }
 
 signals:
@@ -192,6 +196,7 @@ private:
   bool captured_ = false;
   bool afterDoubleClick_ = false;
 
+  bool renderScheduled_ = false;
   qint64 startTime_ = 0;
   qint64 firstFrame_ = -1;
 };

@@ -207,12 +207,12 @@ void MainWindow::buildActions() {
     add(QString::fromStdString("view-" + name), views[i].second,
         QKeySequence(QString::number(i + 1)), [this, name] {
           view_->setStandardView(name);
-          view_->render();
+          view_->scheduleRender();
         });
   }
   add("reset-view", tr("&Reset View"), QKeySequence("Home"), [this] {
     view_->resetView();
-    view_->render();
+    view_->scheduleRender();
   });
   auto toggle = [&](const QString& name, const QString& text, const QKeySequence& key,
                     bool on, const std::function<void(bool)>& set) {
@@ -221,7 +221,7 @@ void MainWindow::buildActions() {
     a->setChecked(on);
     connect(a, &QAction::toggled, this, [this, set](bool value) {
       set(value);
-      view_->render();
+      view_->scheduleRender();
     });
     return a;
   };
@@ -400,8 +400,15 @@ void MainWindow::projectChanged() {
   updateCounts();
   updateTitle();
   const qint64 widgets = clock.elapsed();
-  view_->render();
-  const qint64 frame = clock.elapsed() - widgets;
+  // With --timing the frame is drawn at once, to be measured; otherwise once control is
+  // back in the event loop (with whatever else the edit changed).
+  qint64 frame = -1;
+  if (options_.timing) {
+    view_->render();
+    frame = clock.elapsed() - widgets;
+  } else {
+    view_->scheduleRender();
+  }
   if (recovery_) {
     recoveryDirty_ = true;
     burstTimer_->start();
@@ -793,7 +800,7 @@ bool MainWindow::newProject() {
   tools_->select({});
   document_->adopt(std::move(built), QString());
   view_->resetView();
-  view_->render();
+  view_->scheduleRender();
   return true;
 }
 
@@ -810,7 +817,7 @@ bool MainWindow::openProject(const QString& path) {
   tools_->select({});
   document_->adopt(std::move(built), QFileInfo(path).absoluteFilePath());
   view_->resetView();
-  view_->render();
+  view_->scheduleRender();
   statusLabel_->setText(tr("Opened %1").arg(path));
   return true;
 }
@@ -857,7 +864,7 @@ bool MainWindow::importHead(const QString& path, const QString& up, const QStrin
   }
   document_->change(tr("Import head"), std::move(built));
   view_->resetView();
-  view_->render();
+  view_->scheduleRender();
   return true;
 }
 
@@ -922,7 +929,7 @@ void MainWindow::offerRecovery() {
   }
   Recovery::remove(file);
   view_->resetView();
-  view_->render();
+  view_->scheduleRender();
   statusLabel_->setText(tr("Recovered the unsaved changes; save them to keep them"));
 }
 

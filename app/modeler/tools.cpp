@@ -73,12 +73,20 @@ void ToolController::select(const Selection& selection) {
   const bool changed = next != selection_;
   selection_ = next;
   showSelection();
+  view_->scheduleRender();
   if (changed) emit selectionChanged();
 }
 
 void ToolController::refresh() {
-  // The selection may be gone (undo of its creation, a deleted tuft).
-  select(selection_);
+  // The selection may be gone (undo of its creation, a deleted tuft). No render here: the
+  // window renders once after every change.
+  Selection next = selection_;
+  if (next.kind == Selection::Kind::Tuft && !document_->findTuft(next.id)) next = {};
+  if (next.kind == Selection::Kind::Fill && !document_->project().findFill(next.id)) next = {};
+  const bool changed = next != selection_;
+  selection_ = next;
+  showSelection();
+  if (changed) emit selectionChanged();
 }
 
 void ToolController::showSelection() {
@@ -95,7 +103,6 @@ void ToolController::showSelection() {
   }
   view_->setHighlight(highlight);
   view_->setHandles(handles, dragIndex_);
-  view_->render();
 }
 
 void ToolController::drawHint() {
@@ -138,7 +145,7 @@ void ToolController::updateDraft(const std::optional<Vec3>& hover) {
     }
   }
   view_->setDraft(draft_, points.size() >= 2 ? &preview : nullptr);
-  view_->render();
+  view_->scheduleRender();
 }
 
 void ToolController::finishDrawing() {
@@ -184,7 +191,7 @@ void ToolController::cancelDrawing() {
   draft_.clear();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
-  view_->render();
+  view_->scheduleRender();
   if (had) emit status(tr("Drawing cancelled"));
 }
 
@@ -195,7 +202,7 @@ void ToolController::snapPlane(PlaneSnap snap) {
   case PlaneSnap::Y: view_->setPlaneNormal({0, 1, 0}); break;
   case PlaneSnap::Z: view_->setPlaneNormal({0, 0, 1}); break;
   }
-  view_->render();
+  view_->scheduleRender();
 }
 
 bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
@@ -220,6 +227,7 @@ bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
   dragPlaneNormal_ = view_->towardsCamera();
   dragMoved_ = false;
   showSelection();
+  view_->scheduleRender();
   emit status(best == 0 ? tr("Moving the root over the head") :
                           tr("Moving point %1 on a plane facing the camera").arg(best + 1));
   return true;
@@ -240,13 +248,12 @@ void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButto
       tuft.points[static_cast<std::size_t>(dragIndex_)] = *target;
     }
     try {
+      // The window shows the change (and the handles through refresh) and renders.
       document_->setProject(project);
       dragMoved_ = true;
     } catch (const tuft::Error&) {
       // A position the stroke cannot take (on top of a neighbour): wait for the next one.
-      return;
     }
-    showSelection();
     return;
   }
   if (tool_ == Tool::Draw && !draft_.empty() && buttons == Qt::NoButton)
@@ -266,6 +273,7 @@ void ToolController::released(const QPoint&) {
     }
   }
   showSelection();
+  view_->scheduleRender();
   emit status(tr("Select: click a tuft to select it; drag its handles to shape it"));
 }
 

@@ -17,6 +17,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace tuft {
 
@@ -508,11 +511,32 @@ void streamTuft(const TuftArrays& from, const TuftArrays& to, std::size_t vertic
   streamCopy(to.triangleTuft, from.triangleTuft, triangles * sizeof(std::int32_t));
 }
 
+// Arrays at least this large are advised huge pages when they are allocated.
+constexpr std::size_t kHugePageBytes = std::size_t(4) << 20;
+
+// Asks the kernel to back the 2 MiB-aligned inside of a new, not yet touched allocation with
+// huge pages. A fresh array is value-initialised by resize, and on a virtual machine faulting
+// its pages in 4 KiB at a time costs more than writing them (docs/performance.md).
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data, (void)bytes;
+#endif
+}
+
 // Resizes an array whose every element is about to be overwritten. Growing past the capacity
-// drops the old content first, so that it is not copied into the new allocation; within the
-// capacity only the added tail is value-initialised.
+// drops the old content first, so that it is not copied into the new allocation, and advises
+// huge pages for a large one; within the capacity only the added tail is value-initialised.
 template <class T> void resizeForOverwrite(std::vector<T>& v, std::size_t n) {
-  if (n > v.capacity()) v.clear();
+  if (n > v.capacity()) {
+    v.clear();
+    v.reserve(n);
+    if (n * sizeof(T) >= kHugePageBytes) adviseHugePages(v.data(), n * sizeof(T));
+  }
   v.resize(n);
 }
 

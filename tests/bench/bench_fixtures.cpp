@@ -11,6 +11,7 @@
 #include <malloc.h>
 #include <map>
 #include <new>
+#include <sys/mman.h>
 #include <utility>
 
 namespace tuft::bench {
@@ -58,6 +59,12 @@ HeadMesh icosphere(int subdivisions, double radius) {
   mesh.center = Vec3(0.0);
   return mesh;
 }
+
+// Large arrays are always new pages from the kernel, given back when freed: glibc's
+// adaptive threshold would otherwise recycle freed arrays below 32 MiB without returning
+// them, and whether a "fresh" buffer needs page faults would depend on which benchmarks ran
+// before.
+const bool gFixedMmapThreshold = mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
 
 // Heap accounting for the replaced operator new/delete below.
 std::atomic<std::size_t> gHeapBytes{0};
@@ -154,6 +161,18 @@ HeadMesh splitTriangles(const HeadMesh& head) {
     out.triangles.push_back({ab, bc, ca});
   }
   return out;
+}
+
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (bytes < 2 * huge) return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data, (void)bytes;
+#endif
 }
 
 std::size_t heapBytes() { return gHeapBytes.load(); }

@@ -47,6 +47,10 @@ const HeadMesh& benchHead(std::string* source = nullptr);
 //! the triangles on the same surface.
 HeadMesh splitTriangles(const HeadMesh& head);
 
+//! madvise(MADV_HUGEPAGE) for the 2 MiB-aligned inside of [data, data + bytes) when it is at
+//! least 4 MiB, as the sweep does for its fresh arrays (Linux; nothing elsewhere).
+void adviseHugePages(void* data, std::size_t bytes);
+
 //! Bytes currently allocated through operator new, and the most since the last
 //! resetHeapPeak(). Counted by the replaced global operator new/delete of the benchmark
 //! program (VTK's own arrays use malloc and are not counted).

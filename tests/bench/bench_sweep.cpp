@@ -294,7 +294,8 @@ void Memcpy_Warm(benchmark::State& state) {
 }
 
 // The output's eight arrays copied into freshly allocated buffers of the same sizes, freed
-// after: the same allocation pattern as a sweep into a new HairMesh, with nothing computed.
+// after: the same allocation pattern as a sweep into a new HairMesh (huge pages advised for
+// the large ones, as the sweep does), with nothing computed.
 void Memcpy_Fresh(benchmark::State& state) {
   const HairMesh& m = sweptHairstyle(std::size_t(state.range(0)));
   const std::pair<const void*, std::size_t> arrays[] = {
@@ -310,6 +311,7 @@ void Memcpy_Fresh(benchmark::State& state) {
     std::unique_ptr<char[]> copies[8];
     for (int i = 0; i < 8; ++i) {
       copies[i].reset(new char[arrays[i].second]); // not zero-filled
+      adviseHugePages(copies[i].get(), arrays[i].second); // as the sweep does
       std::memcpy(copies[i].get(), arrays[i].first, arrays[i].second);
       benchmark::DoNotOptimize(copies[i].get());
     }

@@ -534,10 +534,12 @@ void ModelerTest::fillBetweenDifferentCountsIsRefused() {
 }
 
 std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
+  // Two side locks seen from the front, out and down over the ears, a fill between them
+  // around the back of the head, then the first lock made wider.
   std::vector<Project> states = {window.document()->project()};
-  const std::int32_t a = drawTuft(window, {0.6, -0.5, 0.6}, {{0, -40}, {15, -85}});
+  const std::int32_t a = drawTuft(window, {0.75, -0.25, 0.6}, {{22, 15}, {38, 80}, {40, 150}});
   states.push_back(window.document()->project());
-  const std::int32_t b = drawTuft(window, {-0.6, -0.5, 0.6}, {{0, -40}, {-15, -85}});
+  const std::int32_t b = drawTuft(window, {-0.75, -0.25, 0.6}, {{-22, 15}, {-38, 80}, {-40, 150}});
   states.push_back(window.document()->project());
   if (a == 0 || b == 0) return {};
   FillPanel* panel = window.fillPanel();
@@ -550,6 +552,7 @@ std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
   window.tuftPanel()->dControl()->slider()->setValue(75);
   states.push_back(window.document()->project());
   window.tools()->select({});
+  window.action("select")->trigger();
   return states;
 }
 
@@ -922,7 +925,8 @@ void ModelerTest::sessionMatchesBaseline() {
   window->view()->setStandardView("front");
   window->view()->render();
   QVERIFY(!scriptedSession(*window).empty());
-  window->view()->setStandardView("three-quarter");
+  // From behind: the two locks at the sides and the fill between them around the back.
+  window->view()->setStandardView("back");
   vtkSmartPointer<vtkImageData> picture = window->view()->capture();
   const QString out = QString(TUFT_TEST_OUTPUT_DIR) + "/modeler-session.png";
   tuft::vtk::writePng(picture, out.toStdString());
@@ -944,7 +948,9 @@ void ModelerTest::sessionMatchesBaseline() {
 }
 
 void ModelerTest::editOneTuftOfThousand() {
-  auto window = makeWindow();
+  MainWindowOptions options = quietOptions();
+  options.timing = true;
+  auto window = makeWindow(options);
   Document* document = window->document();
   // 1000 user tufts on a grid of directions over the upper head.
   Project project = document->project();

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 using tuft::Axis;
 using tuft::HeadMesh;
@@ -357,7 +358,7 @@ TEST(HeadSurface, MissesAreNullopt) {
   EXPECT_FALSE(surface.firstHit(Vec3(0, 0, 1.5), Vec3(1, 0, 0)));
 }
 
-TEST(HeadSurface, OpenMeshMissesThroughTheHole) {
+TEST(HeadSurface, RayThroughAHoleMisses) {
   // A box without its top face: straight up from the centre there is nothing.
   HeadMesh m = tuft::test::box();
   m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4); // the z = +1 face
@@ -444,4 +445,25 @@ TEST(HeadSurface, AgreesWithBruteForceOnRandomRays) {
     }
   }
   EXPECT_GT(hits, 3000); // the test must exercise hits, not only misses
+}
+
+TEST(HeadSurface, ConcurrentQueriesAgree) {
+  const HeadSurface surface(tuft::test::icosphere(4, 9.0, Vec3(0.0, 0.5, -0.25)));
+  std::mt19937_64 rng(99);
+  std::vector<Vec3> dirs(400);
+  for (Vec3& d : dirs) d = randomUnit(rng);
+  std::vector<double> expected;
+  for (const Vec3& d : dirs) expected.push_back(surface.scalpPoint(d)->distance);
+  std::vector<std::vector<double>> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < got.size(); ++t)
+    threads.emplace_back([&, t] {
+      for (int rep = 0; rep < 5; ++rep)
+        for (const Vec3& d : dirs) got[t].push_back(surface.scalpPoint(d)->distance);
+    });
+  for (std::thread& t : threads) t.join();
+  for (const auto& g : got) {
+    ASSERT_EQ(g.size(), 5 * dirs.size());
+    for (std::size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g[i], expected[i % dirs.size()]);
+  }
 }

@@ -520,9 +520,11 @@ TEST(ProjectSyntax, InvalidUtf8) {
   EXPECT_EQ(parseError(std::string("{\"name\": \"a\xff\"}")),
             "x.tuft.json: line 1, column 12: syntax error while parsing value - invalid string: "
             "ill-formed UTF-8 byte; last read: '\"a\\xFF'");
-  // Valid multi-byte characters stay as they are; a lone continuation byte, an overlong form
-  // and a surrogate do not.
-  EXPECT_EQ(parseError(std::string("{\"name\": \"\xc3\xa9\x01")), "PRINT");
+  // A valid multi-byte character stays as it is.
+  EXPECT_EQ(parseError(std::string("{\"name\": \"\xc3\xa9\x01")),
+            "x.tuft.json: line 1, column 13: syntax error while parsing value - invalid string: "
+            "control character U+0001 (SOH) must be escaped to \\u0001; last read: "
+            "'\"\xc3\xa9<U+0001>'");
 }
 
 TEST(ProjectSyntax, BinaryGarbageGivesATextMessage) {

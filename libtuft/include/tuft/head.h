@@ -54,7 +54,8 @@ struct SurfaceHit {
   std::uint32_t triangle = 0; //!< index of the triangle hit
 };
 
-//! Ray queries on a head, accelerated by a bounding volume hierarchy built once.
+//! Ray queries on a head, accelerated by a bounding volume hierarchy built once. The queries
+//! keep no state, so one HeadSurface may be queried from several threads at once.
 class HeadSurface {
 public:
   explicit HeadSurface(const HeadMesh& head);

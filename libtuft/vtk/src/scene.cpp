@@ -7,7 +7,7 @@
 
 namespace tuft::vtk {
 
-Scene loadScene(const std::string& projectPath, int threads) {
+Scene loadSceneUnswept(const std::string& projectPath) {
   Scene scene;
   scene.path = projectPath;
   scene.project = loadProject(projectPath);
@@ -16,12 +16,20 @@ Scene loadScene(const std::string& projectPath, int threads) {
   scene.head = loadHead(scene.project.head, folder.empty() ? "." : folder.string());
   scene.surface = std::make_unique<HeadSurface>(scene.head);
   scene.hairstyle = expandHairstyle(scene.project, *scene.surface);
+  return scene;
+}
 
+void sweepScene(Scene& scene, const SweepOptions& options) {
   const ProjectSettings& settings = scene.project.settings;
-  SweepOptions sweep = settings.sweep;
-  sweep.threads = threads;
   sweepHairstyle(hairGeometry(scene.hairstyle.tufts, settings), scene.head.center, settings.f,
-                 sweep, scene.mesh);
+                 options, scene.mesh);
+}
+
+Scene loadScene(const std::string& projectPath, int threads) {
+  Scene scene = loadSceneUnswept(projectPath);
+  SweepOptions sweep = scene.project.settings.sweep;
+  sweep.threads = threads;
+  sweepScene(scene, sweep);
   return scene;
 }
 

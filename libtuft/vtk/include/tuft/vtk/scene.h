@@ -8,6 +8,7 @@
 #include "tuft/head.h"
 #include "tuft/mesh.h"
 #include "tuft/project.h"
+#include "tuft/sweep.h"
 
 #include <memory>
 #include <string>
@@ -25,9 +26,16 @@ struct Scene {
 };
 
 //! Loads `projectPath` (loadProject), its head relative to the project's folder (loadHead),
-//! runs the fills (expandHairstyle) and sweeps every tuft with `threads` worker threads
-//! (0 = all hardware threads). Throws InvalidInput or IoError naming the file and the
-//! problem; nothing is returned half made.
+//! runs the fills (expandHairstyle) and sweeps every tuft with the project's sweep settings
+//! and `threads` worker threads (0 = all hardware threads). Throws InvalidInput or IoError
+//! naming the file and the problem; nothing is returned half made.
 Scene loadScene(const std::string& projectPath, int threads = 0);
+
+//! loadScene without the sweep: scene.mesh is left empty, so that a front end can choose
+//! other sweep options (a triangle budget, see budget.h) before sweepScene.
+Scene loadSceneUnswept(const std::string& projectPath);
+
+//! Sweeps every tuft of scene.hairstyle with `options` into scene.mesh (replacing it).
+void sweepScene(Scene& scene, const tuft::SweepOptions& options);
 
 } // namespace tuft::vtk

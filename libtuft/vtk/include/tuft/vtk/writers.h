@@ -7,12 +7,16 @@
 //!   PLY writer writes no normals: a reader recomputes them from the closed, consistently
 //!   oriented triangles;
 //! - .obj: Wavefront OBJ with normals (vn) and texture coordinates (vt);
-//! - .stl: binary STL (facet normals only, every vertex repeated per facet).
+//! - .stl: binary STL (facet normals only, every vertex repeated per facet);
+//! - .gltf (with its .bin beside it), .glb, .fbx: through Assimp, one node per tuft (see
+//!   scene_export.h and docs/interop.md).
 //! Every write is atomic: the data goes to a temporary file in the target's folder that is
 //! renamed over the target, so a failure never leaves a partial file behind.
 
+#include "tuft/head.h"
 #include "tuft/mesh.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -21,14 +25,42 @@ class vtkObject;
 
 namespace tuft::vtk {
 
-//! The extensions writeHair accepts, with the dot, lower case: ".vtp", ".ply", ".obj", ".stl".
+//! The extensions writeHair accepts, with the dot, lower case: ".vtp", ".ply", ".obj", ".stl",
+//! ".gltf", ".glb", ".fbx".
 std::vector<std::string> hairFormats();
 
-//! Writes `mesh` to `path` in the format of its extension (case-insensitive), naming the
-//! project `projectName` where the format has room for it (.vtp field data, .stl header).
-//! Throws InvalidInput for an unknown extension (listing the supported ones) or an invalid
-//! mesh, IoError when the file cannot be written; the target is then left as it was.
+//! The tuft id the head's vertices and triangles carry when it is written with the hair.
+constexpr std::int32_t kHeadTuftId = -1;
+//! The head's colour in files (the skin colour of the renderer).
+constexpr tuft::Color kHeadColor{255, 227, 204};
+
+//! What a hair file holds besides the hair.
+struct HairFileOptions {
+  std::string projectName;            //!< .vtp field data, .stl header, glTF/FBX root node name
+  const tuft::HeadMesh* head = nullptr; //!< also write this head (see writeHair)
+  std::vector<std::string> tuftNames; //!< glTF/FBX node names, one per mesh.tufts entry; empty = "tuft <id>"
+};
+
+//! Writes `mesh` to `path` in the format of its extension (case-insensitive). With
+//! options.head, the head goes into the same file: in .vtp/.ply/.obj/.stl merged into the one
+//! mesh after the hair, its points and cells carrying TuftId kHeadTuftId (Radius, ArcFraction
+//! and TCoords 0, Colors kHeadColor), so that TuftId >= 0 selects the hair again; in
+//! .gltf/.glb/.fbx as its own node "head". Throws InvalidInput for an unknown extension
+//! (listing the supported ones) or an invalid mesh or head, IoError when the file cannot be
+//! written; the target is then left as it was.
+void writeHair(const tuft::HairMesh& mesh, const std::string& path,
+               const HairFileOptions& options);
+
+//! writeHair with the project's name only.
 void writeHair(const tuft::HairMesh& mesh, const std::string& path, const std::string& projectName);
+
+//! The head in the hair mesh layout: one range with id kHeadTuftId and colour kHeadColor,
+//! float positions, area-weighted unit normals ((0, 0, 1) where a vertex touches no triangle
+//! with an area), texture coordinates, radius and arc fraction 0. Validates the head first.
+tuft::HairMesh headAsHairMesh(const tuft::HeadMesh& head);
+
+//! `hair` followed by `part` (vertex indices of `part` shifted), ranges and all.
+tuft::HairMesh appendMesh(const tuft::HairMesh& hair, const tuft::HairMesh& part);
 
 //! Runs `write(temporaryPath)` to produce the file, then renames the temporary file over
 //! `path`. The temporary file lies in the folder of `path` (so the rename is atomic) and gets
