@@ -3,7 +3,7 @@ PRESET ?= default
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 
-.PHONY: all setup configure build run test bench asan clean
+.PHONY: all setup configure build sanitize-build run test bench asan fuzz memcheck clean
 
 all: build
 
@@ -21,14 +21,34 @@ build: configure
 run: build
 	@$(BUILD)/run-sample.sh
 
-test: build
+# The default tree's ctest includes sanitize.suite, the tests of the sanitizer tree (preset
+# asan, docs/reliability.md): its part for them is built here, with the build's output in view.
+test: build sanitize-build
 	@ctest --preset $(PRESET) -j $(JOBS)
+
+sanitize-build: setup
+ifeq ($(PRESET),default)
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset sanitize -j $(JOBS)
+endif
 
 bench: build
 	@cmake --build --preset $(PRESET) --target bench
 
 asan:
 	@$(MAKE) --no-print-directory test PRESET=asan
+
+# Fuzzes each loader for FUZZ_SECONDS (docs/reliability.md, "Fuzzing").
+FUZZ_SECONDS ?= 300
+fuzz: setup
+	@cmake --preset fuzz -DTUFT_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@ctest --preset fuzz -R '^fuzz\.run\.' -j $(JOBS)
+
+# Every CLI command on every sample under valgrind's memcheck (docs/reliability.md).
+memcheck: configure
+	@cmake --build --preset default --target tuft -j $(JOBS)
+	@ctest --preset memcheck -j $(JOBS)
 
 clean:
 	rm -rf build

@@ -3,6 +3,7 @@
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/project.h"
+#include "tuft/vtk/budget.h"
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
 #include "tuft/vtk/scene.h"
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace tuft::cli {
@@ -67,6 +69,34 @@ void parseSize(const std::string& text, const std::string& what, int& width, int
   }
 }
 
+namespace {
+
+// The sweep options of an export: the project's, or what fits the budget and the overrides.
+// Says what it chose whenever the user asked for anything but the project's settings.
+SweepOptions exportSweep(const vtk::Scene& scene, const ExportOptions& options) {
+  SweepOptions base = scene.project.settings.sweep;
+  base.threads = options.threads;
+  if (options.maxTriangles == 0 && options.sides == 0 && options.samples == 0) return base;
+  vtk::TriangleBudget budget;
+  budget.maxTriangles = options.maxTriangles;
+  if (options.sides != 0) budget.sides = options.sides;
+  if (options.samples != 0) budget.samplesPerSegment = options.samples;
+  const ProjectSettings& settings = scene.project.settings;
+  const vtk::BudgetChoice choice =
+      vtk::fitTriangleBudget(hairGeometry(scene.hairstyle.tufts, settings), scene.head.center,
+                             settings.f, base, budget);
+  std::cout << "sweep: " << vtk::describeSweep(choice.sweep) << ": " << choice.triangles
+            << " triangles";
+  if (options.maxTriangles != 0) {
+    std::cout << " (" << formatNumber(100.0 * double(choice.triangles) / double(options.maxTriangles), 3)
+              << "% of --max-triangles " << options.maxTriangles << ")";
+  }
+  std::cout << "\n";
+  return choice.sweep;
+}
+
+} // namespace
+
 ExitStatus runExport(const ExportOptions& options) {
   // Check what costs nothing before sweeping the whole hairstyle.
   const std::vector<std::string> formats = vtk::hairFormats();
@@ -77,11 +107,30 @@ ExitStatus runExport(const ExportOptions& options) {
                        "\"; supported: " + list);
   }
   checkOutputFolder(options.output);
-  const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
-  vtk::writeHair(scene.mesh, options.output, scene.project.name);
+  vtk::Scene scene = vtk::loadSceneUnswept(options.project);
+  vtk::sweepScene(scene, exportSweep(scene, options));
+  if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
+    // The budget's counts come from the sweep's own sampling; this would be a defect.
+    throw Error("the sweep made " + std::to_string(scene.mesh.triangleCount()) +
+                " triangles, over --max-triangles " + std::to_string(options.maxTriangles));
+  }
+
+  vtk::HairFileOptions file;
+  file.projectName = scene.project.name;
+  if (options.withHead) file.head = &scene.head;
+  std::map<std::int32_t, std::string> names;
+  for (const Tuft& tuft : scene.hairstyle.tufts) names[tuft.id] = tuft.name;
+  for (const TuftRange& range : scene.mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
+  vtk::writeHair(scene.mesh, options.output, file);
+
   std::cout << "wrote " << options.output << ": " << scene.hairstyle.tufts.size() << " tufts, "
             << scene.mesh.vertexCount() << " points, " << scene.mesh.triangleCount()
-            << " triangles\n";
+            << " triangles";
+  if (options.withHead) {
+    std::cout << ", and the head: " << scene.head.vertices.size() << " points, "
+              << scene.head.triangles.size() << " triangles";
+  }
+  std::cout << "\n";
   return 0;
 }
 
@@ -144,7 +193,9 @@ ExitStatus runInfo(const InfoOptions& options) {
     out["head"] = {{"builtin", project.head.builtin},
                    {"path", project.head.path},
                    {"name", scene.head.name},
-                   {"center", {scene.head.center.x, scene.head.center.y, scene.head.center.z}}};
+                   {"center", {scene.head.center.x, scene.head.center.y, scene.head.center.z}},
+                   {"points", scene.head.vertices.size()},
+                   {"triangles", scene.head.triangles.size()}};
     out["userTufts"] = project.tufts.size();
     nlohmann::ordered_json fills = nlohmann::ordered_json::array();
     for (const FillSummary& fill : scene.hairstyle.fills) {
@@ -165,6 +216,12 @@ ExitStatus runInfo(const InfoOptions& options) {
       out["bounds"] = {{"min", {bounds.min.x, bounds.min.y, bounds.min.z}},
                        {"max", {bounds.max.x, bounds.max.y, bounds.max.z}}};
     }
+    // A tuft of R rings of M sides has R M + 2 points: what an exporter or a budget counts with.
+    const int sides = project.settings.sweep.sides;
+    std::size_t rings = 0;
+    for (const TuftRange& range : scene.mesh.tufts) rings += (range.vertexCount - 2) / sides;
+    out["sides"] = sides;
+    out["rings"] = rings;
     std::cout << out.dump(2) << "\n";
     return 0;
   }

@@ -4,6 +4,7 @@
 //! struct. They throw tuft::InvalidInput for bad input and tuft::IoError for failures outside
 //! the input; main() turns those into one line on stderr and an exit status.
 
+#include <cstddef>
 #include <string>
 
 namespace tuft::cli {
@@ -12,11 +13,16 @@ namespace tuft::cli {
 //! baseline (or there is no baseline).
 using ExitStatus = int;
 
-//! `tuft export PROJECT -o OUT.vtp|.ply|.obj|.stl`
+//! `tuft export PROJECT -o OUT.vtp|.ply|.obj|.stl|.gltf|.glb|.fbx [--max-triangles N]
+//! [--sides M] [--samples K] [--with-head]`
 struct ExportOptions {
-  std::string project; //!< project file
-  std::string output;  //!< mesh file; its extension picks the format
-  int threads = 0;     //!< sweep threads, 0 = all
+  std::string project;          //!< project file
+  std::string output;           //!< mesh file; its extension picks the format
+  std::size_t maxTriangles = 0; //!< fit the sweep into this many triangles; 0 = no budget
+  int sides = 0;                //!< ring sides (3..64); 0 = the project's or the budget's choice
+  int samples = 0;              //!< uniform sampling, K samples per Bezier segment (1..64); 0 = not fixed
+  bool withHead = false;        //!< write the head too
+  int threads = 0;              //!< sweep threads, 0 = all
 };
 ExitStatus runExport(const ExportOptions& options);
 

@@ -40,8 +40,27 @@ int main(int argc, char** argv) {
       app.add_subcommand("export", "sweep the hairstyle and write it as a mesh file");
   exportCommand->add_option("PROJECT", exportOptions.project, "project file (*.tuft.json)")
       ->required();
-  exportCommand->add_option("-o,--output", exportOptions.output, "OUT.vtp, .ply, .obj or .stl")
+  exportCommand
+      ->add_option("-o,--output", exportOptions.output,
+                   "OUT.vtp, .ply, .obj, .stl, .gltf (with its .bin), .glb or .fbx")
       ->required();
+  exportCommand
+      ->add_option("--max-triangles", exportOptions.maxTriangles,
+                   "fit the hair into N triangles: chooses the ring sides and the sampling, and "
+                   "prints the choice")
+      ->check(CLI::PositiveNumber);
+  exportCommand
+      ->add_option("--sides", exportOptions.sides,
+                   "ring sides of every tuft, 3..64 (instead of the project's or the budget's)")
+      ->check(CLI::Range(3, 64));
+  exportCommand
+      ->add_option("--samples", exportOptions.samples,
+                   "uniform sampling: K samples per Bezier segment of each stroke and no adaptive "
+                   "refinement, 1..64 (a tuft of n control points gets K n - 1 rings)")
+      ->check(CLI::Range(1, 64));
+  exportCommand->add_flag("--with-head", exportOptions.withHead,
+                          "write the head too (its own node in .gltf/.glb/.fbx, TuftId -1 in "
+                          "the others)");
 
   tuft::cli::RenderCommandOptions renderOptions;
   CLI::App* renderCommand =

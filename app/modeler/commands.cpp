@@ -32,11 +32,17 @@ void ProjectCommand::apply(const tuft::Project& project) {
   }
 }
 
-void ProjectCommand::undo() { apply(before_); }
+void ProjectCommand::undo() {
+  apply(before_);
+}
 
-void ProjectCommand::redo() { apply(after_); }
+void ProjectCommand::redo() {
+  apply(after_);
+}
 
-int ProjectCommand::id() const { return mergeKey_.isEmpty() ? -1 : kMergeableId; }
+int ProjectCommand::id() const {
+  return mergeKey_.isEmpty() ? -1 : kMergeableId;
+}
 
 bool ProjectCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = dynamic_cast<const ProjectCommand*>(other);

@@ -19,8 +19,8 @@ class ProjectCommand : public QUndoCommand {
 public:
   //! `mergeKey`: a following command with the same non-empty key merges into this one (the
   //! steps of one slider drag become one undo step).
-  ProjectCommand(Document* document, const QString& text, tuft::Project before,
-                 tuft::Project after, QString mergeKey);
+  ProjectCommand(Document* document, const QString& text, tuft::Project before, tuft::Project after,
+                 QString mergeKey);
 
   void undo() override;
   void redo() override;

@@ -69,8 +69,8 @@ bool sameGeometry(const SweptTuft& cached, const TuftGeometry& g, std::size_t ha
 bool sameSweepContext(const DocumentState& a, const Project& project, const HeadData& head) {
   const ProjectSettings& s = a.project.settings;
   const ProjectSettings& t = project.settings;
-  return a.head->mesh.center == head.mesh.center && s.f == t.f &&
-         s.sweep.sides == t.sweep.sides && s.sweep.maxAngleDegrees == t.sweep.maxAngleDegrees &&
+  return a.head->mesh.center == head.mesh.center && s.f == t.f && s.sweep.sides == t.sweep.sides &&
+         s.sweep.maxAngleDegrees == t.sweep.maxAngleDegrees &&
          s.sweep.radiusTolerance == t.sweep.radiusTolerance &&
          s.sweep.minSamplesPerSegment == t.sweep.minSamplesPerSegment &&
          s.sweep.maxDepth == t.sweep.maxDepth;
@@ -143,8 +143,7 @@ void appendTuft(const HairMesh& piece, std::int32_t id, const Color& color, Hair
   out.normals.insert(out.normals.end(), piece.normals.begin(), piece.normals.end());
   out.texCoords.insert(out.texCoords.end(), piece.texCoords.begin(), piece.texCoords.end());
   out.radius.insert(out.radius.end(), piece.radius.begin(), piece.radius.end());
-  out.arcFraction.insert(out.arcFraction.end(), piece.arcFraction.begin(),
-                         piece.arcFraction.end());
+  out.arcFraction.insert(out.arcFraction.end(), piece.arcFraction.begin(), piece.arcFraction.end());
   out.vertexTuft.insert(out.vertexTuft.end(), piece.positions.size(), id);
   const std::size_t firstIndex = out.triangles.size();
   out.triangles.resize(firstIndex + piece.triangles.size());
@@ -171,8 +170,7 @@ std::string projectFolder(const QString& path) {
 }
 
 Document::Document(QObject* parent)
-    : QObject(parent), hairData_(vtkSmartPointer<vtkPolyData>::New()),
-      undo_(new QUndoStack(this)) {
+    : QObject(parent), hairData_(vtkSmartPointer<vtkPolyData>::New()), undo_(new QUndoStack(this)) {
   state_ = std::make_unique<DocumentState>();
   // A document always has a head; an empty placeholder until the first adopt.
   auto none = std::make_shared<HeadData>();
@@ -181,7 +179,12 @@ Document::Document(QObject* parent)
   state_->polyData = vtkSmartPointer<vtkPolyData>::New();
 }
 
-Document::~Document() = default;
+Document::~Document() {
+  // The stack announces its last clean state while it goes; nobody may look at a document
+  // that is half gone.
+  undo_->blockSignals(true);
+  delete undo_;
+}
 
 const Tuft* Document::findTuft(std::int32_t id) const {
   for (const Tuft& t : state_->hairstyle.tufts)
@@ -215,7 +218,9 @@ const HairMesh* Document::tuftMesh(std::int32_t id) const {
   return nullptr;
 }
 
-bool Document::isModified() const { return !undo_->isClean(); }
+bool Document::isModified() const {
+  return !undo_->isClean();
+}
 
 Project Document::emptyProject() {
   Project project;
@@ -262,7 +267,8 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   std::size_t next = project.tufts.size();
   for (const FillSummary& fill : state->hairstyle.fills) {
     const std::size_t count = static_cast<std::size_t>(fill.around + fill.crown + fill.neck);
-    for (std::size_t i = 0; i < count && next < tufts.size(); ++i) state->owner[next++] = fill.fillId;
+    for (std::size_t i = 0; i < count && next < tufts.size(); ++i)
+      state->owner[next++] = fill.fillId;
   }
 
   // Swept tufts of the previous state, by geometry: ids of generated tufts shift whenever a

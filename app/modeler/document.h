@@ -38,34 +38,34 @@ struct HeadData {
 
 //! One swept tuft, cached by its geometry (the id and colour are applied when merging).
 struct SweptTuft {
-  std::vector<tuft::Vec3> controlPoints; //!< S_1..S_n
-  double maxDiameter = 0;                //!< D
-  double peak = 0;                       //!< p'
+  std::vector<tuft::Vec3> controlPoints;                   //!< S_1..S_n
+  double maxDiameter = 0;                                  //!< D
+  double peak = 0;                                         //!< p'
   tuft::ProfileShape profile = tuft::ProfileShape::Smooth; //!< profile
-  std::size_t hash = 0;                  //!< of the four fields above
-  tuft::HairMesh mesh;                   //!< its sweep, alone
+  std::size_t hash = 0;                                    //!< of the four fields above
+  tuft::HairMesh mesh;                                     //!< its sweep, alone
 };
 
 //! Timings of the last rebuild, in milliseconds.
 struct RebuildTiming {
-  double expand = 0; //!< running the fills
-  double sweep = 0;  //!< sweeping the tufts not in the cache
-  double merge = 0;  //!< merging the tufts into one mesh
-  double convert = 0;//!< converting the mesh to vtkPolyData
-  int swept = 0;     //!< tufts swept
-  int reused = 0;    //!< tufts taken from the cache
+  double expand = 0;  //!< running the fills
+  double sweep = 0;   //!< sweeping the tufts not in the cache
+  double merge = 0;   //!< merging the tufts into one mesh
+  double convert = 0; //!< converting the mesh to vtkPolyData
+  int swept = 0;      //!< tufts swept
+  int reused = 0;     //!< tufts taken from the cache
 };
 
 //! Everything a project makes, built off the GUI thread when it takes long.
 struct DocumentState {
-  tuft::Project project;                             //!< head paths absolute
-  std::shared_ptr<const HeadData> head;              //!< its head
-  tuft::Hairstyle hairstyle;                         //!< user tufts then generated ones
-  std::vector<std::int32_t> owner;                   //!< per hairstyle tuft: its fill id, 0 = user tuft
-  std::vector<std::shared_ptr<const SweptTuft>> swept; //!< per hairstyle tuft
-  tuft::HairMesh mesh;                               //!< the merged hair
-  vtkSmartPointer<vtkPolyData> polyData;             //!< `mesh` with its colours
-  RebuildTiming timing;                              //!< how long the build took
+  tuft::Project project;                //!< head paths absolute
+  std::shared_ptr<const HeadData> head; //!< its head
+  tuft::Hairstyle hairstyle;            //!< user tufts then generated ones
+  std::vector<std::int32_t> owner;      //!< per hairstyle tuft: its fill id, 0 = user tuft
+  std::vector<std::shared_ptr<const SweptTuft>> swept;      //!< per hairstyle tuft
+  tuft::HairMesh mesh;                                      //!< the merged hair
+  vtkSmartPointer<vtkPolyData> polyData;                    //!< `mesh` with its colours
+  RebuildTiming timing;                                     //!< how long the build took
   std::vector<std::shared_ptr<const HeadData>> recentHeads; //!< heads kept for undo, newest first
 };
 

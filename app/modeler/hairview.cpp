@@ -62,8 +62,7 @@ constexpr std::array<double, 3> kBackgroundBottom{0.84, 0.86, 0.89};
 class CameraStyle : public vtkInteractorStyleTrackballCamera {
 public:
   static CameraStyle* New();
-  vtkTypeMacro(CameraStyle, vtkInteractorStyleTrackballCamera)
-  void OnChar() override {}
+  vtkTypeMacro(CameraStyle, vtkInteractorStyleTrackballCamera) void OnChar() override {}
   void OnKeyPress() override {}
   void OnKeyRelease() override {}
 };
@@ -81,8 +80,7 @@ std::optional<ViewDirection> viewDirection(const std::string& view) {
   if (view == "left") return ViewDirection{{1, 0, 0}, {0, 0, 1}};
   if (view == "right") return ViewDirection{{-1, 0, 0}, {0, 0, 1}};
   if (view == "top") return ViewDirection{{0, 0, 1}, {0, 1, 0}};
-  if (view == "three-quarter")
-    return ViewDirection{{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
+  if (view == "three-quarter") return ViewDirection{{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
   return std::nullopt;
 }
 
@@ -239,9 +237,6 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   highlightActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kHighlightColor);
   highlightActor_->PickableOff();
   highlightActor_->GetProperty()->SetAmbient(0.35);
-  // Drawn over the same triangles of the hair actor: pulled towards the viewer.
-  static_cast<vtkPolyDataMapper*>(highlightActor_->GetMapper())
-      ->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -40);
   renderer_->AddActor(highlightActor_);
 
   previewActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kPreviewColor);
@@ -351,7 +346,7 @@ void HairView::setHead(vtkPolyData* head) {
   const double* b = headData_->GetBounds();
   const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
                                     (b[5] - b[4]) * (b[5] - b[4]));
-  handleRadius_ = std::max(1e-6, 0.008 * diagonal);
+  handleRadius_ = std::max(1e-6, 0.005 * diagonal);
   static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetScaleFactor(handleRadius_);
   static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())->SetScaleFactor(handleRadius_);
 }
@@ -363,7 +358,9 @@ void HairView::setHair(vtkPolyData* hair) {
   hairChanged();
 }
 
-void HairView::hairChanged() { hairLocatorStale_ = true; }
+void HairView::hairChanged() {
+  hairLocatorStale_ = true;
+}
 
 void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
   auto* mapper = static_cast<vtkPolyDataMapper*>(highlightActor_->GetMapper());
@@ -371,14 +368,24 @@ void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
     mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
     return;
   }
-  mapper->SetInputData(tuft::vtk::hairToPolyData(mergeMeshes(tufts), ""));
+  // Pushed out along the normals by a few percent of each tuft's radius: drawn on the very
+  // triangles of the hair it would fight with them for the depth buffer.
+  HairMesh merged = mergeMeshes(tufts);
+  float largest = 0;
+  for (float r : merged.radius) largest = std::max(largest, r);
+  const float lift = 0.04f * largest;
+  for (std::size_t i = 0; i < merged.positions.size(); ++i)
+    merged.positions[i] += merged.normals[i] * lift;
+  mapper->SetInputData(tuft::vtk::hairToPolyData(merged, ""));
 }
 
 void HairView::setHandles(const std::vector<Vec3>& points, int active) {
   std::vector<std::array<unsigned char, 3>> colors(points.size(), kPointHandle);
   if (!colors.empty()) colors.front() = kRootHandle;
-  if (active >= 0 && static_cast<std::size_t>(active) < colors.size()) colors[active] = kActiveHandle;
-  static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetInputData(pointsData(points, colors));
+  if (active >= 0 && static_cast<std::size_t>(active) < colors.size())
+    colors[active] = kActiveHandle;
+  static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())
+      ->SetInputData(pointsData(points, colors));
   static_cast<vtkPolyDataMapper*>(polygonActor_->GetMapper())->SetInputData(polylineData(points));
   updateVisibility();
 }
@@ -388,8 +395,7 @@ void HairView::setDraft(const std::vector<Vec3>& points, const HairMesh* preview
   if (!colors.empty()) colors.front() = kRootHandle;
   static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())
       ->SetInputData(pointsData(points, colors));
-  static_cast<vtkPolyDataMapper*>(draftLineActor_->GetMapper())
-      ->SetInputData(polylineData(points));
+  static_cast<vtkPolyDataMapper*>(draftLineActor_->GetMapper())->SetInputData(polylineData(points));
   auto* mapper = static_cast<vtkPolyDataMapper*>(previewActor_->GetMapper());
   if (preview && preview->triangleCount() > 0)
     mapper->SetInputData(tuft::vtk::hairToPolyData(*preview, ""));
@@ -420,7 +426,9 @@ void HairView::hidePlane() {
   updateVisibility();
 }
 
-Vec3 HairView::planeNormal() const { return planeNormal_; }
+Vec3 HairView::planeNormal() const {
+  return planeNormal_;
+}
 
 void HairView::setPlaneNormal(const Vec3& normal) {
   if (glm::length(normal) == 0) return;
@@ -495,7 +503,8 @@ void HairView::setStandardView(const std::string& view) {
     const double* b = shown->GetBounds();
     for (int axis = 0; axis < 3; ++axis) {
       bounds[2 * axis] = any ? std::min(bounds[2 * axis], b[2 * axis]) : b[2 * axis];
-      bounds[2 * axis + 1] = any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];
+      bounds[2 * axis + 1] =
+          any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];
     }
     any = true;
   }
@@ -513,7 +522,9 @@ void HairView::setStandardView(const std::string& view) {
   renderer_->ResetCameraClippingRange();
 }
 
-void HairView::resetView() { setStandardView("three-quarter"); }
+void HairView::resetView() {
+  setStandardView("three-quarter");
+}
 
 Ray HairView::ray(const QPoint& position) const {
   const double ratio = devicePixelRatioF();

@@ -13,8 +13,8 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
-#include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImageData.h>
+#include <vtkImplicitPlaneRepresentation.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>

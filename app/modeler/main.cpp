@@ -6,14 +6,19 @@
 
 #include "tuft/vtk/head_io.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QPixmap>
+#include <QScreen>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include <QVTKOpenGLNativeWidget.h>
+
+#include <cstdio>
 
 int main(int argc, char* argv[]) {
   QElapsedTimer clock;
@@ -37,9 +42,27 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption quitAfterFirstFrame(
       "quit-after-first-frame", "Quit once the first frame is drawn (with --timing: a start-up "
                                 "benchmark).");
+  const QCommandLineOption screenshot(
+      "screenshot", "Save a picture of the whole window to FILE once it is drawn, then quit.",
+      "FILE");
+  const QCommandLineOption select("select",
+                                  "Select the tuft ID (or the fill ID with --select-fill).", "ID");
+  const QCommandLineOption selectFill("select-fill", "Select the fill ID.", "ID");
+  const QCommandLineOption view("view",
+                                "Start in the standard view NAME (front, back, left, "
+                                "right, top, three-quarter).",
+                                "NAME");
+  const QCommandLineOption toon("toon", "Start with toon shading.");
+  const QCommandLineOption draw("draw", "Start with the draw tool.");
   parser.addOption(timing);
   parser.addOption(noRecovery);
   parser.addOption(quitAfterFirstFrame);
+  parser.addOption(screenshot);
+  parser.addOption(select);
+  parser.addOption(selectFill);
+  parser.addOption(view);
+  parser.addOption(toon);
+  parser.addOption(draw);
   parser.process(app);
 
   tuft::modeler::MainWindowOptions options;
@@ -47,6 +70,25 @@ int main(int argc, char* argv[]) {
   options.autosave = !parser.isSet(noRecovery);
   tuft::modeler::MainWindow window(options);
   window.view()->setStartTime(clock.msecsSinceReference());
+
+  // Connected before the project is opened: its first frame may come at once.
+  if (parser.isSet(screenshot)) {
+    const QString file = parser.value(screenshot);
+    QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &window, [&window, file] {
+      // Half a second for the panels to settle, then the window as the X server shows it:
+      // the 3D view included, which a widget grab can miss.
+      QTimer::singleShot(500, &window, [&window, file] {
+        const QPixmap picture = window.screen()->grabWindow(window.winId());
+        const bool saved = picture.save(file, "PNG");
+        std::fprintf(stderr, saved ? "tuft-modeler: wrote %s\n" : "tuft-modeler: cannot write %s\n",
+                     qPrintable(file));
+        QApplication::exit(saved ? 0 : 1);
+      });
+    });
+  } else if (parser.isSet(quitAfterFirstFrame)) {
+    QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &app,
+                     [] { QTimer::singleShot(0, qApp, &QApplication::quit); });
+  }
 
   const QStringList arguments = parser.positionalArguments();
   bool opened = false;
@@ -58,11 +100,17 @@ int main(int argc, char* argv[]) {
     if (QFileInfo::exists(sample)) opened = window.openProject(sample);
   }
   if (!opened) window.newProject();
+  if (parser.isSet(view)) window.view()->setStandardView(parser.value(view).toStdString());
+  if (parser.isSet(toon)) window.action("toon")->setChecked(true);
+  if (parser.isSet(draw)) window.action("draw")->trigger();
+  if (parser.isSet(select))
+    window.tools()->select({tuft::modeler::Selection::Kind::Tuft, parser.value(select).toInt()});
+  if (parser.isSet(selectFill))
+    window.tools()->select(
+        {tuft::modeler::Selection::Kind::Fill, parser.value(selectFill).toInt()});
   window.show();
-  if (parser.isSet(quitAfterFirstFrame)) {
-    QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &app,
-                     [] { QTimer::singleShot(0, qApp, &QApplication::quit); });
-  } else if (options.autosave) {
+  const bool scripted = parser.isSet(screenshot) || parser.isSet(quitAfterFirstFrame);
+  if (options.autosave && !scripted) {
     // After the window is up, so that the question has a parent to sit on.
     QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
   }

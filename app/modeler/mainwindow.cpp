@@ -72,8 +72,8 @@ QString fillLabel(const Project& project, const Fill& fill) {
     const Tuft* t = project.findTuft(id);
     return t ? tuftLabel(*t) : QObject::tr("missing %1").arg(id);
   };
-  const QString title = fill.name.empty() ? QObject::tr("Fill %1").arg(fill.id)
-                                          : QString::fromStdString(fill.name);
+  const QString title =
+      fill.name.empty() ? QObject::tr("Fill %1").arg(fill.id) : QString::fromStdString(fill.name);
   if (fill.start == fill.end) return QObject::tr("%1: around %2").arg(title, name(fill.start));
   return QObject::tr("%1: %2 to %3").arg(title, name(fill.start), name(fill.end));
 }
@@ -138,6 +138,12 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 MainWindow::~MainWindow() {
   // A clean exit leaves no recovery file behind.
   if (recovery_) recovery_->discard();
+  // The document and the tools go with the window's children, after the window's own parts:
+  // none of their last signals may reach it.
+  disconnect(document_, nullptr, this, nullptr);
+  disconnect(document_->undoStack(), nullptr, this, nullptr);
+  disconnect(tools_, nullptr, this, nullptr);
+  disconnect(document_->undoStack(), nullptr, nullptr, nullptr);
 }
 
 QAction* MainWindow::action(const QString& name) const {
@@ -146,7 +152,9 @@ QAction* MainWindow::action(const QString& name) const {
   return nullptr;
 }
 
-QString MainWindow::statusText() const { return statusLabel_->text(); }
+QString MainWindow::statusText() const {
+  return statusLabel_->text();
+}
 
 void MainWindow::buildActions() {
   auto add = [this](const QString& name, const QString& text, const QKeySequence& key,
@@ -181,13 +189,14 @@ void MainWindow::buildActions() {
   add("delete", tr("&Delete"), QKeySequence::Delete, [this] { deleteSelection(); });
   add("duplicate", tr("D&uplicate"), QKeySequence("Ctrl+D"), [this] { duplicateSelection(); });
   add("mirror", tr("&Mirror"), QKeySequence("M"), [this] { mirrorSelection(); });
-  add("select-none", tr("Select &None"), QKeySequence("Ctrl+Shift+A"), [this] { tools_->select({}); });
+  add("select-none", tr("Select &None"), QKeySequence("Ctrl+Shift+A"),
+      [this] { tools_->select({}); });
 
   auto* toolGroup = new QActionGroup(this);
   QAction* select = add("select", tr("&Select Tool"), QKeySequence("S"),
                         [this] { tools_->setTool(Tool::Select); });
-  QAction* draw = add("draw", tr("&Draw Tool"), QKeySequence("D"),
-                      [this] { tools_->setTool(Tool::Draw); });
+  QAction* draw =
+      add("draw", tr("&Draw Tool"), QKeySequence("D"), [this] { tools_->setTool(Tool::Draw); });
   for (QAction* a : {select, draw}) {
     a->setCheckable(true);
     toolGroup->addAction(a);
@@ -200,8 +209,8 @@ void MainWindow::buildActions() {
   add("bake-all", tr("Bake &All Fills"), QKeySequence(), [this] { bakeAllFills(); });
 
   const std::vector<std::pair<std::string, QString>> views = {
-      {"front", tr("&Front")}, {"back", tr("&Back")},  {"left", tr("&Left")},
-      {"right", tr("&Right")}, {"top", tr("&Top")},    {"three-quarter", tr("Three-&Quarter")}};
+      {"front", tr("&Front")}, {"back", tr("&Back")}, {"left", tr("&Left")},
+      {"right", tr("&Right")}, {"top", tr("&Top")},   {"three-quarter", tr("Three-&Quarter")}};
   for (std::size_t i = 0; i < views.size(); ++i) {
     const std::string name = views[i].first;
     add(QString::fromStdString("view-" + name), views[i].second,
@@ -214,8 +223,8 @@ void MainWindow::buildActions() {
     view_->resetView();
     view_->scheduleRender();
   });
-  auto toggle = [&](const QString& name, const QString& text, const QKeySequence& key,
-                    bool on, const std::function<void(bool)>& set) {
+  auto toggle = [&](const QString& name, const QString& text, const QKeySequence& key, bool on,
+                    const std::function<void(bool)>& set) {
     QAction* a = add(name, text, key, {});
     a->setCheckable(true);
     a->setChecked(on);
@@ -283,11 +292,18 @@ void MainWindow::buildMenus() {
   bar->addAction(action("undo"));
   bar->addAction(action("redo"));
   bar->addSeparator();
-  for (const char* name : {"view-front", "view-back", "view-left", "view-right", "view-top",
-                           "view-three-quarter"})
+  for (const char* name :
+       {"view-front", "view-back", "view-left", "view-right", "view-top", "view-three-quarter"})
     bar->addAction(action(name));
   bar->addSeparator();
   bar->addAction(action("toon"));
+
+  // The draw tool's settings on a row of their own.
+  addToolBarBreak();
+  QToolBar* drawBar = addToolBar(tr("Drawing"));
+  drawBar->setObjectName("drawToolbar");
+  drawBar->setMovable(false);
+  drawBar->addWidget(defaultsPanel_);
 }
 
 void MainWindow::buildDocks() {
@@ -308,7 +324,6 @@ void MainWindow::buildDocks() {
 
   auto* panels = new QWidget;
   auto* column = new QVBoxLayout(panels);
-  column->addWidget(defaultsPanel_);
   column->addWidget(tuftPanel_);
   column->addWidget(fillPanel_);
   column->addStretch(1);
@@ -334,12 +349,10 @@ void MainWindow::buildDocks() {
     view_->setFocus();
   });
 
-  connect(tuftPanel_, &TuftPanel::dChanged, this, [this](int d) {
-    editSelectedTuft(tr("Change d"), "d", [d](Tuft& t) { t.d = d; });
-  });
-  connect(tuftPanel_, &TuftPanel::pChanged, this, [this](int p) {
-    editSelectedTuft(tr("Change p"), "p", [p](Tuft& t) { t.p = p; });
-  });
+  connect(tuftPanel_, &TuftPanel::dChanged, this,
+          [this](int d) { editSelectedTuft(tr("Change d"), "d", [d](Tuft& t) { t.d = d; }); });
+  connect(tuftPanel_, &TuftPanel::pChanged, this,
+          [this](int p) { editSelectedTuft(tr("Change p"), "p", [p](Tuft& t) { t.p = p; }); });
   connect(tuftPanel_, &TuftPanel::profileChanged, this, [this](ProfileShape profile) {
     editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) { t.profile = profile; });
   });
@@ -366,9 +379,8 @@ void MainWindow::buildDocks() {
 
 void MainWindow::connectDocument() {
   connect(document_, &Document::projectChanged, this, &MainWindow::projectChanged);
-  connect(document_, &Document::headChanged, this, [this] {
-    view_->setHead(document_->head().polyData);
-  });
+  connect(document_, &Document::headChanged, this,
+          [this] { view_->setHead(document_->head().polyData); });
   connect(document_, &Document::pathChanged, this, [this] {
     updateTitle();
     if (!document_->path().isEmpty()) addRecent(document_->path());
@@ -380,9 +392,8 @@ void MainWindow::connectDocument() {
   connect(tools_, &ToolController::selectionChanged, this, &MainWindow::selectionChanged);
   connect(tools_, &ToolController::failed, this,
           [this](const QString& message) { reportError(tr("Edit"), message); });
-  connect(tools_, &ToolController::toolChanged, this, [this](Tool tool) {
-    action(tool == Tool::Draw ? "draw" : "select")->setChecked(true);
-  });
+  connect(tools_, &ToolController::toolChanged, this,
+          [this](Tool tool) { action(tool == Tool::Draw ? "draw" : "select")->setChecked(true); });
   connect(view_, &HairView::firstFrame, this, [this] {
     if (options_.timing)
       std::fprintf(stderr, "tuft-modeler: first frame after %lld ms\n",
@@ -657,9 +668,8 @@ bool MainWindow::createFill(const Fill& values) {
   project.fills.push_back(fill);
   if (!applyChange(tr("New fill"), project)) return false;
   tools_->select({Selection::Kind::Fill, fill.id});
-  statusLabel_->setText(tr("Fill %1 made %2 tufts")
-                            .arg(fill.id)
-                            .arg(document_->generatedTufts(fill.id).size()));
+  statusLabel_->setText(
+      tr("Fill %1 made %2 tufts").arg(fill.id).arg(document_->generatedTufts(fill.id).size()));
   return true;
 }
 
@@ -676,7 +686,8 @@ bool MainWindow::deleteSelection() {
   }
   if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) {
     if (s.kind == Selection::Kind::Tuft)
-      reportError(tr("Delete"), tr("Generated tufts belong to their fill: delete or bake the fill"));
+      reportError(tr("Delete"),
+                  tr("Generated tufts belong to their fill: delete or bake the fill"));
     return false;
   }
   project.tufts.erase(std::remove_if(project.tufts.begin(), project.tufts.end(),
@@ -684,16 +695,17 @@ bool MainWindow::deleteSelection() {
                       project.tufts.end());
   // Fills cannot outlive their tufts.
   const std::size_t fills = project.fills.size();
-  project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
-                                     [&](const Fill& f) { return f.start == s.id || f.end == s.id; }),
-                      project.fills.end());
+  project.fills.erase(
+      std::remove_if(project.fills.begin(), project.fills.end(),
+                     [&](const Fill& f) { return f.start == s.id || f.end == s.id; }),
+      project.fills.end());
   const std::size_t removedFills = fills - project.fills.size();
   if (!applyChange(tr("Delete tuft"), project)) return false;
   tools_->select({});
-  statusLabel_->setText(removedFills ? tr("Tuft %1 deleted, with the %2 fill(s) that used it")
-                                           .arg(s.id)
-                                           .arg(removedFills)
-                                     : tr("Tuft %1 deleted").arg(s.id));
+  statusLabel_->setText(
+      removedFills
+          ? tr("Tuft %1 deleted, with the %2 fill(s) that used it").arg(s.id).arg(removedFills)
+          : tr("Tuft %1 deleted").arg(s.id));
   return true;
 }
 
@@ -905,8 +917,8 @@ void MainWindow::offerRecovery() {
                             tr("The modeler did not exit cleanly. Recover the unsaved changes to "
                                "%1 from %2?")
                                 .arg(what, file.written.toString(Qt::TextDate)),
-                            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) ==
-          QMessageBox::Yes;
+                            QMessageBox::Yes | QMessageBox::No,
+                            QMessageBox::Yes) == QMessageBox::Yes;
   if (!recover) {
     Recovery::remove(file);
     return;

@@ -33,10 +33,11 @@ class TuftPanel;
 
 //! How a main window behaves outside the user's control.
 struct MainWindowOptions {
-  bool autosave = true;        //!< write a recovery file every 30 s and after each burst of changes
-  QString recoveryFolder;      //!< where (empty: the application data folder)
-  bool interactive = true;     //!< errors and questions in message boxes; false: errors go to lastError() and the status bar, questions get their default answer
-  bool timing = false;         //!< print timings (first frame, each rebuild) to stderr
+  bool autosave = true;    //!< write a recovery file every 30 s and after each burst of changes
+  QString recoveryFolder;  //!< where (empty: the application data folder)
+  bool interactive = true; //!< errors and questions in message boxes; false: errors go to
+                           //!< lastError() and the status bar, questions get their default answer
+  bool timing = false;     //!< print timings (first frame, each rebuild) to stderr
 };
 
 //! The main window.

@@ -18,7 +18,9 @@ namespace tuft::modeler {
 
 namespace {
 
-QColor toQColor(const Color& c) { return QColor(c.r, c.g, c.b); }
+QColor toQColor(const Color& c) {
+  return QColor(c.r, c.g, c.b);
+}
 
 Color fromQColor(const QColor& c) {
   Color color;
@@ -53,7 +55,13 @@ SliderSpin::SliderSpin(int minimum, int maximum, QWidget* parent)
   connect(spin_, &QSpinBox::editingFinished, this, &SliderSpin::editingFinished);
 }
 
-int SliderSpin::value() const { return spin_->value(); }
+int SliderSpin::value() const {
+  return spin_->value();
+}
+
+void SliderSpin::setSliderWidth(int width) {
+  slider_->setMaximumWidth(width);
+}
 
 void SliderSpin::setValue(int value) {
   const QSignalBlocker blockSlider(slider_);
@@ -82,17 +90,25 @@ void ColorButton::setColor(const Color& color) {
 }
 
 DefaultsPanel::DefaultsPanel(QWidget* parent)
-    : QGroupBox(tr("New tufts"), parent), d_(new SliderSpin), p_(new SliderSpin),
-      color_(new ColorButton) {
+    : QWidget(parent), d_(new SliderSpin), p_(new SliderSpin), color_(new ColorButton) {
   d_->setValue(50);
   p_->setValue(50);
+  d_->setSliderWidth(110);
+  p_->setSliderWidth(110);
   d_->setToolTip(tr("Maximum diameter d of the tufts the draw tool makes"));
-  p_->setToolTip(tr("Position p of the maximum diameter (small: near the root)"));
-  auto* form = new QFormLayout(this);
-  form->addRow(tr("d"), d_);
-  form->addRow(tr("p"), p_);
-  form->addRow(tr("Colour"), color_);
-  auto* snaps = new QHBoxLayout;
+  p_->setToolTip(tr("Position p of their maximum diameter (small: near the root)"));
+  color_->setToolTip(tr("Colour of the tufts the draw tool makes"));
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(4, 0, 4, 0);
+  row->addWidget(new QLabel(tr("New tufts:  d")));
+  row->addWidget(d_);
+  row->addSpacing(8);
+  row->addWidget(new QLabel(tr("p")));
+  row->addWidget(p_);
+  row->addSpacing(8);
+  row->addWidget(color_);
+  row->addSpacing(16);
+  row->addWidget(new QLabel(tr("Plane:")));
   const QStringList labels = {tr("Camera"), tr("X"), tr("Y"), tr("Z")};
   const QStringList tips = {tr("Plane facing the camera (C)"), tr("Plane normal along X (X)"),
                             tr("Plane normal along Y (Y)"), tr("Plane normal along Z (Z)")};
@@ -101,21 +117,27 @@ DefaultsPanel::DefaultsPanel(QWidget* parent)
     button->setToolTip(tips[i]);
     button->setFocusPolicy(Qt::NoFocus);
     connect(button, &QPushButton::clicked, this, [this, i] { emit snapRequested(i); });
-    snaps->addWidget(button);
+    row->addWidget(button);
   }
-  form->addRow(tr("Plane"), snaps);
+  row->addStretch(1);
   connect(d_, &SliderSpin::valueChanged, this, &DefaultsPanel::changed);
   connect(p_, &SliderSpin::valueChanged, this, &DefaultsPanel::changed);
   connect(color_, &ColorButton::colorChosen, this, &DefaultsPanel::changed);
 }
 
-int DefaultsPanel::d() const { return d_->value(); }
-int DefaultsPanel::p() const { return p_->value(); }
-Color DefaultsPanel::color() const { return color_->color(); }
+int DefaultsPanel::d() const {
+  return d_->value();
+}
+int DefaultsPanel::p() const {
+  return p_->value();
+}
+Color DefaultsPanel::color() const {
+  return color_->color();
+}
 
 TuftPanel::TuftPanel(QWidget* parent)
-    : QGroupBox(tr("Tuft"), parent), info_(new QLabel), name_(new QLineEdit),
-      d_(new SliderSpin), p_(new SliderSpin), profile_(new QComboBox), color_(new ColorButton) {
+    : QGroupBox(tr("Tuft"), parent), info_(new QLabel), name_(new QLineEdit), d_(new SliderSpin),
+      p_(new SliderSpin), profile_(new QComboBox), color_(new ColorButton) {
   info_->setWordWrap(true);
   profile_->addItem(tr("Smooth"), static_cast<int>(ProfileShape::Smooth));
   profile_->addItem(tr("Linear"), static_cast<int>(ProfileShape::Linear));
@@ -167,8 +189,8 @@ void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
 }
 
 FillPanel::FillPanel(QWidget* parent)
-    : QGroupBox(tr("Fill"), parent), info_(new QLabel), start_(new QComboBox),
-      end_(new QComboBox), mW_(new SliderSpin), mU_(new SliderSpin), mD_(new SliderSpin),
+    : QGroupBox(tr("Fill"), parent), info_(new QLabel), start_(new QComboBox), end_(new QComboBox),
+      mW_(new SliderSpin), mU_(new SliderSpin), mD_(new SliderSpin),
       random_(new QCheckBox(tr("Random placement"))), seed_(new QSpinBox),
       resample_(new QCheckBox(tr("Resample to one point count"))),
       create_(new QPushButton(tr("New fill"))), delete_(new QPushButton(tr("Delete"))),
@@ -270,7 +292,8 @@ void FillPanel::setFill(const Fill* fill, const QString& summary) {
   const QSignalBlocker blockSeed(seed_);
   const QSignalBlocker blockResample(resample_);
   random_->setChecked(fill->random);
-  seed_->setValue(static_cast<int>(std::min<std::uint32_t>(fill->seed, std::numeric_limits<int>::max())));
+  seed_->setValue(
+      static_cast<int>(std::min<std::uint32_t>(fill->seed, std::numeric_limits<int>::max())));
   resample_->setChecked(fill->resample);
 }
 

@@ -28,6 +28,8 @@ class SliderSpin : public QWidget {
   Q_OBJECT
 public:
   explicit SliderSpin(int minimum = 1, int maximum = 100, QWidget* parent = nullptr);
+  //! Keeps the slider at most `width` pixels wide (for toolbars).
+  void setSliderWidth(int width);
   int value() const;
   //! Shows `value` without reporting a change.
   void setValue(int value);
@@ -62,8 +64,9 @@ private:
   tuft::Color color_;
 };
 
-//! Parameters of the tufts the draw tool makes.
-class DefaultsPanel : public QGroupBox {
+//! Parameters of the tufts the draw tool makes and the projection plane's snap buttons, in
+//! one row for the draw tool's toolbar.
+class DefaultsPanel : public QWidget {
   Q_OBJECT
 public:
   explicit DefaultsPanel(QWidget* parent = nullptr);

@@ -43,8 +43,7 @@ void runWithProgress(QWidget* parent, const QString& label, const std::function<
     }
     // Until the modal dialog is up, no clicks or keys: they would start a second operation
     // in the middle of this one.
-    QApplication::processEvents(dialog ? QEventLoop::AllEvents
-                                       : QEventLoop::ExcludeUserInputEvents,
+    QApplication::processEvents(dialog ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents,
                                 20);
     if (!done) QThread::msleep(5);
   }

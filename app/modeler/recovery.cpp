@@ -48,7 +48,9 @@ Recovery::Recovery(const QString& folder) : folder_(folder) {
 
 Recovery::~Recovery() = default;
 
-QString Recovery::path() const { return basePath(folder_, session_) + kProjectSuffix; }
+QString Recovery::path() const {
+  return basePath(folder_, session_) + kProjectSuffix;
+}
 
 void Recovery::write(const tuft::Project& project, const QString& originalPath) {
   std::string text;

@@ -197,10 +197,18 @@ void ToolController::cancelDrawing() {
 
 void ToolController::snapPlane(PlaneSnap snap) {
   switch (snap) {
-  case PlaneSnap::Camera: view_->setPlaneNormal(view_->towardsCamera()); break;
-  case PlaneSnap::X: view_->setPlaneNormal({1, 0, 0}); break;
-  case PlaneSnap::Y: view_->setPlaneNormal({0, 1, 0}); break;
-  case PlaneSnap::Z: view_->setPlaneNormal({0, 0, 1}); break;
+  case PlaneSnap::Camera:
+    view_->setPlaneNormal(view_->towardsCamera());
+    break;
+  case PlaneSnap::X:
+    view_->setPlaneNormal({1, 0, 0});
+    break;
+  case PlaneSnap::Y:
+    view_->setPlaneNormal({0, 1, 0});
+    break;
+  case PlaneSnap::Z:
+    view_->setPlaneNormal({0, 0, 1});
+    break;
   }
   view_->scheduleRender();
 }
@@ -228,8 +236,8 @@ bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
   dragMoved_ = false;
   showSelection();
   view_->scheduleRender();
-  emit status(best == 0 ? tr("Moving the root over the head") :
-                          tr("Moving point %1 on a plane facing the camera").arg(best + 1));
+  emit status(best == 0 ? tr("Moving the root over the head")
+                        : tr("Moving point %1 on a plane facing the camera").arg(best + 1));
   return true;
 }
 
@@ -325,8 +333,12 @@ bool ToolController::keyPressed(QKeyEvent* event) {
   if (tool_ == Tool::Draw) {
     switch (event->key()) {
     case Qt::Key_Return:
-    case Qt::Key_Enter: finishDrawing(); return true;
-    case Qt::Key_Backspace: removeLastPoint(); return true;
+    case Qt::Key_Enter:
+      finishDrawing();
+      return true;
+    case Qt::Key_Backspace:
+      removeLastPoint();
+      return true;
     case Qt::Key_Escape:
       if (draft_.empty()) {
         setTool(Tool::Select);
@@ -335,14 +347,21 @@ bool ToolController::keyPressed(QKeyEvent* event) {
         drawHint();
       }
       return true;
-    case Qt::Key_X: snapPlane(PlaneSnap::X); return true;
-    case Qt::Key_Y: snapPlane(PlaneSnap::Y); return true;
+    case Qt::Key_X:
+      snapPlane(PlaneSnap::X);
+      return true;
+    case Qt::Key_Y:
+      snapPlane(PlaneSnap::Y);
+      return true;
     case Qt::Key_Z:
       if (event->modifiers() & Qt::ControlModifier) return false; // undo
       snapPlane(PlaneSnap::Z);
       return true;
-    case Qt::Key_C: snapPlane(PlaneSnap::Camera); return true;
-    default: return false;
+    case Qt::Key_C:
+      snapPlane(PlaneSnap::Camera);
+      return true;
+    default:
+      return false;
     }
   }
   if (event->key() == Qt::Key_Escape) {

@@ -39,13 +39,12 @@ std::string toonLightCode(const ToonOptions& o) {
     light = {0, 0, 1};
   }
   return "  float toonNL = dot(normalVCVSOutput, " + glslVec3(light) + ");\n" +
-         "  float toonBand = " + glslFloat(o.shadowBrightness) + ";\n" +
-         "  if (toonNL > " + glslFloat(o.shadowThreshold) + ") toonBand = " +
-         glslFloat(o.halfShadowBrightness) + ";\n" + "  if (toonNL > " +
-         glslFloat(o.litThreshold) + ") toonBand = " + glslFloat(o.litBrightness) + ";\n" +
-         "  if (toonNL > " + glslFloat(o.highlightThreshold) + ") toonBand = " +
-         glslFloat(o.highlightBrightness) + ";\n" +
-         "  gl_FragData[0] = vec4(clamp(diffuseColor * toonBand, 0.0, 1.0), opacity);\n";
+         "  float toonBand = " + glslFloat(o.shadowBrightness) + ";\n" + "  if (toonNL > " +
+         glslFloat(o.shadowThreshold) + ") toonBand = " + glslFloat(o.halfShadowBrightness) +
+         ";\n" + "  if (toonNL > " + glslFloat(o.litThreshold) +
+         ") toonBand = " + glslFloat(o.litBrightness) + ";\n" + "  if (toonNL > " +
+         glslFloat(o.highlightThreshold) + ") toonBand = " + glslFloat(o.highlightBrightness) +
+         ";\n" + "  gl_FragData[0] = vec4(clamp(diffuseColor * toonBand, 0.0, 1.0), opacity);\n";
 }
 
 // Pushes each vertex out along its normal by a fixed number of pixels: the direction is the
@@ -67,8 +66,7 @@ void applyToonShading(vtkActor* actor, const ToonOptions& options) {
   if (!actor) return;
   vtkShaderProperty* shaders = actor->GetShaderProperty();
   shaders->ClearAllFragmentShaderReplacements();
-  shaders->AddFragmentShaderReplacement("//VTK::Light::Impl", true, toonLightCode(options),
-                                        false);
+  shaders->AddFragmentShaderReplacement("//VTK::Light::Impl", true, toonLightCode(options), false);
 }
 
 void removeToonShading(vtkActor* actor) {
@@ -98,8 +96,7 @@ vtkSmartPointer<vtkActor> makeOutlineActor(vtkPolyData* surface, int width, int 
   vtkShaderProperty* shaders = outline->GetShaderProperty();
   // The uniforms toonViewport and toonOutlineScale are declared by VTK from the custom
   // uniforms set in setOutlineViewport.
-  shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, kOutlinePositionCode,
-                                      false);
+  shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, kOutlinePositionCode, false);
   // A flat outline colour whatever the lights.
   shaders->AddFragmentShaderReplacement(
       "//VTK::Light::Impl", true,

@@ -20,15 +20,18 @@ namespace tuft::modeler {
 
 //! How the toon look is drawn.
 struct ToonOptions {
-  std::array<double, 3> lightDirection{-0.35, 0.55, 0.76}; //!< towards the light, in camera coordinates (x right, y up, z towards the viewer)
-  double highlightThreshold = 0.93;  //!< N.L above which the lightest band (a highlight) is used
-  double litThreshold = 0.35;        //!< N.L above which the lit band is used
-  double shadowThreshold = -0.05;    //!< N.L above which the half-shadow band is used, below it the core shadow
-  double highlightBrightness = 1.18; //!< colour factor of the highlight band
-  double litBrightness = 1.0;        //!< colour factor of the lit band
-  double halfShadowBrightness = 0.72;//!< colour factor of the half-shadow band
-  double shadowBrightness = 0.52;    //!< colour factor of the core-shadow band
-  double outlineWidth = 2.0;         //!< outline width in pixels
+  std::array<double, 3> lightDirection{
+      -0.35, 0.55,
+      0.76}; //!< towards the light, in camera coordinates (x right, y up, z towards the viewer)
+  double highlightThreshold = 0.93; //!< N.L above which the lightest band (a highlight) is used
+  double litThreshold = 0.35;       //!< N.L above which the lit band is used
+  double shadowThreshold =
+      -0.05; //!< N.L above which the half-shadow band is used, below it the core shadow
+  double highlightBrightness = 1.18;                    //!< colour factor of the highlight band
+  double litBrightness = 1.0;                           //!< colour factor of the lit band
+  double halfShadowBrightness = 0.72;                   //!< colour factor of the half-shadow band
+  double shadowBrightness = 0.52;                       //!< colour factor of the core-shadow band
+  double outlineWidth = 2.0;                            //!< outline width in pixels
   std::array<double, 3> outlineColor{0.08, 0.06, 0.10}; //!< outline colour (linear RGB 0..1)
 };
 
@@ -49,7 +52,6 @@ vtkSmartPointer<vtkActor> makeOutlineActor(vtkPolyData* surface, int width, int 
                                            const ToonOptions& options = {});
 
 //! Keeps an outline's width constant in pixels when the picture's size changes.
-void setOutlineViewport(vtkActor* outline, int width, int height,
-                        const ToonOptions& options = {});
+void setOutlineViewport(vtkActor* outline, int width, int height, const ToonOptions& options = {});
 
 } // namespace tuft::modeler

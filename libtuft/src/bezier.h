@@ -52,8 +52,7 @@ inline double gaussLength(const std::array<Vec3, 4>& b, double u0, double u1) {
   for (int i = 0; i < 8; i += 2) {
     const __m128d u = _mm_add_pd(mids, _mm_mul_pd(halfs, _mm_loadu_pd(kGaussNodes + i)));
     const __m128d v = _mm_sub_pd(one, u);
-    const __m128d p = _mm_mul_pd(v, v), q = _mm_mul_pd(_mm_mul_pd(two, v), u),
-                  r = _mm_mul_pd(u, u);
+    const __m128d p = _mm_mul_pd(v, v), q = _mm_mul_pd(_mm_mul_pd(two, v), u), r = _mm_mul_pd(u, u);
     const auto component = [&](double a, double c, double e) {
       return _mm_mul_pd(three, _mm_add_pd(_mm_add_pd(_mm_mul_pd(p, _mm_set1_pd(a)),
                                                      _mm_mul_pd(q, _mm_set1_pd(c))),

@@ -145,6 +145,8 @@ struct Parent {
   double phi = 0;               //!< root elevation from H
   int d = 50, p = 50;           //!< parameters the children keep
   Color color;                  //!< colour the children keep
+  TuftStyle style;              //!< style the children keep (docs/styles.md)
+  double weight = 0;            //!< its eq. 4 weight: 0 for T_A, l/(N+1) for W_l, 1 for T_B
 };
 
 enum class Kind : std::uint8_t { Around, Crown, Neck };
@@ -165,6 +167,19 @@ bool keepJittered(double theta, double phi, double dTheta, double dPhi) {
   const double phiJ = phi + dPhi;
   if (!(phiJ > -kHalfPi + kPoleMargin && phiJ < kHalfPi - kPoleMargin)) return false;
   return !hairGrows(theta, phi) || hairGrows(theta + dTheta, phiJ);
+}
+
+//! The profile curve of a generated tuft at eq. 4 weight w: interpolated when T_A and T_B both
+//! have one of the same length and T_A's profile is the curve, else T_A's own (generated tufts
+//! take T_A's profile shape).
+std::vector<double> profileCurveAt(const Tuft& start, const Tuft& end, double w) {
+  std::vector<double> curve = start.profileCurve;
+  if (start.profile != ProfileShape::Curve || end.profile != ProfileShape::Curve ||
+      end.profileCurve.size() != curve.size())
+    return curve;
+  for (std::size_t i = 0; i < curve.size(); ++i)
+    curve[i] += (end.profileCurve[i] - curve[i]) * w;
+  return curve;
 }
 
 std::string generatedName(const std::string& prefix, char kind, std::uint32_t a, std::uint32_t b,
@@ -373,6 +388,8 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     m.d = tuft.d;
     m.p = tuft.p;
     m.color = tuft.color;
+    m.style = tuft.style;
+    m.weight = &tuft == &start ? 0.0 : 1.0;
     return m;
   };
   parents.push_back(userParent(start));
@@ -385,6 +402,8 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     m.d = latticeD[l - 1];
     m.p = latticeP[l - 1];
     m.color = lerpColor(start.color, end.color, t[l - 1]);
+    m.weight = double(l) / steps;
+    m.style = interpolateStyle(start.style, end.style, m.weight); // eq. 4 for styles
     parents.push_back(m);
   }
   if (!sameTuft) parents.push_back(userParent(end));
@@ -444,6 +463,10 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     Tuft tuft;
     tuft.profile = start.profile;
     tuft.fill = fill.id;
+    // Around: the interpolated style; crown and neck: the parent's (4.2 "the same values").
+    const Parent& source = parents[pl.kind == Kind::Around ? pl.parent + 1 : pl.parent];
+    tuft.style = source.style;
+    if (!start.profileCurve.empty()) tuft.profileCurve = profileCurveAt(start, end, source.weight);
     if (pl.kind == Kind::Around) {
       const std::size_t l = pl.parent + 1;
       const Parent& m = parents[l];

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tuft {
 
 namespace {
@@ -35,12 +39,30 @@ template <class T>
 void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
                   const std::vector<T>& source) {
   const std::size_t newCount = source.size();
+  // Growing past the capacity: an eighth more room than needed, so that the next edits that
+  // add vertices fit, instead of the vector's doubling (a hairstyle's arrays are large).
+  if (newCount > oldCount && v.size() + (newCount - oldCount) > v.capacity())
+    v.reserve(v.size() + (newCount - oldCount) + v.size() / 8);
   const auto at = v.begin() + std::ptrdiff_t(first);
   if (newCount > oldCount)
     v.insert(at + std::ptrdiff_t(oldCount), newCount - oldCount, T{});
   else
     v.erase(at + std::ptrdiff_t(newCount), at + std::ptrdiff_t(oldCount));
   std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
+}
+
+// v[i] += shift for i < n, four at a time where SSE2 is there (the compiler's default
+// optimisation level leaves the loop scalar; it runs over every triangle after the edit).
+void addToAll(std::uint32_t* v, std::size_t n, std::uint32_t shift) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i add = _mm_set1_epi32(static_cast<int>(shift));
+  for (; i + 4 <= n; i += 4) {
+    auto* p = reinterpret_cast<__m128i*>(v + i);
+    _mm_storeu_si128(p, _mm_add_epi32(_mm_loadu_si128(p), add));
+  }
+#endif
+  for (; i < n; ++i) v[i] += shift;
 }
 
 // Copies source over v[first, first + source.size()).
@@ -90,16 +112,15 @@ ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec
     replaceRange(mesh.radius, firstVertex, range.vertexCount, scratch.radius);
     replaceRange(mesh.arcFraction, firstVertex, range.vertexCount, scratch.arcFraction);
     replaceRange(mesh.vertexTuft, firstVertex, range.vertexCount, scratch.vertexTuft);
-    replaceRange(mesh.triangles, 3 * std::size_t(firstTriangle), 3 * std::size_t(range.triangleCount),
-                 scratch.triangles);
+    replaceRange(mesh.triangles, 3 * std::size_t(firstTriangle),
+                 3 * std::size_t(range.triangleCount), scratch.triangles);
     replaceRange(mesh.triangleTuft, firstTriangle, range.triangleCount, scratch.triangleTuft);
     // The later tufts moved by the difference in vertices (unsigned arithmetic wraps, so
     // adding the difference works for a tuft that shrank as well).
     const std::uint32_t vertexShift = vertices - range.vertexCount;
     const std::uint32_t triangleShift = triangles - range.triangleCount;
-    for (auto it = mesh.triangles.begin() + 3 * (std::ptrdiff_t(firstTriangle) + triangles);
-         it != mesh.triangles.end(); ++it)
-      *it += vertexShift;
+    const std::size_t later = 3 * (std::size_t(firstTriangle) + triangles);
+    addToAll(mesh.triangles.data() + later, mesh.triangles.size() - later, vertexShift);
     for (std::size_t i = index + 1; i < mesh.tufts.size(); ++i) {
       mesh.tufts[i].firstVertex += vertexShift;
       mesh.tufts[i].firstTriangle += triangleShift;

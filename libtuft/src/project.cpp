@@ -217,6 +217,14 @@ public:
            json_io::formatNumber(value) + " is outside (0, " + json_io::formatNumber(high) + "]");
   }
 
+  // [lo, hi], or [lo, hi) with openHigh; the range as the message shows it.
+  void realRange(double value, double lo, double hi, const char* range, const std::string& path,
+                 bool openHigh = false) const {
+    finite(value, path);
+    if (value < lo || value > hi || (openHigh && !(value < hi)))
+      fail(path, json_io::formatNumber(value) + " is outside " + range);
+  }
+
   void point(const Vec3& p, const std::string& path) const {
     for (int i = 0; i < 3; ++i) {
       const std::string where = element(path, static_cast<std::size_t>(i));
@@ -294,9 +302,47 @@ public:
     }
     integer(tuft.d, kParameterRange, member(path, "d"));
     integer(tuft.p, kParameterRange, member(path, "p"));
-    if (tuft.profile != ProfileShape::Smooth && tuft.profile != ProfileShape::Linear)
+    if (tuft.profile != ProfileShape::Smooth && tuft.profile != ProfileShape::Linear &&
+        tuft.profile != ProfileShape::Curve)
       fail(member(path, "profile"), "not a known profile shape");
     if (tuft.fill) integer(*tuft.fill, kIdRange, member(path, "fill"));
+    profileCurve(tuft, path);
+    style(tuft.style, path);
+  }
+
+  // The profile curve (docs/styles.md): kept while another profile is chosen, so that an editor
+  // can switch back, and checked whenever it is there.
+  void profileCurve(const Tuft& tuft, const std::string& path) const {
+    const std::string where = member(path, "profileCurve");
+    if (tuft.profileCurve.empty()) {
+      if (tuft.profile == ProfileShape::Curve) fail(where, "required when profile is \"curve\"");
+      return;
+    }
+    if (tuft.profileCurve.size() > kMaxProfileCurveValues)
+      fail(where, std::to_string(tuft.profileCurve.size()) + " values, at most " +
+                      std::to_string(kMaxProfileCurveValues) + " are allowed");
+    for (std::size_t i = 0; i < tuft.profileCurve.size(); ++i) {
+      const double v = tuft.profileCurve[i];
+      finite(v, element(where, i));
+      // 0 inside the tuft would cut it in two; the curve is relative to D, which is the widest.
+      if (!(v > 0.0 && v <= 1.0))
+        fail(element(where, i), json_io::formatNumber(v) + " is outside (0, 1]");
+    }
+  }
+
+  // The ranges of tuft/style.h (checkStyle), with JSON paths.
+  void style(const TuftStyle& style, const std::string& path) const {
+    if (!crossSectionFromName(crossSectionName(style.shape)))
+      fail(member(path, "shape"), "not a known cross-section shape");
+    realRange(style.flatness, 0.0, 1.0, "0..1", member(path, "flatness"));
+    realRange(style.twist, -kMaxTwistDegrees, kMaxTwistDegrees, "-3600..3600",
+              member(path, "twist"));
+    const std::string curl = member(path, "curl");
+    if (!curlFromName(curlName(style.curl.kind)))
+      fail(member(curl, "kind"), "not a known curl kind");
+    realRange(style.curl.amplitude, 0.0, kMaxCurlAmplitude, "0..10", member(curl, "amplitude"));
+    realRange(style.curl.turns, -kMaxCurlTurns, kMaxCurlTurns, "-20..20", member(curl, "turns"));
+    realRange(style.curl.start, 0.0, 1.0, "[0, 1)", member(curl, "start"), true);
   }
 
   void fill(const Fill& fill, std::size_t index) {
@@ -600,7 +646,9 @@ private:
 
   Tuft readTuft(const Json& value, const std::string& path) const {
     object(value, path);
-    keys(value, path, {"id", "name", "points", "d", "p", "profile", "color", "fill"});
+    keys(value, path,
+         {"id", "name", "points", "d", "p", "profile", "color", "fill", "profileCurve", "shape",
+          "flatness", "twist", "curl"});
     Tuft tuft;
     tuft.id = static_cast<std::int32_t>(
         integer(required(value, path, "id"), member(path, "id"), kIdRange));
@@ -623,9 +671,11 @@ private:
         tuft.profile = ProfileShape::Smooth;
       } else if (profile->is_string() && *profile == "linear") {
         tuft.profile = ProfileShape::Linear;
+      } else if (profile->is_string() && *profile == "curve") {
+        tuft.profile = ProfileShape::Curve;
       } else {
         rules_.fail(member(path, "profile"),
-                    "expected \"smooth\" or \"linear\", got " + describe(*profile));
+                    "expected \"smooth\", \"linear\" or \"curve\", got " + describe(*profile));
       }
     }
     if (const Json* color = find(value, "color")) {
@@ -637,7 +687,54 @@ private:
     }
     if (const Json* fill = find(value, "fill"))
       tuft.fill = static_cast<std::int32_t>(integer(*fill, member(path, "fill"), kIdRange));
+    readStyle(value, path, tuft);
     return tuft;
+  }
+
+  // The keys of docs/styles.md; each is optional and defaults to the paper's round tube.
+  void readStyle(const Json& value, const std::string& path, Tuft& tuft) const {
+    if (const Json* curve = find(value, "profileCurve")) {
+      const std::string at = member(path, "profileCurve");
+      array(*curve, at);
+      if (curve->empty()) rules_.fail(at, "a profile curve needs at least 1 value");
+      // The count first: a huge array is refused before its values are read.
+      if (curve->size() > kMaxProfileCurveValues)
+        rules_.fail(at, std::to_string(curve->size()) + " values, at most " +
+                            std::to_string(kMaxProfileCurveValues) + " are allowed");
+      for (std::size_t i = 0; i < curve->size(); ++i)
+        tuft.profileCurve.push_back(number((*curve)[i], element(at, i)));
+    }
+    if (const Json* shape = find(value, "shape")) {
+      const std::optional<CrossSectionShape> known =
+          shape->is_string() ? crossSectionFromName(shape->get<std::string>()) : std::nullopt;
+      if (!known)
+        rules_.fail(member(path, "shape"), "expected \"round\", \"ellipse\", \"triangle\", "
+                                           "\"diamond\" or \"crescent\", got " +
+                                               describe(*shape));
+      tuft.style.shape = *known;
+    }
+    if (const Json* flatness = find(value, "flatness"))
+      tuft.style.flatness = number(*flatness, member(path, "flatness"));
+    if (const Json* twist = find(value, "twist"))
+      tuft.style.twist = number(*twist, member(path, "twist"));
+    if (const Json* curl = find(value, "curl")) {
+      const std::string at = member(path, "curl");
+      object(*curl, at);
+      keys(*curl, at, {"kind", "amplitude", "turns", "start"});
+      const Json& kind = required(*curl, at, "kind");
+      const std::optional<CurlKind> known =
+          kind.is_string() ? curlFromName(kind.get<std::string>()) : std::nullopt;
+      if (!known)
+        rules_.fail(member(at, "kind"),
+                    "expected \"none\", \"wave\" or \"spiral\", got " + describe(kind));
+      tuft.style.curl.kind = *known;
+      if (const Json* amplitude = find(*curl, "amplitude"))
+        tuft.style.curl.amplitude = number(*amplitude, member(at, "amplitude"));
+      if (const Json* turns = find(*curl, "turns"))
+        tuft.style.curl.turns = number(*turns, member(at, "turns"));
+      if (const Json* start = find(*curl, "start"))
+        tuft.style.curl.start = number(*start, member(at, "start"));
+    }
   }
 
   Fill readFill(const Json& value, const std::string& path) const {
@@ -728,7 +825,8 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
 
 bool Tuft::operator==(const Tuft& o) const {
   return id == o.id && name == o.name && points == o.points && d == o.d && p == o.p &&
-         profile == o.profile && color == o.color && fill == o.fill;
+         profile == o.profile && color == o.color && fill == o.fill &&
+         profileCurve == o.profileCurve && style == o.style;
 }
 
 bool Fill::operator==(const Fill& o) const {
@@ -805,6 +903,33 @@ void validateProject(const Project& project, const std::string& source,
   for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
 }
 
+namespace {
+
+// Whether a style number differs from its default 0 (-0.0 too, so that it reads back bit for
+// bit).
+bool written(double value) { return value != 0.0 || std::signbit(value); }
+
+// The style keys (docs/styles.md), each only when it differs from its default: a file of
+// round, straight tufts reads exactly as it did before styles existed.
+void writeStyle(const Tuft& t, Json& tuft) {
+  if (!t.profileCurve.empty()) tuft["profileCurve"] = t.profileCurve;
+  const TuftStyle& style = t.style;
+  if (style.shape != CrossSectionShape::Round) tuft["shape"] = crossSectionName(style.shape);
+  if (written(style.flatness)) tuft["flatness"] = style.flatness;
+  if (written(style.twist)) tuft["twist"] = style.twist;
+  const Curl& c = style.curl;
+  if (c.kind != CurlKind::None || written(c.amplitude) || written(c.turns) || written(c.start)) {
+    Json curl = Json::object();
+    curl["kind"] = curlName(c.kind);
+    curl["amplitude"] = c.amplitude;
+    curl["turns"] = c.turns;
+    curl["start"] = c.start;
+    tuft["curl"] = std::move(curl);
+  }
+}
+
+} // namespace
+
 std::string serializeProject(const Project& project) {
   Json root = Json::object();
   root["format"] = kFormatName;
@@ -845,9 +970,12 @@ std::string serializeProject(const Project& project) {
     tuft["points"] = std::move(points);
     tuft["d"] = t.d;
     tuft["p"] = t.p;
-    tuft["profile"] = t.profile == ProfileShape::Linear ? "linear" : "smooth";
+    tuft["profile"] = t.profile == ProfileShape::Linear  ? "linear"
+                      : t.profile == ProfileShape::Curve ? "curve"
+                                                         : "smooth";
     tuft["color"] = colorText(t.color);
     if (t.fill) tuft["fill"] = *t.fill;
+    writeStyle(t, tuft);
     tufts.push_back(std::move(tuft));
   }
   root["tufts"] = std::move(tufts);

@@ -26,8 +26,7 @@ double segmentLength(const Stroke& s, std::size_t i, double u0, double u1) {
 Vec3 buriedRoot(const Vec3& root, const Vec3& headCenter, double f) {
   const Vec3 toCenter = headCenter - root;
   const double distance = glm::length(toCenter);
-  if (!(distance > 1e-12))
-    throw InvalidInput("the root coincides with the head reference point H");
+  if (!(distance > 1e-12)) throw InvalidInput("the root coincides with the head reference point H");
   return root + (f / distance) * toCenter;
 }
 
@@ -111,7 +110,9 @@ Vec3 strokeDerivative(const Stroke& s, double t) {
   return bezierDerivative(s.segments[i], u) / (s.knots[i + 1] - s.knots[i]);
 }
 
-Vec3 strokeTangent(const Stroke& s, double t) { return glm::normalize(strokeDerivative(s, t)); }
+Vec3 strokeTangent(const Stroke& s, double t) {
+  return glm::normalize(strokeDerivative(s, t));
+}
 
 double strokeLength(const Stroke& s, double t0, double t1) {
   if (t1 < t0) std::swap(t0, t1);
@@ -143,7 +144,10 @@ double parameterAtLength(const Stroke& s, double length) {
     for (int iteration = 0; iteration < 50; ++iteration) {
       const double error = segmentLength(s, i, 0.0, u) - length;
       if (std::abs(error) < 1e-13 * (1.0 + segment)) break;
-      if (error > 0) hi = u; else lo = u;
+      if (error > 0)
+        hi = u;
+      else
+        lo = u;
       const double speed = glm::length(bezierDerivative(s.segments[i], u));
       double next = u - error / std::max(speed, 1e-300);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);

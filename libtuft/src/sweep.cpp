@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <cstdlib> // TEMP
 #include <exception>
 #include <string>
 #include <thread>
@@ -92,8 +90,8 @@ class Sampler {
 public:
   Sampler(const Stroke& stroke, ProfileShape profile, double maxDiameter, double peak,
           double length, const SweepOptions& options, std::vector<StrokeSample>& out)
-      : stroke_(stroke), profile_(profile), maxDiameter_(maxDiameter), peak_(peak),
-        length_(length), cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
+      : stroke_(stroke), profile_(profile), maxDiameter_(maxDiameter), peak_(peak), length_(length),
+        cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
         diameterTolerance_(options.radiusTolerance * maxDiameter), maxDepth_(options.maxDepth),
         out_(out) {}
 
@@ -144,7 +142,8 @@ private:
   }
 
   double diameter(Node& n) const {
-    if (n.diameter < 0.0) n.diameter = profileDiameter(profile_, n.s / length_, maxDiameter_, peak_);
+    if (n.diameter < 0.0)
+      n.diameter = profileDiameter(profile_, n.s / length_, maxDiameter_, peak_);
     return n.diameter;
   }
 
@@ -295,7 +294,8 @@ void planFrames(const TuftPlan& plan, std::vector<Frame>& frames) {
   carryFrames(
       root + 1, [&](std::size_t i) -> const Vec3& { return s[root - i].point; },
       [&](std::size_t i) { return -s[root - i].tangent; },
-      startFrame(-s[root].tangent, frames[root].normal), [&](std::size_t i, const Frame& fr) {
+      startFrame(-s[root].tangent, frames[root].normal),
+      [&](std::size_t i, const Frame& fr) {
         if (i == 0) return;
         Frame& out = frames[root - i];
         out.tangent = -fr.tangent;
@@ -332,9 +332,9 @@ void addOffset(std::uint32_t* out, const std::uint32_t* pattern, std::size_t n,
 #if defined(__SSE2__)
   const __m128i add = _mm_set1_epi32(static_cast<int>(offset));
   for (; i + 4 <= n; i += 4)
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
-                     _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(pattern + i)),
-                                   add));
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(out + i),
+        _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(pattern + i)), add));
 #endif
   for (; i < n; ++i) out[i] = pattern[i] + offset;
 }
@@ -362,9 +362,12 @@ struct TuftArrays {
 };
 
 TuftArrays arraysAt(HairMesh& m, std::uint32_t firstVertex, std::uint32_t firstTriangle) {
-  return {m.positions.data() + firstVertex,   m.normals.data() + firstVertex,
-          m.texCoords.data() + firstVertex,   m.radius.data() + firstVertex,
-          m.arcFraction.data() + firstVertex, m.vertexTuft.data() + firstVertex,
+  return {m.positions.data() + firstVertex,
+          m.normals.data() + firstVertex,
+          m.texCoords.data() + firstVertex,
+          m.radius.data() + firstVertex,
+          m.arcFraction.data() + firstVertex,
+          m.vertexTuft.data() + firstVertex,
           m.triangles.data() + 3 * std::size_t(firstTriangle),
           m.triangleTuft.data() + firstTriangle};
 }
@@ -436,79 +439,6 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     tri[2] = tipApex;
   }
   fillInt32(out.triangleTuft, plan.triangleCount, tuft.id);
-}
-
-// Copies `bytes` to memory that is not read again soon. The 16-byte-aligned middle goes
-// out in non-temporal stores, which do not first read the target's cache lines the way
-// ordinary stores do: writing a mesh far larger than the caches then runs at about twice
-// the speed (docs/performance.md). The ragged ends are copied normally. storeFence() must
-// follow before another thread reads the target.
-void streamCopy(void* target, const void* source, std::size_t bytes) {
-#if defined(__SSE2__)
-  auto* to = static_cast<char*>(target);
-  const auto* from = static_cast<const char*>(source);
-  if (bytes >= 64) {
-    const std::size_t head = (16 - (reinterpret_cast<std::uintptr_t>(to) & 15)) & 15;
-    std::memcpy(to, from, head);
-    to += head, from += head, bytes -= head;
-    for (; bytes >= 16; bytes -= 16, to += 16, from += 16)
-      _mm_stream_si128(reinterpret_cast<__m128i*>(to),
-                       _mm_loadu_si128(reinterpret_cast<const __m128i*>(from)));
-  }
-  std::memcpy(to, from, bytes);
-#else
-  std::memcpy(target, source, bytes);
-#endif
-}
-
-void storeFence() {
-#if defined(__SSE2__)
-  _mm_sfence();
-#endif
-}
-
-// Output larger than this is written through a per-thread staging tuft and streamCopy;
-// smaller output stays in the caches, where whoever reads it next finds it.
-constexpr std::size_t kStreamingBytes = std::size_t(4) << 20;
-
-// One tuft's arrays in cache-resident memory, reused from tuft to tuft by one thread.
-class TuftStage {
-public:
-  TuftArrays arrays(std::size_t vertices, std::size_t triangles) {
-    if (positions_.size() < vertices) {
-      positions_.resize(vertices);
-      normals_.resize(vertices);
-      texCoords_.resize(vertices);
-      radius_.resize(vertices);
-      arcFraction_.resize(vertices);
-      vertexTuft_.resize(vertices);
-    }
-    if (triangleTuft_.size() < triangles) {
-      triangles_.resize(3 * triangles);
-      triangleTuft_.resize(triangles);
-    }
-    return {positions_.data(),  normals_.data(),    texCoords_.data(), radius_.data(),
-            arcFraction_.data(), vertexTuft_.data(), triangles_.data(), triangleTuft_.data()};
-  }
-
-private:
-  std::vector<glm::vec3> positions_, normals_;
-  std::vector<glm::vec2> texCoords_;
-  std::vector<float> radius_, arcFraction_;
-  std::vector<std::int32_t> vertexTuft_, triangleTuft_;
-  std::vector<std::uint32_t> triangles_;
-};
-
-void streamTuft(const TuftArrays& from, const TuftArrays& to, std::size_t vertices,
-                std::size_t triangles) {
-  streamCopy(to.positions, from.positions, vertices * sizeof(glm::vec3));
-  streamCopy(to.normals, from.normals, vertices * sizeof(glm::vec3));
-  streamCopy(to.texCoords, from.texCoords, vertices * sizeof(glm::vec2));
-  streamCopy(to.radius, from.radius, vertices * sizeof(float));
-  streamCopy(to.arcFraction, from.arcFraction, vertices * sizeof(float));
-  streamCopy(to.vertexTuft, from.vertexTuft, vertices * sizeof(std::int32_t));
-  streamCopy(to.triangles, from.triangles, 3 * triangles * sizeof(std::uint32_t));
-  streamCopy(to.triangleTuft, from.triangleTuft, triangles * sizeof(std::int32_t));
 }
 
 // Arrays at least this large are advised huge pages when they are allocated.
@@ -593,8 +523,7 @@ std::vector<Frame> rotationMinimizingFrames(const std::vector<Vec3>& points,
   carryFrames(
       points.size(), [&](std::size_t i) -> const Vec3& { return points[i]; },
       [&](std::size_t i) -> const Vec3& { return tangents[i]; },
-      startFrame(tangents[0], firstNormal),
-      [&](std::size_t i, const Frame& f) { frames[i] = f; });
+      startFrame(tangents[0], firstNormal), [&](std::size_t i, const Frame& f) { frames[i] = f; });
   return frames;
 }
 
@@ -618,8 +547,8 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   std::vector<Frame> frames;
   writeTuft(tuft, plan, RingTables(options.sides), firstVertex,
             arraysAt(out, firstVertex, firstTriangle), frames);
-  out.tufts.push_back({tuft.id, firstVertex, plan.vertexCount, firstTriangle, plan.triangleCount,
-                       tuft.color});
+  out.tufts.push_back(
+      {tuft.id, firstVertex, plan.vertexCount, firstTriangle, plan.triangleCount, tuft.color});
 }
 
 void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
@@ -630,7 +559,8 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   std::vector<TuftPlan> plans(tufts.size());
   try {
     parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) planTuft(tufts[i], headCenter, f, options, plans[i]);
+      for (std::size_t i = begin; i < end; ++i)
+        planTuft(tufts[i], headCenter, f, options, plans[i]);
     });
   } catch (...) {
     out.clear();
@@ -639,8 +569,12 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   std::size_t vertices = 0, triangles = 0;
   out.tufts.resize(tufts.size());
   for (std::size_t i = 0; i < tufts.size(); ++i) {
-    out.tufts[i] = {tufts[i].id,         std::uint32_t(vertices), plans[i].vertexCount,
-                    std::uint32_t(triangles), plans[i].triangleCount, tufts[i].color};
+    out.tufts[i] = {tufts[i].id,
+                    std::uint32_t(vertices),
+                    plans[i].vertexCount,
+                    std::uint32_t(triangles),
+                    plans[i].triangleCount,
+                    tufts[i].color};
     vertices += plans[i].vertexCount;
     triangles += plans[i].triangleCount;
   }
@@ -650,22 +584,13 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   }
   resizeForOverwrite(out, vertices, triangles);
   const RingTables tables(options.sides);
-  const bool streaming = out.byteSize() > kStreamingBytes && !std::getenv("TUFT_NO_STREAM"); // TEMP
   parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
-    TuftStage stage;
     std::vector<Frame> frames;
     for (std::size_t i = begin; i < end; ++i) {
       const TuftRange& range = out.tufts[i];
-      const TuftArrays target = arraysAt(out, range.firstVertex, range.firstTriangle);
-      if (!streaming) {
-        writeTuft(tufts[i], plans[i], tables, range.firstVertex, target, frames);
-        continue;
-      }
-      const TuftArrays staged = stage.arrays(range.vertexCount, range.triangleCount);
-      writeTuft(tufts[i], plans[i], tables, range.firstVertex, staged, frames);
-      streamTuft(staged, target, range.vertexCount, range.triangleCount);
+      writeTuft(tufts[i], plans[i], tables, range.firstVertex,
+                arraysAt(out, range.firstVertex, range.firstTriangle), frames);
     }
-    if (streaming) storeFence();
   });
 }
 

@@ -14,3 +14,6 @@ target_link_libraries(tuft_vtk PRIVATE nlohmann_json::nlohmann_json)
 # render.cpp opens the X display itself before VTK would abort without one.
 find_package(X11 REQUIRED)
 target_link_libraries(tuft_vtk PRIVATE X11::X11)
+# glTF 2.0 and FBX export (scene_export.cpp) go through Assimp; its headers stay private.
+find_package(assimp 5.2 REQUIRED)
+target_link_libraries(tuft_vtk PRIVATE assimp::assimp)

@@ -27,3 +27,10 @@ add_custom_target(bench
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   COMMENT "Running the benchmarks (results in ${TUFT_BENCH_OUT})")
+
+# A smoke run of the small cases, so that the benchmark program keeps working; it asserts no
+# timings (the machine is shared).
+add_test(NAME bench.smoke
+  COMMAND tuft_bench --benchmark_min_time=0.001
+    "--benchmark_filter=/100/|/100$|Fill_Generate/|Edit_|Pick_(VtkCellPicker|HeadSurfaceFirstHit)/1")
+set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 300)

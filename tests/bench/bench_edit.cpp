@@ -158,8 +158,12 @@ void Edit_Resweep(benchmark::State& state, bool resized) {
   state.counters["tuft_vertices_a"] = double(counts[0]);
   state.counters["tuft_vertices_b"] = double(counts[1]);
 }
-void Edit_ResweepInPlace(benchmark::State& state) { Edit_Resweep(state, false); }
-void Edit_ResweepResized(benchmark::State& state) { Edit_Resweep(state, true); }
+void Edit_ResweepInPlace(benchmark::State& state) {
+  Edit_Resweep(state, false);
+}
+void Edit_ResweepResized(benchmark::State& state) {
+  Edit_Resweep(state, true);
+}
 
 // sweepTuft alone into a reused scratch mesh: the part of an edit that does not depend on
 // the size of the hairstyle.

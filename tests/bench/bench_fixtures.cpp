@@ -44,14 +44,15 @@ double unitHash(std::size_t i, std::uint32_t c) {
 
 HeadMesh icosphere(int subdivisions, double radius) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> unit = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                            {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<Vec3> unit = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                            {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                            {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
   for (Vec3& v : unit) v = glm::normalize(v);
   HeadMesh mesh;
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11},
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},  {3, 6, 8},  {3, 8, 9},
-                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},  {9, 8, 1}};
+                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   mesh.vertices = unit;
   for (int s = 0; s < subdivisions; ++s) mesh = splitTriangles(mesh);
   for (Vec3& v : mesh.vertices) v = radius * glm::normalize(v);
@@ -175,16 +176,34 @@ void adviseHugePages(void* data, std::size_t bytes) {
 #endif
 }
 
-std::size_t heapBytes() { return gHeapBytes.load(); }
-std::size_t heapPeak() { return gHeapPeak.load(); }
-void resetHeapPeak() { gHeapPeak.store(gHeapBytes.load()); }
+std::size_t heapBytes() {
+  return gHeapBytes.load();
+}
+std::size_t heapPeak() {
+  return gHeapPeak.load();
+}
+void resetHeapPeak() {
+  gHeapPeak.store(gHeapBytes.load());
+}
 
 } // namespace tuft::bench
 
 // The whole program's operator new and delete, counted (see heapBytes).
-void* operator new(std::size_t size) { return tuft::bench::countedAllocate(size); }
-void* operator new[](std::size_t size) { return tuft::bench::countedAllocate(size); }
-void operator delete(void* p) noexcept { tuft::bench::countedFree(p); }
-void operator delete[](void* p) noexcept { tuft::bench::countedFree(p); }
-void operator delete(void* p, std::size_t) noexcept { tuft::bench::countedFree(p); }
-void operator delete[](void* p, std::size_t) noexcept { tuft::bench::countedFree(p); }
+void* operator new(std::size_t size) {
+  return tuft::bench::countedAllocate(size);
+}
+void* operator new[](std::size_t size) {
+  return tuft::bench::countedAllocate(size);
+}
+void operator delete(void* p) noexcept {
+  tuft::bench::countedFree(p);
+}
+void operator delete[](void* p) noexcept {
+  tuft::bench::countedFree(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  tuft::bench::countedFree(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  tuft::bench::countedFree(p);
+}

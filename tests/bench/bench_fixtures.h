@@ -20,9 +20,8 @@ namespace tuft::bench {
 //! median (on a shared machine the fastest is the one least disturbed).
 inline void common(benchmark::internal::Benchmark* b) {
   b->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
-  b->ComputeStatistics("min", [](const std::vector<double>& v) {
-    return *std::min_element(v.begin(), v.end());
-  });
+  b->ComputeStatistics(
+      "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 }
 
 //! H of the synthetic hairstyle and the burying distance f (the project default).

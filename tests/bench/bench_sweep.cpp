@@ -42,8 +42,9 @@ const HairMesh& sweptHairstyle(std::size_t count) {
   static std::map<std::size_t, HairMesh> cache;
   auto it = cache.find(count);
   if (it == cache.end())
-    it = cache.emplace(count, sweepHairstyle(hairstyle(count), kHeadCenter, kBurying,
-                                             sweepOptions(1)))
+    it = cache
+             .emplace(count,
+                      sweepHairstyle(hairstyle(count), kHeadCenter, kBurying, sweepOptions(1)))
              .first;
   return it->second;
 }
@@ -275,8 +276,12 @@ void VtkPipeline(benchmark::State& state, bool triangulate) {
   state.counters["vertices"] = double(points);
   state.counters["cells"] = double(cells);
 }
-void VtkPipeline_Strips(benchmark::State& state) { VtkPipeline(state, false); }
-void VtkPipeline_Triangles(benchmark::State& state) { VtkPipeline(state, true); }
+void VtkPipeline_Strips(benchmark::State& state) {
+  VtkPipeline(state, false);
+}
+void VtkPipeline_Triangles(benchmark::State& state) {
+  VtkPipeline(state, true);
+}
 
 // --- the physical limit ---------------------------------------------------------------------
 
@@ -310,7 +315,7 @@ void Memcpy_Fresh(benchmark::State& state) {
   for (auto _ : state) {
     std::unique_ptr<char[]> copies[8];
     for (int i = 0; i < 8; ++i) {
-      copies[i].reset(new char[arrays[i].second]); // not zero-filled
+      copies[i].reset(new char[arrays[i].second]);        // not zero-filled
       adviseHugePages(copies[i].get(), arrays[i].second); // as the sweep does
       std::memcpy(copies[i].get(), arrays[i].first, arrays[i].second);
       benchmark::DoNotOptimize(copies[i].get());

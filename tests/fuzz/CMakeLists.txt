@@ -64,7 +64,8 @@ function(tuft_fuzz_target name)
       COMMAND fuzz_${name} -max_total_time=${TUFT_FUZZ_SECONDS} -rss_limit_mb=2048
         -timeout=20 -print_final_stats=1 -dict=${fuzz_dir}/dict/${name}.dict
         -artifact_prefix=${found}/ ${found} ${seeds} ${regressions})
-    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT 600
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${TUFT_TEST_SOURCE_DIR}/reliability/lsan.supp")
   endif()
 endfunction()
 

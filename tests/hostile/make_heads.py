@@ -109,6 +109,28 @@ def main():
     body = len(files["sphere.ply"]) - len(ply_header)
     files["header-then-garbage.ply"] = ply_header + bytes(rng.randrange(256) for _ in range(body))
 
+    # A PLY element other than vertex and face, before them: vtkPLYReader skips the header
+    # line but not the element's data, so it reads the vertices and faces from the wrong
+    # bytes. Its data here is one int, then the sound sphere.
+    sphere_ply = files["sphere.ply"]
+    body = sphere_ply[sphere_ply.index(b"end_header\n") + 11:]
+    files["extra-element.ply"] = (
+        b"ply\nformat binary_little_endian 1.0\nelement junk 1\nproperty int a\n"
+        + ply_header[len(b"ply\nformat binary_little_endian 1.0\n"):] + struct.pack("<i", 1 << 30)
+        + body)
+    # The vertex element declared twice.
+    files["two-vertex-elements.ply"] = (
+        ply_header.replace(b"element face", b"element vertex 4\nproperty float x\n"
+                           b"property float y\nproperty float z\nelement face")
+        + body[:12 * len(vertices)] + struct.pack("<12f", *range(12)) + body[12 * len(vertices):])
+
+    # An STL that starts with "solid" but is binary: vtkSTLReader reads it as binary (it looks
+    # at the bytes, not at the word), with a triangle count of 2^32 - 1.
+    stl = bytearray(files["sphere.stl"])
+    stl[0:80] = b"solid but binary".ljust(80, b"\0")
+    stl[80:84] = struct.pack("<I", 0xFFFFFFFF)
+    files["solid-but-binary.stl"] = bytes(stl)
+
     # Vertices and no faces.
     files["no-triangles.obj"] = obj_text(vertices, [], "vertices only").encode()
     files["no-triangles.ply"] = ply_bytes(vertices, [])

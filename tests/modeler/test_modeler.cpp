@@ -487,8 +487,7 @@ void ModelerTest::fillMadeThroughPanelsAppears() {
   const FillResult expected =
       generateFill(fill, *document->project().findTuft(a), *document->project().findTuft(b),
                    *document->head().surface, document->project().settings);
-  QCOMPARE(generated.size(),
-           expected.around.size() + expected.crown.size() + expected.neck.size());
+  QCOMPARE(generated.size(), expected.around.size() + expected.crown.size() + expected.neck.size());
   // They are in the one hair polydata and in the list under their fill.
   const std::set<int> ids = cellTuftIds(document->hairPolyData());
   for (std::int32_t id : generated) QVERIFY(ids.count(id) == 1);
@@ -685,14 +684,15 @@ void ModelerTest::mirrorDuplicateDelete() {
   QCOMPARE(window->tools()->selection().id, mirror.id);
   // Mirrored about x = H.x (the root then moved onto the scalp along its ray from H, with
   // the stroke carried along), so the shape mirrors exactly.
-  const Vec3 shift = mirror.points[0] - Vec3(2 * hx - source.points[0].x, source.points[0].y,
-                                             source.points[0].z);
+  const Vec3 shift =
+      mirror.points[0] - Vec3(2 * hx - source.points[0].x, source.points[0].y, source.points[0].z);
   QVERIFY(glm::length(shift) < 0.02 * headSize(*document));
   for (std::size_t i = 0; i < source.points.size(); ++i) {
     const Vec3 m(2 * hx - source.points[i].x, source.points[i].y, source.points[i].z);
     QVERIFY(glm::length(mirror.points[i] - (m + shift)) < 1e-9);
   }
-  const auto onScalp = document->head().surface->scalpPoint(mirror.points[0] - document->head().surface->center());
+  const auto onScalp =
+      document->head().surface->scalpPoint(mirror.points[0] - document->head().surface->center());
   QVERIFY(onScalp && glm::length(onScalp->point - mirror.points[0]) < 1e-6 * headSize(*document));
 
   window->action("duplicate")->trigger();
@@ -817,13 +817,15 @@ void ModelerTest::importHeadFile() {
   asMesh.radius.assign(asMesh.positions.size(), 0.f);
   asMesh.arcFraction.assign(asMesh.positions.size(), 0.f);
   asMesh.vertexTuft.assign(asMesh.positions.size(), 0);
-  for (const auto& t : builtin.triangles) asMesh.triangles.insert(asMesh.triangles.end(), t.begin(), t.end());
+  for (const auto& t : builtin.triangles)
+    asMesh.triangles.insert(asMesh.triangles.end(), t.begin(), t.end());
   asMesh.triangleTuft.assign(builtin.triangles.size(), 0);
   tuft::vtk::writeHair(asMesh, path.toStdString(), "head");
 
   QVERIFY2(window->importHead(path, "+y", "+z"), qPrintable(window->lastError()));
   QCOMPARE(document->project().head.builtin, std::string());
-  QCOMPARE(QString::fromStdString(document->project().head.path), QFileInfo(path).absoluteFilePath());
+  QCOMPARE(QString::fromStdString(document->project().head.path),
+           QFileInfo(path).absoluteFilePath());
   const Bounds a = headBounds(builtin);
   const Bounds b = headBounds(document->head().mesh);
   // Back in the modelling frame: the same extents (float precision of the file).
@@ -884,7 +886,8 @@ void ModelerTest::recoveryAfterCrash() {
     QDir().mkpath(crashed);
     const QString base = QFileInfo(recoveryPath).fileName().chopped(QString(".tuft.json").size());
     for (const QString& suffix : {QString(".tuft.json"), QString(".info.json")})
-      QVERIFY(QFile::copy(QDir(folder).filePath(base + suffix), QDir(crashed).filePath(base + suffix)));
+      QVERIFY(
+          QFile::copy(QDir(folder).filePath(base + suffix), QDir(crashed).filePath(base + suffix)));
 
     auto next = makeWindow(quietOptions(crashed));
     QCOMPARE(next->recovery()->orphans().size(), std::size_t(1));
@@ -948,9 +951,7 @@ void ModelerTest::sessionMatchesBaseline() {
 }
 
 void ModelerTest::editOneTuftOfThousand() {
-  MainWindowOptions options = quietOptions();
-  options.timing = true;
-  auto window = makeWindow(options);
+  auto window = makeWindow();
   Document* document = window->document();
   // 1000 user tufts on a grid of directions over the upper head.
   Project project = document->project();
@@ -980,20 +981,6 @@ void ModelerTest::editOneTuftOfThousand() {
   QCOMPARE(document->lastTiming().swept, 1000);
 
   window->tools()->select({Selection::Kind::Tuft, 500});
-  for (int i = 0; i < 3; ++i) {
-    clock.restart();
-    window->view()->render();
-    qInfo("DEBUG plain render %lld ms", static_cast<long long>(clock.elapsed()));
-  }
-  clock.restart();
-  window->tuftPanel()->dControl()->slider()->setValue(40);
-  qInfo("DEBUG setValue %lld ms", static_cast<long long>(clock.elapsed()));
-  clock.restart();
-  window->view()->render();
-  qInfo("DEBUG render after %lld ms", static_cast<long long>(clock.elapsed()));
-  clock.restart();
-  window->view()->render();
-  qInfo("DEBUG render again %lld ms", static_cast<long long>(clock.elapsed()));
   QSlider* slider = window->tuftPanel()->dControl()->slider();
   std::vector<qint64> times;
   for (int d : {31, 32, 33, 34, 35}) {

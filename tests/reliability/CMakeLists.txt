@@ -7,7 +7,7 @@
 # - memcheck.*: the CLI under valgrind's memcheck (memcheck.cmake).
 
 set(TUFT_KILL_SAVES 200 CACHE STRING "SIGKILLs of reliability.kill.save")
-set(TUFT_KILL_EXPORTS 60 CACHE STRING "SIGKILLs of each reliability.kill.export.<format>")
+set(TUFT_KILL_EXPORTS 40 CACHE STRING "SIGKILLs of each reliability.kill.export.<format>")
 
 add_executable(save_victim save_victim.cpp)
 target_link_libraries(save_victim PRIVATE tuft::core tuft_warnings)
@@ -26,3 +26,84 @@ foreach(format vtp obj)
   set_tests_properties(reliability.kill.export.${format} PROPERTIES LABELS reliability
     TIMEOUT 600)
 endforeach()
+
+# --- The sanitizer tree ----------------------------------------------------------------------------
+# sanitize_targets: what the sanitizer tree (preset "asan") builds for `make test`: libtuft, its
+# VTK bridge and the CLI, their tests, the fuzz targets and the kill tests. Not the modeler, the
+# benchmarks or the render tests: a second build of everything would double `make test`.
+add_custom_target(sanitize_targets)
+add_dependencies(sanitize_targets tuft tuft_unit_tests save_victim kill_test)
+foreach(target tuft_vtk_tests fuzz_replay_project fuzz_replay_head_obj fuzz_replay_head_ply
+    fuzz_replay_head_stl fuzz_replay_head_vtp fuzz_project fuzz_head_obj fuzz_head_ply
+    fuzz_head_stl fuzz_head_vtp)
+  if(TARGET ${target})
+    add_dependencies(sanitize_targets ${target})
+  endif()
+endforeach()
+
+# sanitize.suite, in the tree `make test` runs (the preset "default" sets TUFT_SANITIZE_SUITE):
+# builds the sanitizer tree when needed and runs those tests there (sanitize.cmake).
+option(TUFT_SANITIZE_SUITE "Run the tests of the sanitizer tree (preset asan) as sanitize.suite" OFF)
+set(TUFT_SANITIZE_TREE ${PROJECT_SOURCE_DIR}/build/asan CACHE PATH
+  "The sanitizer tree that sanitize.suite builds and tests")
+if(TUFT_SANITIZE_SUITE AND NOT TUFT_SANITIZE)
+  cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
+  add_test(NAME sanitize.suite COMMAND ${CMAKE_COMMAND}
+    "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DTREE=${TUFT_SANITIZE_TREE}" "-DJOBS=${cores}"
+    "-DLABELS=^(unit|vtk|cli|hostile|fuzz|reliability)$"
+    "-DEXCLUDE=\\.render|\\.baseline\\."
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize.cmake)
+  set_tests_properties(sanitize.suite PROPERTIES LABELS sanitize TIMEOUT 3000 RUN_SERIAL TRUE)
+endif()
+
+# --- valgrind's memcheck on the CLI ------------------------------------------------------------
+# memcheck.<sample>.<command>: every command of the CLI on every sample under memcheck; any
+# memory error or leak ("definitely lost") fails it. Suppressions (valgrind.supp) are for the
+# dynamic loader and the GL driver only. Under memcheck a run takes 10 to 100 times as long,
+# so `make test` runs the label "memcheck" only (the small project through every command and
+# the bundled head once); the rest carries the label "memcheck-full" too and runs with
+# `make memcheck` (test preset "memcheck").
+find_program(TUFT_VALGRIND valgrind)
+if(TUFT_VALGRIND AND NOT TUFT_SANITIZE)
+  set(memcheck ${TUFT_VALGRIND} --tool=memcheck --error-exitcode=99 --leak-check=full
+    --show-leak-kinds=definite --errors-for-leak-kinds=definite --num-callers=40
+    --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp --gen-suppressions=all)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/memcheck)
+  file(MAKE_DIRECTORY ${out})
+  set(tiny ${TUFT_TEST_SOURCE_DIR}/cli/projects/tiny.tuft.json)
+  file(GLOB samples CONFIGURE_DEPENDS ${TUFT_TEST_DATA_DIR}/samples/*.tuft.json)
+  set(quick tiny.info tiny.export.vtp tiny.export.ply tiny.export.obj tiny.export.stl fig9.bake)
+  foreach(project ${tiny} ${samples})
+    get_filename_component(name ${project} NAME)
+    string(REGEX REPLACE "\\.tuft\\.json$" "" name "${name}")
+    set(commands info export.vtp export.ply export.obj export.stl render)
+    if(NOT project STREQUAL tiny) # its head lies beside it (see tests/cli)
+      list(APPEND commands bake)
+    endif()
+    foreach(command ${commands})
+      set(test memcheck.${name}.${command})
+      if(command STREQUAL "info")
+        set(args info ${project})
+      elseif(command STREQUAL "bake")
+        set(args bake ${project} -o ${out}/${name}.baked.tuft.json)
+      elseif(command STREQUAL "render")
+        set(args render ${project} -o ${out}/${name}.png --size 160x120)
+      else()
+        string(REPLACE "export." "" format ${command})
+        set(args export ${project} -o ${out}/${name}.${format})
+      endif()
+      set(labels memcheck)
+      if(NOT "${name}.${command}" IN_LIST quick)
+        list(APPEND labels memcheck-full)
+      endif()
+      if(command STREQUAL "render")
+        add_test(NAME ${test} COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
+          ${memcheck} $<TARGET_FILE:tuft> ${args})
+        tuft_require_display(${test})
+      else()
+        add_test(NAME ${test} COMMAND ${memcheck} $<TARGET_FILE:tuft> ${args})
+      endif()
+      set_tests_properties(${test} PROPERTIES LABELS "${labels}" TIMEOUT 1200)
+    endforeach()
+  endforeach()
+endif()

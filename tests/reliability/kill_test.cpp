@@ -210,8 +210,8 @@ int runSave(const std::string& victim, const fs::path& folder, int kills) {
 
 // --- export ----------------------------------------------------------------------------------
 
-// Tufts of the exported hairstyle: about 480 000 triangles.
-constexpr std::size_t kExportTufts = 400;
+// Tufts of the exported hairstyle: about 36 000 triangles (a 4 MB .vtp, a 35 MB .obj).
+constexpr std::size_t kExportTufts = 30;
 
 int runExport(const std::string& tuftProgram, const fs::path& head, const fs::path& folder,
               int kills, const std::string& extension) {

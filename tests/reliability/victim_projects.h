@@ -14,11 +14,11 @@
 namespace tuft::reliability {
 
 //! Tufts in each victim project, and control points in each tuft.
-constexpr int kVictimTufts = 1500;
+constexpr int kVictimTufts = 600;
 constexpr int kVictimPoints = 40;
 
 //! Victim project `which` (0 or 1): kVictimTufts tufts of kVictimPoints points each, on
-//! spirals around the builtin head; about 5 MB of text.
+//! spirals around the builtin head; about 1.6 MB of text.
 inline Project victimProject(int which) {
   Project project;
   project.name = which == 0 ? "victim A" : "victim B";

@@ -72,7 +72,8 @@ TEST(Resweep, SameCountsRewriteOnlyTheTuftsRanges) {
   EXPECT_EQ(mesh.tufts[2].color, (Color{1, 2, 3}));
   // The other tufts' vertices are untouched, the edited one's moved.
   const TuftRange& r = mesh.tufts[2];
-  for (std::uint32_t v = 0; v < r.firstVertex; ++v) ASSERT_EQ(mesh.positions[v], before.positions[v]);
+  for (std::uint32_t v = 0; v < r.firstVertex; ++v)
+    ASSERT_EQ(mesh.positions[v], before.positions[v]);
   EXPECT_NE(mesh.positions[r.firstVertex + r.vertexCount - 1],
             before.positions[r.firstVertex + r.vertexCount - 1]);
 }

@@ -62,8 +62,9 @@ protected:
 
 } // namespace
 
-TEST(HairFormats, ListsTheFourFormats) {
-  EXPECT_EQ(tuft::vtk::hairFormats(), (std::vector<std::string>{".vtp", ".ply", ".obj", ".stl"}));
+TEST(HairFormats, ListsTheSevenFormats) {
+  EXPECT_EQ(tuft::vtk::hairFormats(), (std::vector<std::string>{".vtp", ".ply", ".obj", ".stl",
+                                                                ".gltf", ".glb", ".fbx"}));
 }
 
 TEST_F(HairWriters, VtpReadsBackWithEveryArray) {

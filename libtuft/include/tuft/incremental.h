@@ -25,7 +25,6 @@ enum class ResweepChange {
 //! as it was, when index is not that of a tuft of `mesh`, when the mesh's tuft ranges do not
 //! follow each other without gaps, or when `tuft` cannot be swept (the sweepTuft message).
 ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec3& headCenter,
-                          double f, const SweepOptions& options, HairMesh& mesh,
-                          HairMesh& scratch);
+                          double f, const SweepOptions& options, HairMesh& mesh, HairMesh& scratch);
 
 } // namespace tuft

@@ -6,6 +6,7 @@
 //! The format is documented in docs/project-format.md.
 
 #include "tuft/profile.h"
+#include "tuft/style.h"
 #include "tuft/sweep.h"
 #include "tuft/types.h"
 
@@ -50,6 +51,8 @@ struct Tuft {
   ProfileShape profile = ProfileShape::Smooth; //!< rise and fall of the diameter
   Color color;                                 //!< colour
   std::optional<std::int32_t> fill;            //!< the fill that made it, for baked tufts
+  std::vector<double> profileCurve;            //!< ProfileShape::Curve's values (docs/styles.md)
+  TuftStyle style;                             //!< cross-section, twist and curl
   bool operator==(const Tuft& o) const;
 };
 

@@ -101,6 +101,18 @@ std::vector<Candidate> samplingCandidates(const Strokes& strokes, const SweepOpt
       out.push_back(c);
     }
   }
+  // Between one uniform sample per segment and the coarsest adaptive candidate: at the
+  // largest angle, looser radius tolerances and fewer refinements.
+  for (int depth : {1, 2, 3, 0}) {
+    for (double tolerance : {0.25, 0.35, 0.5, 0.7, 1.0}) {
+      Candidate c;
+      c.sampling = adaptiveSampling(base, 1, kCoarsestAngle);
+      c.sampling.radiusTolerance = tolerance;
+      if (depth > 0) c.sampling.maxDepth = std::min(depth, c.sampling.maxDepth);
+      c.rings = ringsOf(strokes, c.sampling);
+      out.push_back(c);
+    }
+  }
   for (int k = 1; k <= kUniformCandidates; ++k) {
     Candidate c;
     c.sampling = uniformSampling(base, k);
@@ -216,8 +228,10 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
         std::to_string(trianglesOf(fewestSides, fewestRings)) +
         " triangles of the coarsest sweep of this hairstyle (" + std::to_string(tufts.size()) +
         " tufts, " + std::to_string(fewestSides) + " sides, " +
-        (budget.samplesPerSegment ? std::to_string(*budget.samplesPerSegment) : std::string("1")) +
-        " sample per segment)");
+        (budget.samplesPerSegment && *budget.samplesPerSegment > 1
+             ? std::to_string(*budget.samplesPerSegment) + " samples"
+             : std::string("1 sample")) +
+        " per segment)");
   }
 
   // Each number of sides with the sampling that fills the budget best.

@@ -48,8 +48,9 @@ constexpr Rgb kBackgroundBottom{0.84, 0.86, 0.89};
 
 const char* const kNoDisplayAdvice =
     "VTK 9.1 from Debian renders through X11/GLX only; run under a virtual X server "
-    "(xvfb-run -a tuft render ...), or export the hair (tuft export PROJECT -o hair.vtp) and "
-    "render the .vtp with VTK's Python wheel through OSMesa";
+    "(xvfb-run -a tuft render ...), or export the hair (tuft export PROJECT -o hair.vtp "
+    "--with-head) and render the .vtp with app/cli/osmesa_render.py and VTK's Python wheel "
+    "through OSMesa (docs/interop.md)";
 
 struct ViewDirection {
   std::array<double, 3> towardsCamera; // from the focal point to the camera

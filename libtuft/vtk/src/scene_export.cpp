@@ -1,5 +1,6 @@
 #include "tuft/vtk/scene_export.h"
 
+#include "fbx_repair.h"
 #include "tuft/error.h"
 #include "tuft/vtk/polydata.h"
 
@@ -11,9 +12,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <unordered_map>
@@ -289,6 +294,21 @@ struct TemporaryFolder {
   }
 };
 
+// Debian's Assimp 5.2.5 leaves out the null records of binary FBX (fbx_repair.h).
+void repairFbxFile(const fs::path& file, const std::string& target) {
+  std::vector<std::uint8_t> bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw IoError("cannot write " + target + ": cannot read back the FBX");
+  }
+  const std::vector<std::uint8_t> repaired = detail::repairFbxNullRecords(bytes, target);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(repaired.data()), std::streamsize(repaired.size()));
+  out.close();
+  if (!out) throw IoError("cannot write " + target + ": " + std::strerror(errno));
+}
+
 } // namespace
 
 std::optional<SceneFormat> sceneFormatFor(const std::string& path) {
@@ -335,6 +355,7 @@ void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat f
   if (!fs::is_regular_file(inner, ec) || fs::file_size(inner, ec) == 0) {
     throw IoError("cannot write " + path + ": nothing was written");
   }
+  if (format == SceneFormat::Fbx) repairFbxFile(inner, path);
   // Companion files (a .gltf's .bin) first, so that the main file never names a missing one.
   std::vector<fs::path> companions;
   for (const fs::directory_entry& entry : fs::directory_iterator(temporary.path)) {

@@ -2,6 +2,7 @@
 
 #include "tuft/error.h"
 #include "tuft/vtk/polydata.h"
+#include "tuft/vtk/scene_export.h"
 
 #include <vtkCommand.h>
 #include <vtkOBJWriter.h>
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <string>
 
 namespace tuft::vtk {
@@ -146,15 +148,89 @@ void writeFileAtomically(const std::string& path,
 }
 
 std::vector<std::string> hairFormats() {
-  return {".vtp", ".ply", ".obj", ".stl"};
+  return {".vtp", ".ply", ".obj", ".stl", ".gltf", ".glb", ".fbx"};
+}
+
+HairMesh headAsHairMesh(const HeadMesh& head) {
+  validateHead(head, head.name.empty() ? "head" : head.name);
+  HairMesh out;
+  const std::size_t n = head.vertices.size();
+  out.positions.reserve(n);
+  for (const Vec3& v : head.vertices) out.positions.emplace_back(v);
+  // Area-weighted normals: the cross product of two edges is twice the area times the unit
+  // normal, so summing them weights each triangle by its area.
+  std::vector<Vec3> sum(n, Vec3(0.0));
+  out.triangles.reserve(3 * head.triangles.size());
+  for (const auto& t : head.triangles) {
+    const Vec3 normal =
+        glm::cross(head.vertices[t[1]] - head.vertices[t[0]], head.vertices[t[2]] - head.vertices[t[0]]);
+    for (std::uint32_t v : t) {
+      sum[v] += normal;
+      out.triangles.push_back(v);
+    }
+  }
+  out.normals.reserve(n);
+  for (const Vec3& s : sum) {
+    const double length = glm::length(s);
+    out.normals.emplace_back(length > 0 ? glm::vec3(s / length) : glm::vec3(0, 0, 1));
+  }
+  out.texCoords.assign(n, glm::vec2(0.0f));
+  out.radius.assign(n, 0.0f);
+  out.arcFraction.assign(n, 0.0f);
+  out.vertexTuft.assign(n, kHeadTuftId);
+  out.triangleTuft.assign(head.triangles.size(), kHeadTuftId);
+  TuftRange range;
+  range.tuftId = kHeadTuftId;
+  range.vertexCount = static_cast<std::uint32_t>(n);
+  range.triangleCount = static_cast<std::uint32_t>(head.triangles.size());
+  range.color = kHeadColor;
+  out.tufts.push_back(range);
+  return out;
+}
+
+HairMesh appendMesh(const HairMesh& hair, const HairMesh& part) {
+  HairMesh out = hair;
+  const auto vertexOffset = static_cast<std::uint32_t>(hair.vertexCount());
+  const auto triangleOffset = static_cast<std::uint32_t>(hair.triangleCount());
+  auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  append(out.positions, part.positions);
+  append(out.normals, part.normals);
+  append(out.texCoords, part.texCoords);
+  append(out.radius, part.radius);
+  append(out.arcFraction, part.arcFraction);
+  append(out.vertexTuft, part.vertexTuft);
+  append(out.triangleTuft, part.triangleTuft);
+  out.triangles.reserve(hair.triangles.size() + part.triangles.size());
+  for (std::uint32_t v : part.triangles) out.triangles.push_back(v + vertexOffset);
+  for (TuftRange range : part.tufts) {
+    range.firstVertex += vertexOffset;
+    range.firstTriangle += triangleOffset;
+    out.tufts.push_back(range);
+  }
+  return out;
 }
 
 void writeHair(const HairMesh& mesh, const std::string& path, const std::string& projectName) {
+  HairFileOptions options;
+  options.projectName = projectName;
+  writeHair(mesh, path, options);
+}
+
+void writeHair(const HairMesh& hair, const std::string& path, const HairFileOptions& options) {
   const std::string ext = lowerExtension(path);
   const std::vector<std::string> formats = hairFormats();
   if (std::find(formats.begin(), formats.end(), ext) == formats.end()) {
     throw InvalidInput(path + ": unknown file type \"" + ext + "\"; supported: " + joined(formats));
   }
+  if (const std::optional<SceneFormat> format = sceneFormatFor(path)) {
+    writeHairScene(hair, path, *format, options);
+    return;
+  }
+  // The VTK formats hold one mesh: the head joins it after the hair, with TuftId -1.
+  HairMesh merged;
+  if (options.head) merged = appendMesh(hair, headAsHairMesh(*options.head));
+  const HairMesh& mesh = options.head ? merged : hair;
+  const std::string& projectName = options.projectName;
   vtkSmartPointer<vtkPolyData> polyData = hairToPolyData(mesh, projectName);
   const std::string what = "cannot write " + path;
 

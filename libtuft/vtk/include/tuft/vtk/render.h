@@ -6,7 +6,9 @@
 //! Debian's VTK 9.1 renders through X11/GLX only and aborts the whole process when there is
 //! no X server, so renderScene checks displayAvailable() first and throws instead. Without a
 //! display, run under a virtual X server (`xvfb-run -a tuft render ...`), or export the hair
-//! to .vtp and render it with VTK's Python wheel through OSMesa.
+//! to .vtp and render it with VTK's Python wheel through OSMesa (app/cli/osmesa_render.py,
+//! docs/interop.md). `tuft render` does not switch to OSMesa by itself: that renderer is
+//! another VTK with other pictures, which a --baseline comparison must not be fed silently.
 
 #include "tuft/head.h"
 #include "tuft/mesh.h"

@@ -1,0 +1,81 @@
+#pragma once
+//! \file curl.h
+//! The curl of a tuft (docs/styles.md): a wave or a spiral of the centre line around the
+//! stroke, applied before the sweep, in the rotation-minimising frame of the stroke (the one
+//! whose normal at the root points away from H). A wave swings the centre line from side to
+//! side across the scalp (along the binormal); a spiral winds it around the stroke, starting
+//! on the side away from the head.
+//!
+//! Along the tuft, u in [0, 1] is the fraction of arc length from where the curl starts to the
+//! tip; the curl starts at the fraction `start` of the way from the root S_1 to the tip, so
+//! the buried part and the root are never moved and a tip curl is a start near 1.
+
+#include "tuft/types.h"
+
+#include <optional>
+#include <string>
+
+namespace tuft {
+
+//! What the centre line does.
+enum class CurlKind {
+  None,  //!< follows the stroke (the paper's tuft)
+  Wave,  //!< A e(u) sin(phi) along the binormal
+  Spiral //!< A e(u) (cos(phi) along the normal + sin(phi) along the binormal)
+};
+
+//! Largest |turns| a project may ask for: beyond it, a tuft of a few centimetres would need
+//! thousands of samples, and no hair curls that tightly.
+constexpr double kMaxCurlTurns = 20.0;
+//! Largest amplitude, in units of the tuft's maximum diameter D.
+constexpr double kMaxCurlAmplitude = 10.0;
+//! The curl bends the centre line at most this much relative to the tube: curvature times the
+//! ring's reach from the centre line stays at or below it (1 would fold the inner side of the
+//! bend onto itself; the margin covers the stroke's own bending and the ramp).
+constexpr double kCurlBendLimit = 0.5;
+
+//! A curl: off by default.
+struct Curl {
+  CurlKind kind = CurlKind::None; //!< none, wave or spiral
+  double amplitude = 0.0; //!< distance of the centre line from the stroke, in units of D (0..10)
+  double turns = 0.0;     //!< waves or turns from the start to the tip; the sign is the direction
+  double start = 0.0;     //!< where it starts: 0 at the root S_1, towards 1 at the tip; [0, 1)
+  bool operator==(const Curl& o) const {
+    return kind == o.kind && amplitude == o.amplitude && turns == o.turns && start == o.start;
+  }
+  bool operator!=(const Curl& o) const { return !(*this == o); }
+  //! Whether it moves the centre line at all (a kind, an amplitude and some turns).
+  bool active() const { return kind != CurlKind::None && amplitude > 0.0 && turns != 0.0; }
+};
+
+//! The name of a kind in project files: "none", "wave", "spiral".
+const char* curlName(CurlKind kind);
+
+//! The kind with that name (as curlName writes it), or nullopt.
+std::optional<CurlKind> curlFromName(const std::string& name);
+
+//! The phase phi(u) = 2 pi turns u.
+double curlPhase(const Curl& curl, double u);
+
+//! The envelope e(u) in [0, 1]: a smoothstep from 0 at u = 0 to 1 a quarter turn later (or at
+//! the tip when there is less than a quarter turn), then 1, so that the curled centre line
+//! leaves the stroke with the stroke's own tangent.
+double curlEnvelope(const Curl& curl, double u);
+
+//! The offset of the centre line from the stroke at u, for amplitude A in world units:
+//! x along the frame normal, y along the binormal. (0, 0) for u <= 0 or an inactive curl.
+Vec2 curlOffset(const Curl& curl, double u, double amplitude);
+
+//! The amplitude (world units) to curl with when `amplitude` is asked for: `amplitude` itself
+//! when the curl's own curvature times `ringReach` (how far the tuft's surface reaches from its
+//! centre line, at the widest ring of the curled part) stays at or below kCurlBendLimit, else
+//! the largest smaller amplitude that does, for a curl spread over `curledLength` of stroke.
+//! With the angular rate w = 2 pi |turns| / curledLength, a wave bends most at its crests, by
+//! A w^2; a spiral (a helix of radius A) by A w^2 / (1 + A^2 w^2), which is small again for
+//! wide spirals: a wide spiral is kept when its turns lie more than 2.2 reaches apart (else
+//! it would pass through itself), a narrower one too tight to follow is brought down to the
+//! largest amplitude below the band of tight ones.
+double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
+                         double ringReach);
+
+} // namespace tuft

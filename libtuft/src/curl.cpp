@@ -1,0 +1,73 @@
+//! \file curl.cpp
+//! The curl of a tuft's centre line (docs/styles.md).
+
+#include "tuft/curl.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tuft {
+
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+//! A wide spiral keeps its amplitude only while its turns lie this many ring reaches apart:
+//! two reaches and the tube touches itself, the rest is a margin for the stroke's bending.
+constexpr double kSpiralSpacing = 2.2;
+} // namespace
+
+const char* curlName(CurlKind kind) {
+  switch (kind) {
+  case CurlKind::None:
+    return "none";
+  case CurlKind::Wave:
+    return "wave";
+  case CurlKind::Spiral:
+    return "spiral";
+  }
+  return "unknown";
+}
+
+std::optional<CurlKind> curlFromName(const std::string& name) {
+  if (name == "none") return CurlKind::None;
+  if (name == "wave") return CurlKind::Wave;
+  if (name == "spiral") return CurlKind::Spiral;
+  return std::nullopt;
+}
+
+double curlPhase(const Curl& curl, double u) { return kTwoPi * curl.turns * u; }
+
+double curlEnvelope(const Curl& curl, double u) {
+  if (!(u > 0.0)) return 0.0;
+  const double turns = std::abs(curl.turns);
+  const double ramp = turns > 0.25 ? 0.25 / turns : 1.0; // a quarter turn, or the whole curl
+  const double x = std::min(1.0, u / ramp);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+Vec2 curlOffset(const Curl& curl, double u, double amplitude) {
+  if (!curl.active() || !(u > 0.0)) return {0.0, 0.0};
+  const double a = amplitude * curlEnvelope(curl, u);
+  const double phi = curlPhase(curl, u);
+  if (curl.kind == CurlKind::Wave) return {0.0, a * std::sin(phi)};
+  return {a * std::cos(phi), a * std::sin(phi)};
+}
+
+double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
+                         double ringReach) {
+  if (!curl.active() || !(amplitude > 0.0)) return 0.0;
+  if (!(curledLength > 0.0) || !(ringReach > 0.0)) return amplitude;
+  const double w = kTwoPi * std::abs(curl.turns) / curledLength; // radians per unit length
+  const double c = kCurlBendLimit / ringReach;                   // the largest curvature
+  if (curl.kind == CurlKind::Wave) return std::min(amplitude, c / (w * w));
+  // Spiral: A w^2 / (1 + A^2 w^2) <= c outside the band (A_1, A_2) of amplitudes that bend
+  // too much; the band exists when its peak, at A = 1/w, exceeds c: w > 2c.
+  if (!(w > 2.0 * c)) return amplitude;
+  const double root = std::sqrt(1.0 - 4.0 * c * c / (w * w));
+  const double low = (1.0 - root) / (2.0 * c), high = (1.0 + root) / (2.0 * c);
+  if (amplitude <= low) return amplitude;
+  const double pitch = kTwoPi / w;
+  if (amplitude >= high && pitch >= kSpiralSpacing * ringReach) return amplitude;
+  return low;
+}
+
+} // namespace tuft

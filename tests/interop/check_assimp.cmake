@@ -1,0 +1,45 @@
+# Reads one sample's .gltf, .glb, .fbx and .obj back with Assimp (tuft-interop-read) and
+# checks the numbers of points and triangles against `tuft info --json`. Called as
+#   cmake -DREADER=<tuft-interop-read> -DOUT=<folder> -DNAME=<name> [-DWITH_HEAD=ON] -P check_assimp.cmake
+# In .gltf/.glb/.fbx every ring has one more point, the copy on the texture seam
+# (scene_export.h), so they hold points + rings; .obj holds the points as they are. OBJ and FBX
+# keep their attributes per face corner, so those are read with --join.
+file(READ "${OUT}/${NAME}.info.json" info)
+string(JSON points GET "${info}" points)
+string(JSON triangles GET "${info}" triangles)
+string(JSON rings GET "${info}" rings)
+string(JSON tufts GET "${info}" totalTufts)
+string(JSON headPoints GET "${info}" head points)
+string(JSON headTriangles GET "${info}" head triangles)
+math(EXPR scenePoints "${points} + ${rings}")
+
+set(failures "")
+function(check file)
+  execute_process(COMMAND "${READER}" "${OUT}/${file}" ${ARGN} RESULT_VARIABLE status
+    OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}${err}")
+  if(NOT status EQUAL 0)
+    set(failures "${failures}\n  ${file}: ${out}${err}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+foreach(ext gltf glb)
+  check(${NAME}.${ext} --points ${scenePoints} --triangles ${triangles} --tufts ${tufts})
+endforeach()
+check(${NAME}.fbx --join --points ${scenePoints} --triangles ${triangles} --tufts ${tufts})
+check(${NAME}.obj --join --points ${points} --triangles ${triangles})
+if(WITH_HEAD)
+  math(EXPR withHeadPoints "${scenePoints} + ${headPoints}")
+  math(EXPR withHeadTriangles "${triangles} + ${headTriangles}")
+  foreach(ext gltf glb)
+    check(${NAME}-head.${ext} --points ${withHeadPoints} --triangles ${withHeadTriangles}
+      --tufts ${tufts} --head)
+  endforeach()
+  # FBX keeps a point per distinct position; a head's vertices are distinct, so joining the
+  # face corners gives them back.
+  check(${NAME}-head.fbx --join --points ${withHeadPoints} --triangles ${withHeadTriangles}
+    --tufts ${tufts} --head)
+endif()
+if(failures)
+  message(FATAL_ERROR "Assimp read back something else than was written:${failures}")
+endif()

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Installs the readers the interoperability tests prove our files with, into TOOLS_DIR (a
+# folder inside the build tree; the ctest fixture "interop-tools" runs this):
+#   TOOLS_DIR/venv   a Python virtual environment with VTK's wheel (vtk==9.5.2): its readers
+#                    open .vtp/.ply/.obj/.stl, and it renders through OSMesa (Debian's
+#                    libosmesa6) where there is no X server at all;
+#   TOOLS_DIR/node   the Khronos glTF validator (npm gltf-validator 2.0.0-dev.3.10).
+# Usage: setup-tools.sh TOOLS_DIR
+# Idempotent and quick when done: a stamp file per tool records its pinned version, and a tool
+# is reinstalled only when its stamp is missing or names another version. Both come from
+# their package registries (PyPI, npm), so the first run needs the network; without it this
+# fails with a message saying what is missing, and so do the tests that need the tools.
+set -euo pipefail
+tools=${1:?usage: setup-tools.sh TOOLS_DIR}
+vtk_version=9.5.2
+validator_version=2.0.0-dev.3.10
+mkdir -p "$tools"
+
+fail() {
+  echo "setup-tools.sh: $*" >&2
+  exit 1
+}
+
+# --- VTK's Python wheel -----------------------------------------------------------------------
+venv=$tools/venv
+stamp=$venv/.tuft-vtk-$vtk_version
+if [[ ! -f $stamp ]]; then
+  # Debian's own Python first (python3-venv provides ensurepip), then whatever python3 is first
+  # on the PATH.
+  python=""
+  for candidate in /usr/bin/python3 python3; do
+    if command -v "$candidate" >/dev/null 2>&1 &&
+      "$candidate" -c 'import venv, ensurepip' >/dev/null 2>&1; then
+      python=$candidate
+      break
+    fi
+  done
+  [[ -n $python ]] || fail "no Python 3 with the venv module (install python3-venv: ./setup.sh does)"
+  rm -rf "$venv"
+  echo "setup-tools.sh: creating $venv and installing vtk==$vtk_version from PyPI"
+  "$python" -m venv "$venv" || fail "cannot create a virtual environment in $venv"
+  "$venv/bin/python" -m pip install --disable-pip-version-check --no-input -q \
+    "vtk==$vtk_version" ||
+    fail "pip could not install vtk==$vtk_version into $venv (it comes from PyPI: is the network reachable?)"
+  "$venv/bin/python" -c 'import vtkmodules.vtkCommonCore' ||
+    fail "vtk==$vtk_version was installed into $venv but cannot be imported"
+  touch "$stamp"
+fi
+if ! ldconfig -p 2>/dev/null | grep -q 'libOSMesa\.so'; then
+  fail "libOSMesa is not installed (Debian package libosmesa6: ./setup.sh installs it)"
+fi
+
+# --- The Khronos glTF validator ---------------------------------------------------------------
+node_dir=$tools/node
+stamp=$node_dir/.tuft-gltf-validator-$validator_version
+if [[ ! -f $stamp ]]; then
+  command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 ||
+    fail "Node.js and npm are needed for the glTF validator (./setup.sh installs them)"
+  rm -rf "$node_dir"
+  mkdir -p "$node_dir"
+  echo "setup-tools.sh: installing gltf-validator@$validator_version from npm into $node_dir"
+  npm install --prefix "$node_dir" --no-audit --no-fund --no-save --loglevel=error \
+    "gltf-validator@$validator_version" >/dev/null ||
+    fail "npm could not install gltf-validator@$validator_version (it comes from the npm registry: is the network reachable?)"
+  [[ -f $node_dir/node_modules/gltf-validator/package.json ]] ||
+    fail "npm reported success but $node_dir/node_modules/gltf-validator is missing"
+  touch "$stamp"
+fi
+echo "setup-tools.sh: vtk $vtk_version in $venv, gltf-validator $validator_version in $node_dir"
