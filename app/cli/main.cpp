@@ -14,6 +14,7 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string>
 
 namespace {
 
@@ -48,7 +49,18 @@ int main(int argc, char** argv) {
       ->add_option("--max-triangles", exportOptions.maxTriangles,
                    "fit the hair into N triangles: chooses the ring sides and the sampling, and "
                    "prints the choice")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            // Whole numbers only, within what the 32-bit index arrays hold.
+            const bool digits = !text.empty() && text.size() <= 10 &&
+                                text.find_first_not_of("0123456789") == std::string::npos;
+            if (digits) {
+              const unsigned long long n = std::stoull(text);
+              if (n >= 1 && n <= 700000000ull) return "";
+            }
+            return text + " is not a number of triangles from 1 to 700000000";
+          },
+          "N"));
   exportCommand
       ->add_option("--sides", exportOptions.sides,
                    "ring sides of every tuft, 3..64 (instead of the project's or the budget's)")

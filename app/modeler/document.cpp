@@ -12,6 +12,7 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -241,6 +242,7 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   Project asSaved = project;
   if (!asSaved.head.path.empty())
     asSaved.head.path = fs::path(asSaved.head.path).filename().string();
+  std::fprintf(stderr, "DEBUG build: %zu %zu sizeof(Project)=%zu sizeof(Tuft)=%zu\n", project.tufts.size(), asSaved.tufts.size(), sizeof(Project), sizeof(Tuft));
   validateProject(asSaved, project.name.empty() ? "project" : project.name);
 
   // The head: reuse a loaded one when the reference is the same.

@@ -52,6 +52,21 @@ Vec2 curlOffset(const Curl& curl, double u, double amplitude) {
   return {a * std::cos(phi), a * std::sin(phi)};
 }
 
+Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude) {
+  if (!curl.active() || !(u > 0.0)) return {0.0, 0.0};
+  const double turns = std::abs(curl.turns);
+  const double ramp = turns > 0.25 ? 0.25 / turns : 1.0;
+  const double x = std::min(1.0, u / ramp);
+  const double e = x * x * (3.0 - 2.0 * x);
+  const double de = x < 1.0 ? 6.0 * x * (1.0 - x) / ramp : 0.0;
+  const double phi = curlPhase(curl, u), dphi = kTwoPi * curl.turns;
+  const double c = std::cos(phi), s = std::sin(phi);
+  // d/du (A e sin phi) and d/du (A e cos phi).
+  const double dSin = amplitude * (de * s + e * dphi * c);
+  if (curl.kind == CurlKind::Wave) return {0.0, dSin};
+  return {amplitude * (de * c - e * dphi * s), dSin};
+}
+
 double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
                          double ringReach) {
   if (!curl.active() || !(amplitude > 0.0)) return 0.0;

@@ -116,10 +116,10 @@ tuft_add_cli_test(NAME cli.error.missing-project
   NO_FILE ${out}/no-such-project.vtp)
 tuft_add_cli_test(NAME cli.error.project-is-folder ARGS info ${projects}
   EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/projects: is a directory\n$")
-tuft_add_cli_test(NAME cli.error.unknown-extension ARGS export ${tiny} -o ${out}/tiny.fbx
+tuft_add_cli_test(NAME cli.error.unknown-extension ARGS export ${tiny} -o ${out}/tiny.dae
   EXPECT_EXIT 2
-  EXPECT_STDERR "^tuft: .*/tiny\\.fbx: unknown file type \"\\.fbx\"; supported: \\.vtp, \\.ply, \\.obj, \\.stl\n$"
-  NO_FILE ${out}/tiny.fbx)
+  EXPECT_STDERR "^tuft: .*/tiny\\.dae: unknown file type \"\\.dae\"; supported: \\.vtp, \\.ply, \\.obj, \\.stl, \\.gltf, \\.glb, \\.fbx\n$"
+  NO_FILE ${out}/tiny.dae)
 
 # --- Failures outside the input: exit 1, nothing written -----------------------------------
 tuft_add_cli_test(NAME cli.error.output-folder-missing
@@ -140,7 +140,7 @@ tuft_add_cli_test(NAME cli.error.unwritable-folder ARGS export ${tiny} -o /proc/
 tuft_add_cli_test(NAME cli.error.no-display NO_DISPLAY
   ARGS render ${tiny} -o ${out}/no-display.png
   EXPECT_EXIT 1
-  EXPECT_STDERR "^tuft: cannot render .*tiny\\.tuft\\.json: no X display \\(DISPLAY is not set\\); .*xvfb-run -a tuft render .*OSMesa\n$"
+  EXPECT_STDERR "^tuft: cannot render .*tiny\\.tuft\\.json: no X display \\(DISPLAY is not set\\); .*xvfb-run -a tuft render .*app/cli/osmesa_render\\.py .*OSMesa \\(docs/interop\\.md\\)\n$"
   NO_FILE ${out}/no-display.png)
 
 # --- Comparison with a baseline: exit 3, the picture always written --------------------------
@@ -167,3 +167,64 @@ if(EXISTS ${tiny_baseline})
     EXPECT_STDERR "^tuft: .*tiny-small\\.png and baseline .*tiny-back\\.png differ in size \\(picture 200x100, baseline 400x400\\)\n$"
     EXPECT_FILE ${out}/tiny-small.png)
 endif()
+
+# --- Game formats, triangle budgets and the head (docs/interop.md) ---------------------------
+# The samples are written in every format by tests/interop, which reads them back too.
+foreach(format gltf glb fbx)
+  tuft_add_cli_test(NAME cli.tiny.export.${format}
+    ARGS export ${tiny} -o ${out}/tiny.${format}
+    EXPECT_STDOUT "^wrote .*/tiny\\.${format}: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles\n$"
+    EXPECT_FILE ${out}/tiny.${format})
+endforeach()
+# A .gltf comes with its buffer beside it.
+tuft_add_cli_test(NAME cli.tiny.export.gltf-and-bin
+  ARGS export ${tiny} -o ${out}/tiny-pair.gltf
+  EXPECT_FILE ${out}/tiny-pair.gltf ${out}/tiny-pair.bin)
+# The head: 162 points and 320 triangles of sphere-head.obj, as its own node or TuftId -1.
+foreach(format gltf vtp)
+  tuft_add_cli_test(NAME cli.tiny.export.with-head.${format}
+    ARGS export ${tiny} -o ${out}/tiny-head.${format} --with-head
+    EXPECT_STDOUT "^wrote .*/tiny-head\\.${format}: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles, and the head: 162 points, 320 triangles\n$"
+    EXPECT_FILE ${out}/tiny-head.${format})
+endforeach()
+# Eight tufts of 4 control points: 2 uniform samples per segment give 2 * 4 - 1 = 7 rings each,
+# 56 rings of 5 sides: 2 * 5 * 56 = 560 triangles and 56 * 5 + 2 * 8 = 296 points.
+tuft_add_cli_test(NAME cli.tiny.export.sides-and-samples
+  ARGS export ${tiny} -o ${out}/tiny-uniform.glb --sides 5 --samples 2
+  EXPECT_STDOUT "^sweep: 5 sides, uniform sampling \\(2 samples per segment, no refinement\\): 560 triangles\nwrote .*/tiny-uniform\\.glb: 8 tufts, 296 points, 560 triangles\n$"
+  EXPECT_FILE ${out}/tiny-uniform.glb)
+# Budgets: at most N triangles and at least 75% of N (the ranges in the patterns).
+tuft_add_cli_test(NAME cli.tiny.export.budget-600
+  ARGS export ${tiny} -o ${out}/tiny-600.glb --max-triangles 600
+  EXPECT_STDOUT "^sweep: [0-9]+ sides, [a-z]+ sampling \\([^)]*\\): (4[5-9][0-9]|5[0-9][0-9]|600) triangles \\([0-9.]+% of --max-triangles 600\\)\nwrote .*: 8 tufts, [0-9]+ points, (4[5-9][0-9]|5[0-9][0-9]|600) triangles\n$"
+  EXPECT_FILE ${out}/tiny-600.glb)
+tuft_add_cli_test(NAME cli.anime-bob.export.budget-3000
+  ARGS export ${TUFT_TEST_DATA_DIR}/samples/anime-bob.tuft.json -o ${out}/anime-bob-3000.fbx --max-triangles 3000
+  EXPECT_STDOUT "^sweep: [0-9]+ sides, [a-z]+ sampling \\([^)]*\\): (22[5-9][0-9]|2[3-9][0-9][0-9]|3000) triangles \\([0-9.]+% of --max-triangles 3000\\)\nwrote .*: 40 tufts, [0-9]+ points, (22[5-9][0-9]|2[3-9][0-9][0-9]|3000) triangles\n$"
+  EXPECT_FILE ${out}/anime-bob-3000.fbx)
+# 3 sides, one sample per segment: 8 tufts of 3 rings, 2 * 3 * 24 = 144 triangles at least.
+tuft_add_cli_test(NAME cli.error.budget-too-small
+  ARGS export ${tiny} -o ${out}/tiny-100.glb --max-triangles 100
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: a budget of 100 triangles is below the 144 triangles of the coarsest sweep of this hairstyle \\(8 tufts, 3 sides, 1 sample per segment\\)\n$"
+  NO_FILE ${out}/tiny-100.glb)
+tuft_add_cli_test(NAME cli.error.budget-fixed-too-small
+  ARGS export ${tiny} -o ${out}/tiny-fixed.gltf --max-triangles 1000 --sides 8 --samples 3
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: a budget of 1000 triangles is below the 1408 triangles .*\\(8 tufts, 8 sides, 3 samples per segment\\)\n$"
+  NO_FILE ${out}/tiny-fixed.gltf ${out}/tiny-fixed.bin)
+tuft_add_cli_test(NAME cli.error.budget-not-a-number ARGS export ${tiny} -o ${out}/tiny-x.glb --max-triangles 1e4
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: --max-triangles: 1e4 is not a number of triangles from 1 to 700000000"
+  NO_FILE ${out}/tiny-x.glb)
+tuft_add_cli_test(NAME cli.error.sides-out-of-range ARGS export ${tiny} -o ${out}/tiny-s.glb --sides 2
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --sides: Value 2 not in range 3 to 64" NO_FILE ${out}/tiny-s.glb)
+tuft_add_cli_test(NAME cli.error.samples-out-of-range ARGS export ${tiny} -o ${out}/tiny-k.glb --samples 65
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --samples: Value 65 not in range 1 to 64" NO_FILE ${out}/tiny-k.glb)
+tuft_add_cli_test(NAME cli.error.gltf-folder-missing
+  ARGS export ${tiny} -o ${out}/missing-folder/tiny.gltf
+  EXPECT_EXIT 1
+  EXPECT_STDERR "^tuft: cannot write .*/missing-folder/tiny\\.gltf: folder .*/missing-folder does not exist\n$"
+  NO_FILE ${out}/missing-folder/tiny.gltf ${out}/missing-folder/tiny.bin)
+tuft_add_cli_test(NAME cli.error.fbx-unwritable-folder ARGS export ${tiny} -o /proc/tiny.fbx
+  EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write /proc/tiny\\.fbx: " NO_FILE /proc/tiny.fbx)

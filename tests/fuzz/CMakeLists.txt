@@ -42,7 +42,11 @@ endif()
 function(tuft_fuzz_target name)
   cmake_parse_arguments(ARG "" "SOURCE" "LIBS;DEFINITIONS" ${ARGN})
   set(seeds ${seeds_${name}})
-  set(regressions ${fuzz_dir}/regressions/${name})
+  # Inputs of earlier findings, kept as they were found (see regressions/README.md).
+  set(regressions "")
+  if(IS_DIRECTORY ${fuzz_dir}/regressions/${name})
+    set(regressions ${fuzz_dir}/regressions/${name})
+  endif()
 
   add_executable(fuzz_replay_${name} ${ARG_SOURCE} ${fuzz_dir}/replay_main.cpp)
   target_link_libraries(fuzz_replay_${name} PRIVATE ${ARG_LIBS} tuft_warnings)

@@ -232,7 +232,11 @@ std::int32_t ModelerTest::drawTuft(MainWindow& window, const Vec3& direction,
   if (window.tools()->draftPoints().size() != 1) return 0;
   for (const QPoint& offset : offsets) click(view, root + offset);
   QTest::keyClick(view, Qt::Key_Return);
-  if (window.document()->project().tufts.size() != before + 1) return 0;
+  if (window.document()->project().tufts.size() != before + 1) {
+    qWarning("drawing failed: %s / %s", qPrintable(window.statusText()),
+             qPrintable(window.lastError()));
+    return 0;
+  }
   return window.document()->project().tufts.back().id;
 }
 
@@ -705,7 +709,7 @@ void ModelerTest::mirrorDuplicateDelete() {
   Fill fill;
   fill.start = id;
   fill.end = mirror.id;
-  QVERIFY(window->createFill(fill));
+  QVERIFY2(window->createFill(fill), qPrintable(window->lastError()));
   window->tools()->select({Selection::Kind::Tuft, mirror.id});
   window->action("delete")->trigger();
   QCOMPARE(document->project().tufts.size(), std::size_t(2));
@@ -724,7 +728,7 @@ void ModelerTest::bakeFill() {
   values.start = a;
   values.end = b;
   values.mW = 70;
-  QVERIFY(window->createFill(values));
+  QVERIFY2(window->createFill(values), qPrintable(window->lastError()));
   const std::int32_t fillId = document->project().fills.front().id;
   const std::vector<std::int32_t> generated = document->generatedTufts(fillId);
   QVERIFY(!generated.empty());

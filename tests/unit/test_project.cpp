@@ -147,6 +147,11 @@ Project richProject() {
   a.profile = ProfileShape::Linear;
   a.color = Color{0xab, 0x01, 0xfe};
   a.fill = 3;
+  a.profileCurve = {0.25, 1.0 / 3.0, 1.0}; // kept while the profile is linear
+  a.style.shape = CrossSectionShape::Crescent;
+  a.style.flatness = 0.375;
+  a.style.twist = -720.5;
+  a.style.curl = {CurlKind::Spiral, 2.5, -3.25, 0.6};
   Tuft b;
   b.id = 2;
   b.name = "";
@@ -154,6 +159,9 @@ Project richProject() {
   b.d = 1;
   b.p = 100;
   b.color = Color{0, 0, 0};
+  b.profile = ProfileShape::Curve;
+  b.profileCurve = {1.0};
+  b.style.shape = CrossSectionShape::Triangle;
   project.tufts = {a, b};
 
   Fill fill;
@@ -382,6 +390,15 @@ TEST(ProjectEquality, EveryFieldCounts) {
       [](Project& p) { p.tufts[0].profile = ProfileShape::Smooth; },
       [](Project& p) { p.tufts[0].color.g = 9; },
       [](Project& p) { p.tufts[0].fill.reset(); },
+      [](Project& p) { p.tufts[0].profileCurve[1] = 0.5; },
+      [](Project& p) { p.tufts[0].profileCurve.clear(); },
+      [](Project& p) { p.tufts[0].style.shape = CrossSectionShape::Diamond; },
+      [](Project& p) { p.tufts[0].style.flatness = 0.5; },
+      [](Project& p) { p.tufts[0].style.twist = 1; },
+      [](Project& p) { p.tufts[0].style.curl.kind = CurlKind::Wave; },
+      [](Project& p) { p.tufts[0].style.curl.amplitude = 1; },
+      [](Project& p) { p.tufts[0].style.curl.turns = 1; },
+      [](Project& p) { p.tufts[0].style.curl.start = 0; },
       [](Project& p) { p.tufts.pop_back(); },
       [](Project& p) { p.fills[0].id = 99; },
       [](Project& p) { p.fills[0].name = "z"; },
@@ -623,7 +640,8 @@ TEST(ProjectSyntax, UnknownKeys) {
   json["tufts"][0]["width"] = 3;
   EXPECT_EQ(parseError(json),
             message("tufts[0].width", "unknown key (expected one of: id, name, points, d, p, "
-                                      "profile, color, fill)"));
+                                      "profile, color, fill, profileCurve, shape, flatness, "
+                                      "twist, curl)"));
   json = validJson();
   json["fills"][0]["mw"] = 3;
   EXPECT_EQ(parseError(json), message("fills[0].mw", "unknown key (did you mean \"mW\"?)"));
@@ -796,11 +814,13 @@ TEST(ProjectRanges, TuftParameters) {
             message("tufts[0].id", "2147483648 is outside 1..2147483647"));
   EXPECT_EQ(with("fill", 0), message("tufts[0].fill", "0 is outside 1..2147483647"));
   EXPECT_EQ(with("profile", "cubic"),
-            message("tufts[0].profile", "expected \"smooth\" or \"linear\", got \"cubic\""));
+            message("tufts[0].profile",
+                    "expected \"smooth\", \"linear\" or \"curve\", got \"cubic\""));
   EXPECT_EQ(with("profile", "Linear"),
-            message("tufts[0].profile", "expected \"smooth\" or \"linear\", got \"Linear\""));
+            message("tufts[0].profile",
+                    "expected \"smooth\", \"linear\" or \"curve\", got \"Linear\""));
   EXPECT_EQ(with("profile", 1),
-            message("tufts[0].profile", "expected \"smooth\" or \"linear\", got 1"));
+            message("tufts[0].profile", "expected \"smooth\", \"linear\" or \"curve\", got 1"));
 }
 
 TEST(ProjectRanges, Colors) {
@@ -992,6 +1012,102 @@ TEST(ProjectTufts, FirstProblemIsReported) {
 
 // ---------------------------------------------------------------------------------------------
 // The head
+
+TEST(ProjectStyles, DefaultsAreNotWrittenAndReadBack) {
+  // A round, straight tuft writes exactly the keys it did before styles existed.
+  const std::string text = serializeProject(validProject());
+  for (const char* key : {"profileCurve", "shape", "flatness", "twist", "curl"})
+    EXPECT_EQ(text.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  const Project back = parseProject(text, kSource);
+  for (const Tuft& t : back.tufts) {
+    EXPECT_TRUE(t.profileCurve.empty());
+    EXPECT_TRUE(t.style == TuftStyle{});
+  }
+}
+
+TEST(ProjectStyles, KeysAreRead) {
+  Json json = validJson();
+  json["tufts"][1]["profile"] = "curve";
+  json["tufts"][1]["profileCurve"] = {0.5, 1, 0.25};
+  json["tufts"][1]["shape"] = "diamond";
+  json["tufts"][1]["flatness"] = 0.75;
+  json["tufts"][1]["twist"] = -90;
+  json["tufts"][1]["curl"] = {{"kind", "wave"}, {"amplitude", 1.5}, {"turns", 3}, {"start", 0.5}};
+  const Project p = parseProject(json.dump(), kSource);
+  const Tuft& t = p.tufts[1];
+  EXPECT_EQ(t.profile, ProfileShape::Curve);
+  EXPECT_EQ(t.profileCurve, (std::vector<double>{0.5, 1.0, 0.25}));
+  EXPECT_EQ(t.style.shape, CrossSectionShape::Diamond);
+  EXPECT_EQ(t.style.flatness, 0.75);
+  EXPECT_EQ(t.style.twist, -90.0);
+  EXPECT_EQ(t.style.curl, (Curl{CurlKind::Wave, 1.5, 3.0, 0.5}));
+  // Only the curl's kind is required; the rest default to 0.
+  json["tufts"][1]["curl"] = {{"kind", "spiral"}};
+  EXPECT_EQ(parseProject(json.dump(), kSource).tufts[1].style.curl, (Curl{CurlKind::Spiral, 0, 0, 0}));
+  // The written form, in the order of the tables, after the keys of a plain tuft.
+  Project q = validProject();
+  q.tufts.resize(1);
+  q.fills.clear();
+  q.tufts[0].style.twist = 45;
+  q.tufts[0].style.curl = {CurlKind::Spiral, 0.5, 2, 0.25};
+  const std::string text = serializeProject(q);
+  EXPECT_NE(text.find("      \"color\": \"#4a3b8c\",\n      \"twist\": 45.0,\n      \"curl\": {\n"
+                      "        \"kind\": \"spiral\",\n        \"amplitude\": 0.5,\n"
+                      "        \"turns\": 2.0,\n        \"start\": 0.25\n      }\n"),
+            std::string::npos)
+      << text;
+}
+
+TEST(ProjectStyles, BadValuesGiveTheirMessages) {
+  const auto with = [](const char* key, const Json& value, std::size_t index = 0) {
+    Json json = validJson();
+    json["tufts"][index][key] = value;
+    return parseError(json);
+  };
+  EXPECT_EQ(with("shape", "square", 3),
+            message("tufts[3].shape", "expected \"round\", \"ellipse\", \"triangle\", "
+                                      "\"diamond\" or \"crescent\", got \"square\""));
+  EXPECT_EQ(with("shape", 2), message("tufts[0].shape", "expected \"round\", \"ellipse\", "
+                                                        "\"triangle\", \"diamond\" or "
+                                                        "\"crescent\", got 2"));
+  EXPECT_EQ(with("flatness", 1.5), message("tufts[0].flatness", "1.5 is outside 0..1"));
+  EXPECT_EQ(with("flatness", -0.25), message("tufts[0].flatness", "-0.25 is outside 0..1"));
+  EXPECT_EQ(with("flatness", "flat"), message("tufts[0].flatness", "expected a finite number"));
+  EXPECT_EQ(with("flatness", 1), "no error");
+  EXPECT_EQ(with("twist", 3600.5, 3), message("tufts[3].twist", "3600.5 is outside -3600..3600"));
+  EXPECT_EQ(with("twist", -3600), "no error");
+  EXPECT_EQ(with("profileCurve", Json::array()),
+            message("tufts[0].profileCurve", "a profile curve needs at least 1 value"));
+  EXPECT_EQ(with("profileCurve", 0.5),
+            message("tufts[0].profileCurve", "expected an array, got 0.5"));
+  EXPECT_EQ(with("profileCurve", Json(std::vector<double>(17, 0.5))),
+            message("tufts[0].profileCurve", "17 values, at most 16 are allowed"));
+  EXPECT_EQ(with("profileCurve", {0.5, 1.25}),
+            message("tufts[0].profileCurve[1]", "1.25 is outside (0, 1]"));
+  EXPECT_EQ(with("profileCurve", {0.5, -0.0}),
+            message("tufts[0].profileCurve[1]", "-0 is outside (0, 1]"));
+  EXPECT_EQ(with("profileCurve", {0.5, "x"}),
+            message("tufts[0].profileCurve[1]", "expected a finite number"));
+  EXPECT_EQ(with("profile", "curve"),
+            message("tufts[0].profileCurve", "required when profile is \"curve\""));
+  EXPECT_EQ(with("curl", "spiral"), message("tufts[0].curl", "expected an object, got \"spiral\""));
+  EXPECT_EQ(with("curl", Json::object()), message("tufts[0].curl.kind", "required key is missing"));
+  EXPECT_EQ(with("curl", {{"kind", "zigzag"}}),
+            message("tufts[0].curl.kind",
+                    "expected \"none\", \"wave\" or \"spiral\", got \"zigzag\""));
+  EXPECT_EQ(with("curl", {{"kind", "wave"}, {"turn", 2}}),
+            message("tufts[0].curl.turn", "unknown key (did you mean \"turns\"?)"));
+  EXPECT_EQ(with("curl", {{"kind", "wave"}, {"amplitude", 10.5}}),
+            message("tufts[0].curl.amplitude", "10.5 is outside 0..10"));
+  EXPECT_EQ(with("curl", {{"kind", "wave"}, {"turns", -25}}),
+            message("tufts[0].curl.turns", "-25 is outside -20..20"));
+  EXPECT_EQ(with("curl", {{"kind", "wave"}, {"start", 1}}),
+            message("tufts[0].curl.start", "1 is outside [0, 1)"));
+  EXPECT_EQ(with("curl", {{"kind", "wave"}, {"start", -0.5}}),
+            message("tufts[0].curl.start", "-0.5 is outside [0, 1)"));
+  EXPECT_EQ(with("curl", {{"kind", "none"}, {"amplitude", 10}, {"turns", 20}, {"start", 0.99}}),
+            "no error");
+}
 
 TEST(ProjectHead, BuiltinOrPath) {
   Json json = validJson();
@@ -1199,6 +1315,30 @@ TEST(ProjectValidate, SameMessagesAsParse) {
        message("tufts[0].profile", "not a known profile shape"), false},
       {[](Project& p) { p.tufts[0].fill = -1; },
        message("tufts[0].fill", "-1 is outside 1..2147483647")},
+      {[](Project& p) { p.tufts[0].profile = ProfileShape::Curve; },
+       message("tufts[0].profileCurve", "required when profile is \"curve\"")},
+      {[](Project& p) { p.tufts[0].profileCurve.assign(17, 0.5); },
+       message("tufts[0].profileCurve", "17 values, at most 16 are allowed")},
+      {[](Project& p) { p.tufts[0].profileCurve = {0.5, 0.0}; },
+       message("tufts[0].profileCurve[1]", "0 is outside (0, 1]")},
+      {[=](Project& p) { p.tufts[0].profileCurve = {nan}; },
+       message("tufts[0].profileCurve[0]", "expected a finite number"), false},
+      {[](Project& p) { p.tufts[1].style.shape = static_cast<CrossSectionShape>(9); },
+       message("tufts[1].shape", "not a known cross-section shape"), false},
+      {[](Project& p) { p.tufts[1].style.flatness = 2; },
+       message("tufts[1].flatness", "2 is outside 0..1")},
+      {[=](Project& p) { p.tufts[1].style.flatness = nan; },
+       message("tufts[1].flatness", "expected a finite number"), false},
+      {[](Project& p) { p.tufts[2].style.twist = -4000; },
+       message("tufts[2].twist", "-4000 is outside -3600..3600")},
+      {[](Project& p) { p.tufts[2].style.curl.kind = static_cast<CurlKind>(9); },
+       message("tufts[2].curl.kind", "not a known curl kind"), false},
+      {[](Project& p) { p.tufts[2].style.curl.amplitude = -1; },
+       message("tufts[2].curl.amplitude", "-1 is outside 0..10")},
+      {[](Project& p) { p.tufts[2].style.curl.turns = 20.5; },
+       message("tufts[2].curl.turns", "20.5 is outside -20..20")},
+      {[](Project& p) { p.tufts[2].style.curl.start = 1; },
+       message("tufts[2].curl.start", "1 is outside [0, 1)")},
       {[](Project& p) { p.fills[0].start = 9; }, message("fills[0].start", "no tuft with id 9")},
       {[](Project& p) { p.fills[0].mW = 0; }, message("fills[0].mW", "0 is outside 1..100")},
       {[](Project& p) { p.fills.push_back(p.fills[0]); },

@@ -194,7 +194,8 @@ TEST_F(SceneExport, GltfWithTheHeadAsItsOwnNode) {
               linear(tuft::vtk::kHeadColor.g), 1e-6);
   const auto& primitive = gltf["meshes"][gltf["nodes"][4]["mesh"].get<int>()]["primitives"][0];
   EXPECT_EQ(primitive["attributes"].size(), 2u); // POSITION and NORMAL
-  EXPECT_EQ(gltf["accessors"][primitive["attributes"]["POSITION"].get<int>()]["count"], 5);
+  // The vertex no triangle uses is left out: Assimp's glTF writer joins the faces' vertices.
+  EXPECT_EQ(gltf["accessors"][primitive["attributes"]["POSITION"].get<int>()]["count"], 4);
   EXPECT_EQ(gltf["accessors"][primitive["indices"].get<int>()]["count"], 12);
 }
 

@@ -154,13 +154,13 @@ TEST_F(HairWriters, StlReadsBackWithTheSameTriangles) {
 }
 
 TEST_F(HairWriters, UnknownExtensionIsInvalidInputAndWritesNothing) {
-  const std::string file = path("hair.fbx");
+  const std::string file = path("hair.dae");
   try {
     tuft::vtk::writeHair(twoTufts(), file, "bob");
     FAIL() << "no InvalidInput";
   } catch (const tuft::InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()),
-              file + ": unknown file type \".fbx\"; supported: .vtp, .ply, .obj, .stl");
+    EXPECT_EQ(std::string(e.what()), file + ": unknown file type \".dae\"; supported: .vtp, .ply, "
+                                            ".obj, .stl, .gltf, .glb, .fbx");
   }
   EXPECT_EQ(entries(), 0u);
 }

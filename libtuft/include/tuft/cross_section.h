@@ -57,6 +57,7 @@ Vec2 crossSectionPoint(CrossSectionShape shape, double flatness, double theta);
 //! One ring of a cross-section with `sides` vertices, for unit radius.
 struct CrossSectionRing {
   std::vector<Vec2> points;  //!< vertex j at crossSectionPoint(theta_j), theta_j = 2 pi j / M
+                             //!< (for a crescent of odd M, plus pi / (2M), see the .cpp)
   std::vector<Vec2> normals; //!< unit outward normals in the same plane
   double reach = 1.0;        //!< the largest |point|: how far the ring reaches from its centre
 };

@@ -66,6 +66,9 @@ double curlEnvelope(const Curl& curl, double u);
 //! x along the frame normal, y along the binormal. (0, 0) for u <= 0 or an inactive curl.
 Vec2 curlOffset(const Curl& curl, double u, double amplitude);
 
+//! d(curlOffset)/du at u: what the sweep needs for the tangent of the curled centre line.
+Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude);
+
 //! The amplitude (world units) to curl with when `amplitude` is asked for: `amplitude` itself
 //! when the curl's own curvature times `ringReach` (how far the tuft's surface reaches from its
 //! centre line, at the widest ring of the curled part) stays at or below kCurlBendLimit, else
