@@ -9,8 +9,12 @@ packages=(
   libglm-dev libopenmesh-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libosmesa6
+  libassimp-dev assimp-utils python3-venv
   clang-14 libclang-rt-14-dev libfuzzer-14-dev valgrind
 )
+# The glTF validator of the interoperability tests comes from npm; any Node.js with npm will
+# do (Debian's, or one installed otherwise), so Debian's is only asked for when there is none.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
   echo "setup.sh: this system has no apt-get/dpkg; install these packages (or their equivalents) by hand:" >&2

@@ -9,10 +9,13 @@
 
 #include <QUndoStack>
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -242,7 +245,6 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   Project asSaved = project;
   if (!asSaved.head.path.empty())
     asSaved.head.path = fs::path(asSaved.head.path).filename().string();
-  std::fprintf(stderr, "DEBUG build: %zu %zu sizeof(Project)=%zu sizeof(Tuft)=%zu\n", project.tufts.size(), asSaved.tufts.size(), sizeof(Project), sizeof(Tuft));
   validateProject(asSaved, project.name.empty() ? "project" : project.name);
 
   // The head: reuse a loaded one when the reference is the same.
@@ -321,6 +323,31 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   state->timing.swept = static_cast<int>(missing.size());
   state->timing.reused = static_cast<int>(tufts.size() - missing.size());
 
+  // The same tufts with the same sizes as the current mesh: only the changed ranges need
+  // writing, which install does in place (a slider step on one tuft of a thousand copies one
+  // tuft, not the whole hair, twice).
+  if (!tufts.empty() && previous && previous->polyData && previous->polyData->GetPoints() &&
+      previous->swept.size() == tufts.size() && previous->mesh.tufts.size() == tufts.size()) {
+    bool sameSizes = true;
+    std::vector<std::size_t> changed;
+    for (std::size_t i = 0; i < tufts.size() && sameSizes; ++i) {
+      const HairMesh& before = previous->swept[i]->mesh;
+      const HairMesh& after = state->swept[i]->mesh;
+      sameSizes = before.positions.size() == after.positions.size() &&
+                  before.triangles.size() == after.triangles.size();
+      const TuftRange& range = previous->mesh.tufts[i];
+      if (state->swept[i] != previous->swept[i] || range.tuftId != tufts[i].id ||
+          range.color != tufts[i].color)
+        changed.push_back(i);
+    }
+    if (sameSizes) {
+      state->patchOf = previous;
+      state->changedTufts = std::move(changed);
+      state->timing.patched = true;
+      return state;
+    }
+  }
+
   start = Clock::now();
   std::size_t vertices = 0;
   std::size_t indices = 0;
@@ -356,12 +383,88 @@ std::unique_ptr<DocumentState> Document::read(const std::string& path, int threa
 
 void Document::install(std::unique_ptr<DocumentState> state) {
   const bool headChanged = state->head != state_->head;
-  state_ = std::move(state);
-  // The same polydata object for the document's life: the mappers that show it follow.
-  hairData_->ShallowCopy(state_->polyData);
+  if (state->patchOf && state->patchOf == state_.get()) {
+    // Take the current mesh and polydata over and rewrite the changed tufts' ranges.
+    state->mesh = std::move(state_->mesh);
+    state->polyData = state_->polyData;
+    patchRanges(*state);
+    state->patchOf = nullptr;
+    state_ = std::move(state);
+  } else {
+    if (state->patchOf) {
+      // Built against a state that is no longer current: merge in full after all.
+      state = build(state->project, "", nullptr);
+    }
+    state_ = std::move(state);
+    // The same polydata object for the document's life: the mappers that show it follow.
+    hairData_->ShallowCopy(state_->polyData);
+  }
   hairData_->Modified();
   if (headChanged) emit this->headChanged();
   emit projectChanged();
+}
+
+void Document::patchRanges(DocumentState& state) {
+  const auto start = Clock::now();
+  if (state.changedTufts.empty()) return;
+  HairMesh& mesh = state.mesh;
+  const std::vector<Tuft>& tufts = state.hairstyle.tufts;
+  vtkPointData* pointData = hairData_->GetPointData();
+  auto floats = [](vtkDataArray* array) { return static_cast<float*>(array->GetVoidPointer(0)); };
+  auto ints = [](vtkDataArray* array) {
+    return static_cast<std::int32_t*>(array->GetVoidPointer(0));
+  };
+  vtkDataArray* points = hairData_->GetPoints()->GetData();
+  vtkDataArray* normals = pointData->GetArray(vtk::arrays::kNormals);
+  vtkDataArray* texCoords = pointData->GetArray(vtk::arrays::kTCoords);
+  vtkDataArray* radius = pointData->GetArray(vtk::arrays::kRadius);
+  vtkDataArray* arcFraction = pointData->GetArray(vtk::arrays::kArcFraction);
+  vtkDataArray* vertexTuft = pointData->GetArray(vtk::arrays::kTuftId);
+  vtkDataArray* colors = pointData->GetArray(vtk::arrays::kColors);
+  vtkDataArray* triangleTuft = hairData_->GetCellData()->GetArray(vtk::arrays::kTuftId);
+  vtkDataArray* connectivity = hairData_->GetPolys()->GetConnectivityArray();
+  for (std::size_t i : state.changedTufts) {
+    const HairMesh& piece = state.swept[i]->mesh;
+    TuftRange& range = mesh.tufts[i];
+    range.tuftId = tufts[i].id;
+    range.color = tufts[i].color;
+    const std::size_t v = range.firstVertex;
+    const std::size_t n = piece.positions.size();
+    std::copy(piece.positions.begin(), piece.positions.end(), mesh.positions.begin() + v);
+    std::copy(piece.normals.begin(), piece.normals.end(), mesh.normals.begin() + v);
+    std::copy(piece.texCoords.begin(), piece.texCoords.end(), mesh.texCoords.begin() + v);
+    std::copy(piece.radius.begin(), piece.radius.end(), mesh.radius.begin() + v);
+    std::copy(piece.arcFraction.begin(), piece.arcFraction.end(), mesh.arcFraction.begin() + v);
+    std::fill_n(mesh.vertexTuft.begin() + v, n, range.tuftId);
+    const std::size_t t = range.firstTriangle;
+    for (std::size_t k = 0; k < piece.triangles.size(); ++k)
+      mesh.triangles[3 * t + k] = piece.triangles[k] + range.firstVertex;
+    std::fill_n(mesh.triangleTuft.begin() + t, piece.triangleCount(), range.tuftId);
+
+    // The same ranges of the VTK arrays, which hairToPolyData laid out like the mesh.
+    std::memcpy(floats(points) + 3 * v, mesh.positions.data() + v, n * sizeof(glm::vec3));
+    std::memcpy(floats(normals) + 3 * v, mesh.normals.data() + v, n * sizeof(glm::vec3));
+    std::memcpy(floats(texCoords) + 2 * v, mesh.texCoords.data() + v, n * sizeof(glm::vec2));
+    std::memcpy(floats(radius) + v, mesh.radius.data() + v, n * sizeof(float));
+    std::memcpy(floats(arcFraction) + v, mesh.arcFraction.data() + v, n * sizeof(float));
+    std::fill_n(ints(vertexTuft) + v, n, range.tuftId);
+    auto* rgb = static_cast<unsigned char*>(colors->GetVoidPointer(0)) + 3 * v;
+    for (std::size_t k = 0; k < n; ++k) {
+      rgb[3 * k] = range.color.r;
+      rgb[3 * k + 1] = range.color.g;
+      rgb[3 * k + 2] = range.color.b;
+    }
+    std::fill_n(ints(triangleTuft) + t, piece.triangleCount(), range.tuftId);
+    std::memcpy(ints(connectivity) + 3 * t, mesh.triangles.data() + 3 * t,
+                piece.triangles.size() * sizeof(std::uint32_t));
+  }
+  for (vtkDataArray* array : {points, normals, texCoords, radius, arcFraction, vertexTuft, colors,
+                              triangleTuft, connectivity})
+    array->Modified();
+  hairData_->GetPoints()->Modified();
+  hairData_->GetPolys()->Modified();
+  state.timing.merge = millisecondsSince(start);
+  state.timing.convert = 0;
 }
 
 void Document::adopt(std::unique_ptr<DocumentState> state, const QString& path) {

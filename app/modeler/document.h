@@ -48,12 +48,13 @@ struct SweptTuft {
 
 //! Timings of the last rebuild, in milliseconds.
 struct RebuildTiming {
-  double expand = 0;  //!< running the fills
-  double sweep = 0;   //!< sweeping the tufts not in the cache
-  double merge = 0;   //!< merging the tufts into one mesh
-  double convert = 0; //!< converting the mesh to vtkPolyData
-  int swept = 0;      //!< tufts swept
-  int reused = 0;     //!< tufts taken from the cache
+  double expand = 0;    //!< running the fills
+  double sweep = 0;     //!< sweeping the tufts not in the cache
+  double merge = 0;     //!< merging the tufts into one mesh
+  double convert = 0;   //!< converting the mesh to vtkPolyData
+  int swept = 0;        //!< tufts swept
+  int reused = 0;       //!< tufts taken from the cache
+  bool patched = false; //!< merge and convert were an in-place update of the changed tufts' ranges
 };
 
 //! Everything a project makes, built off the GUI thread when it takes long.
@@ -67,6 +68,11 @@ struct DocumentState {
   vtkSmartPointer<vtkPolyData> polyData;                    //!< `mesh` with its colours
   RebuildTiming timing;                                     //!< how long the build took
   std::vector<std::shared_ptr<const HeadData>> recentHeads; //!< heads kept for undo, newest first
+  //! Set when `mesh` and `polyData` are still to be taken over from this (the current) state
+  //! and updated in place: the same tufts with the same vertex and triangle counts, only
+  //! `changedTufts` (hairstyle indices) differ. Document::install does it.
+  const DocumentState* patchOf = nullptr;
+  std::vector<std::size_t> changedTufts; //!< see patchOf
 };
 
 //! The project being edited, and what it makes.
@@ -157,6 +163,8 @@ signals:
 
 private:
   void install(std::unique_ptr<DocumentState> state);
+  //! Writes the changed tufts of a state built with patchOf into its mesh and the polydata.
+  void patchRanges(DocumentState& state);
 
   std::unique_ptr<DocumentState> state_;
   vtkSmartPointer<vtkPolyData> hairData_;

@@ -103,7 +103,9 @@ vtkSmartPointer<vtkActor> makeGlyphActor() {
   auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
   mapper->SetSourceConnection(sphere->GetOutputPort());
   mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
-  mapper->ScalingOff();
+  // One size for every handle: ScaleFactor alone (scaling off would ignore it).
+  mapper->ScalingOn();
+  mapper->SetScaleModeToNoDataScaling();
   mapper->SetColorModeToDirectScalars();
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray("Colors");
@@ -346,7 +348,7 @@ void HairView::setHead(vtkPolyData* head) {
   const double* b = headData_->GetBounds();
   const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
                                     (b[5] - b[4]) * (b[5] - b[4]));
-  handleRadius_ = std::max(1e-6, 0.005 * diagonal);
+  handleRadius_ = std::max(1e-6, 0.007 * diagonal);
   static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetScaleFactor(handleRadius_);
   static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())->SetScaleFactor(handleRadius_);
 }

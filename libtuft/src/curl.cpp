@@ -10,9 +10,6 @@ namespace tuft {
 
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
-//! A wide spiral keeps its amplitude only while its turns lie this many ring reaches apart:
-//! two reaches and the tube touches itself, the rest is a margin for the stroke's bending.
-constexpr double kSpiralSpacing = 2.2;
 } // namespace
 
 const char* curlName(CurlKind kind) {
@@ -36,27 +33,31 @@ std::optional<CurlKind> curlFromName(const std::string& name) {
 
 double curlPhase(const Curl& curl, double u) { return kTwoPi * curl.turns * u; }
 
-double curlEnvelope(const Curl& curl, double u) {
-  if (!(u > 0.0)) return 0.0;
+double curlRamp(const Curl& curl, double amplitude, double curledLength, double ringReach) {
   const double turns = std::abs(curl.turns);
-  const double ramp = turns > 0.25 ? 0.25 / turns : 1.0; // a quarter turn, or the whole curl
-  const double x = std::min(1.0, u / ramp);
+  double ramp = turns > 0.25 ? 0.25 / turns : 1.0; // a quarter turn, or the whole curl
+  if (amplitude > 0.0 && curledLength > 0.0 && ringReach > 0.0)
+    ramp = std::max(ramp, std::sqrt(6.0 * amplitude * ringReach / kCurlBendLimit) / curledLength);
+  return std::min(ramp, 1.0);
+}
+
+double curlEnvelope(double u, double ramp) {
+  if (!(u > 0.0)) return 0.0;
+  const double x = ramp > 0.0 ? std::min(1.0, u / ramp) : 1.0;
   return x * x * (3.0 - 2.0 * x);
 }
 
-Vec2 curlOffset(const Curl& curl, double u, double amplitude) {
+Vec2 curlOffset(const Curl& curl, double u, double amplitude, double ramp) {
   if (!curl.active() || !(u > 0.0)) return {0.0, 0.0};
-  const double a = amplitude * curlEnvelope(curl, u);
+  const double a = amplitude * curlEnvelope(u, ramp);
   const double phi = curlPhase(curl, u);
   if (curl.kind == CurlKind::Wave) return {0.0, a * std::sin(phi)};
   return {a * std::cos(phi), a * std::sin(phi)};
 }
 
-Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude) {
+Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude, double ramp) {
   if (!curl.active() || !(u > 0.0)) return {0.0, 0.0};
-  const double turns = std::abs(curl.turns);
-  const double ramp = turns > 0.25 ? 0.25 / turns : 1.0;
-  const double x = std::min(1.0, u / ramp);
+  const double x = ramp > 0.0 ? std::min(1.0, u / ramp) : 1.0;
   const double e = x * x * (3.0 - 2.0 * x);
   const double de = x < 1.0 ? 6.0 * x * (1.0 - x) / ramp : 0.0;
   const double phi = curlPhase(curl, u), dphi = kTwoPi * curl.turns;
@@ -74,15 +75,11 @@ double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength
   const double w = kTwoPi * std::abs(curl.turns) / curledLength; // radians per unit length
   const double c = kCurlBendLimit / ringReach;                   // the largest curvature
   if (curl.kind == CurlKind::Wave) return std::min(amplitude, c / (w * w));
-  // Spiral: A w^2 / (1 + A^2 w^2) <= c outside the band (A_1, A_2) of amplitudes that bend
-  // too much; the band exists when its peak, at A = 1/w, exceeds c: w > 2c.
+  // Spiral: A w^2 / (1 + A^2 w^2) <= c below the first root of c A^2 w^2 - A w^2 + c = 0;
+  // there are roots when the peak w / 2 (at A = 1 / w) exceeds c.
   if (!(w > 2.0 * c)) return amplitude;
-  const double root = std::sqrt(1.0 - 4.0 * c * c / (w * w));
-  const double low = (1.0 - root) / (2.0 * c), high = (1.0 + root) / (2.0 * c);
-  if (amplitude <= low) return amplitude;
-  const double pitch = kTwoPi / w;
-  if (amplitude >= high && pitch >= kSpiralSpacing * ringReach) return amplitude;
-  return low;
+  const double low = (1.0 - std::sqrt(1.0 - 4.0 * c * c / (w * w))) / (2.0 * c);
+  return std::min(amplitude, low);
 }
 
 } // namespace tuft

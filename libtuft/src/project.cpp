@@ -784,9 +784,8 @@ std::string errorText(int error) {
 std::string temporaryName(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
-  const std::string name =
-      "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-      std::to_string(counter++);
+  const std::string name = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                           "-" + std::to_string(counter++);
   return (target.parent_path() / name).string();
 }
 

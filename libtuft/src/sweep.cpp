@@ -116,7 +116,7 @@ public:
 private:
   double u(double t) const { return (t - t0_) / span_; }
 
-  // Arc length between t0 <= t1 of the current segment (strokeLength's value).
+  // Arc length between ta <= tb of the current segment (strokeLength's value).
   double length(double ta, double tb) const {
     return detail::segmentLength(*segment_, u(ta), u(tb));
   }

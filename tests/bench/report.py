@@ -56,10 +56,11 @@ class Report:
         return self.stats[name]["median"]["counters"].get(key)
 
     def cell(self, name):
-        """'median (min)' in ms, or a dash when the benchmark did not run."""
+        """'median (min) / cpu' in ms, or a dash when the benchmark did not run."""
         if not self.has(name):
             return "-"
-        return "%s (%s)" % (fmt(self.ms(name)), fmt(self.ms(name, "min")))
+        return "%s (%s) / %s" % (fmt(self.ms(name)), fmt(self.ms(name, "min")),
+                                 fmt(self.ms(name, "median", "cpu")))
 
     def ratio(self, a, b, which="median"):
         if not (self.has(a) and self.has(b)):
@@ -95,7 +96,10 @@ def build(context, stats):
     r.add("Machine: %s, %s logical CPUs (nproc), %s; load average at the start %s."
           % (cpu_model(), context.get("num_cpus"), platform.platform(),
              ", ".join("%.2f" % x for x in context.get("load_avg", []))))
-    r.add("Times in ms: median of the repetitions (fastest repetition in brackets), wall clock.")
+    r.add("Times in ms: wall-clock median of the repetitions (fastest repetition in brackets) / "
+          "median CPU time of the whole process (all its threads). On a machine shared with "
+          "other work the wall clock includes waiting for a core; for one thread the CPU time "
+          "is what the work itself took.")
     r.add("")
 
     r.add("### Sweep and merge, against VTK's pipeline and memcpy (one thread)")
@@ -122,6 +126,14 @@ def build(context, stats):
               "strips), 1000 tufts: %s ms, %s times sweep + hairToPolyData."
               % (r.cell("VtkPipeline_Triangles/1000"),
                  fmt_ratio(r.ratio("VtkPipeline_Triangles/1000", "Sweep_ToPolyData/1000/1"))))
+    rows = [(n, "PolyData_Wrap/%d" % n, "PolyData_CopyIntoReused/%d" % n) for n in (1000, 10000)]
+    if any(r.has(w) for _, w, _ in rows):
+        r.add("")
+        r.add("What the conversion to vtkPolyData could cost (not the bridge; see below), "
+              "wrapping the HairMesh's memory in VTK arrays, or copying into the arrays of a "
+              "vtkPolyData kept from the previous frame: " +
+              "; ".join("%d tufts: wrapping %s ms, copying %s ms" % (n, r.cell(w), r.cell(c))
+                        for n, w, c in rows if r.has(w)) + ".")
     r.add("")
 
     r.add("### Threads")
@@ -171,9 +183,10 @@ def build(context, stats):
                   % (tris, r.cell(vtk)))
             r.add("| pick, HeadSurface::firstHit, %.0f triangles | %s | %s times faster |"
                   % (tris, r.cell(ours), fmt_ratio(r.ratio(vtk, ours))))
-            r.add("| building vtkStaticCellLocator / HeadSurface, %.0f triangles | %s / %s | once "
-                  "per head |" % (tris, r.cell("Pick_BuildStaticCellLocator/%d" % split),
-                                  r.cell("Pick_BuildHeadSurface/%d" % split)))
+            r.add("| building the vtkStaticCellLocator, %.0f triangles | %s | once per head |"
+                  % (tris, r.cell("Pick_BuildStaticCellLocator/%d" % split)))
+            r.add("| building the HeadSurface (its BVH), %.0f triangles | %s | once per head |"
+                  % (tris, r.cell("Pick_BuildHeadSurface/%d" % split)))
     r.add("")
 
     r.add("### Memory")
@@ -189,25 +202,40 @@ def build(context, stats):
 
     r.add("### Targets (issue 6)")
     r.add("")
-    r.add("| target | measured (medians) | |")
-    r.add("|---|---|---|")
+    r.add("| target | measured (wall-clock medians) | | from CPU times instead |")
+    r.add("|---|---|---|---|")
 
-    def target(label, value, ok):
-        r.add("| %s | %s | %s |" % (label, value, verdict(ok)))
+    def target(label, value, ok, cpu=None):
+        r.add("| %s | %s | %s | %s |" % (label, value, verdict(ok), cpu or "-"))
+
+    def cpu_ratio(a, b):
+        if not (r.has(a) and r.has(b)):
+            return None
+        return fmt_ratio(r.ms(a, "median", "cpu") / r.ms(b, "median", "cpu")) + "x"
+
+    def cpu_ms(a):
+        return fmt(r.ms(a, "median", "cpu")) + " ms" if r.has(a) else None
 
     v = r.ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1")
     target("sweep + merge >= 10x faster than VTK (1000 tufts, to vtkPolyData)",
-           fmt_ratio(v) + "x", None if v is None else v >= 10)
+           fmt_ratio(v) + "x", None if v is None else v >= 10,
+           cpu_ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1"))
+    v = r.ratio("VtkPipeline_Strips/1000", "Sweep_Reuse/1000/1")
+    target("the same, sweep + merge into the HairMesh only", fmt_ratio(v) + "x",
+           None if v is None else v >= 10, cpu_ratio("VtkPipeline_Strips/1000", "Sweep_Reuse/1000/1"))
     if r.has("Sweep_Reuse/1000/1"):
         t1 = r.ms("Sweep_Reuse/1000/1")
-        target("1000 tufts <= 15 ms on one thread (reused buffers)", fmt(t1) + " ms", t1 <= 15)
+        target("1000 tufts <= 15 ms on one thread (reused buffers)", fmt(t1) + " ms", t1 <= 15,
+               cpu_ms("Sweep_Reuse/1000/1"))
     v = r.ratio("Sweep_Reuse/1000/1", "Memcpy_Warm/1000")
-    target("1000 tufts <= 3x memcpy, warm buffers", fmt_ratio(v) + "x", None if v is None else v <= 3)
+    target("1000 tufts <= 3x memcpy, warm buffers", fmt_ratio(v) + "x",
+           None if v is None else v <= 3, cpu_ratio("Sweep_Reuse/1000/1", "Memcpy_Warm/1000"))
     v = r.ratio("Sweep_Fresh/1000/1", "Memcpy_Fresh/1000")
-    target("1000 tufts <= 3x memcpy, fresh buffers", fmt_ratio(v) + "x", None if v is None else v <= 3)
+    target("1000 tufts <= 3x memcpy, fresh buffers", fmt_ratio(v) + "x",
+           None if v is None else v <= 3, cpu_ratio("Sweep_Fresh/1000/1", "Memcpy_Fresh/1000"))
     v = r.ratio("Sweep_Reuse/10000/1", "Sweep_Reuse/1000/1")
     target("10000 tufts <= 10.5x the 1000-tuft time", fmt_ratio(v) + "x",
-           None if v is None else v <= 10.5)
+           None if v is None else v <= 10.5, cpu_ratio("Sweep_Reuse/10000/1", "Sweep_Reuse/1000/1"))
     v = r.ratio("Sweep_Reuse/10000/1", "Sweep_Reuse/10000/2")
     target("2 threads >= 1.7x faster (10000 tufts, reused)", fmt_ratio(v) + "x",
            None if v is None else v >= 1.7)
@@ -221,7 +249,7 @@ def build(context, stats):
                                ("Fill_Generate", "fill of ~1000 tufts generated <= 2 ms", 2),
                                ("Fill_GenerateAndSweep/1", "fill generated + swept <= 20 ms", 20)):
         if r.has(name):
-            target(label, fmt(r.ms(name)) + " ms", r.ms(name) <= limit)
+            target(label, fmt(r.ms(name)) + " ms", r.ms(name) <= limit, cpu_ms(name))
     name = "Sweep_PeakMemory/10000/1"
     if r.has(name):
         v = r.counter(name, "peak_over_output")

@@ -88,9 +88,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const tuft::HeadSurface surface(head);
     // The generator's queries: rays from H in a spread of directions, and from outside.
-    const tuft::Vec3 directions[] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},     {0, -1, 0},
-                                     {0, 0, 1},  {0, 0, -1}, {1, 1, 1},     {-1, 2, 0.5},
-                                     {0, 0, 0}}; // the zero direction must not break it
+    const tuft::Vec3 directions[] = {
+        {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},    {0, -1, 0}, {0, 0, 1},
+        {0, 0, -1}, {1, 1, 1},  {-1, 2, 0.5}, {0, 0, 0}}; // the zero direction must not break it
     for (const tuft::Vec3& direction : directions) {
       if (const std::optional<tuft::SurfaceHit> hit = surface.scalpPoint(direction)) {
         check(finite(hit->point) && std::isfinite(hit->distance), "a hit is finite");

@@ -56,8 +56,7 @@ vtkSmartPointer<vtkPolyData> cube() {
   vtkNew<vtkUnsignedCharArray> colors;
   colors->SetName("Colors");
   colors->SetNumberOfComponents(3);
-  for (int i = 0; i < 8; ++i)
-    colors->InsertNextTuple3(32 * i, 255 - 32 * i, 128);
+  for (int i = 0; i < 8; ++i) colors->InsertNextTuple3(32 * i, 255 - 32 * i, 128);
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetName("TCoords");
   tcoords->SetNumberOfComponents(2);
@@ -128,8 +127,10 @@ void stl(vtkPolyData* data, const fs::path& path, bool binary) {
   vtkNew<vtkSTLWriter> writer;
   writer->SetInputConnection(triangles->GetOutputPort());
   writer->SetFileName(path.string().c_str());
-  if (binary) writer->SetFileTypeToBinary();
-  else writer->SetFileTypeToASCII();
+  if (binary)
+    writer->SetFileTypeToBinary();
+  else
+    writer->SetFileTypeToASCII();
   writer->Write();
 }
 
@@ -168,7 +169,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root(argv[1]);
-  for (const char* format : {"obj", "ply", "stl", "vtp"}) fs::create_directories(root / (std::string("head_") + format));
+  for (const char* format : {"obj", "ply", "stl", "vtp"})
+    fs::create_directories(root / (std::string("head_") + format));
   const fs::path obj = root / "head_obj", plyDir = root / "head_ply", stlDir = root / "head_stl",
                  vtpDir = root / "head_vtp";
 

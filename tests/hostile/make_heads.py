@@ -125,10 +125,11 @@ def main():
         + body[:12 * len(vertices)] + struct.pack("<12f", *range(12)) + body[12 * len(vertices):])
 
     # An STL that starts with "solid" but is binary: vtkSTLReader reads it as binary (it looks
-    # at the bytes, not at the word), with a triangle count of 2^32 - 1.
+    # at the bytes, not at the word) and believes any triangle count larger than the file: 400
+    # million asks it for 24 GB.
     stl = bytearray(files["sphere.stl"])
     stl[0:80] = b"solid but binary".ljust(80, b"\0")
-    stl[80:84] = struct.pack("<I", 0xFFFFFFFF)
+    stl[80:84] = struct.pack("<I", 400_000_000)
     files["solid-but-binary.stl"] = bytes(stl)
 
     # Vertices and no faces.

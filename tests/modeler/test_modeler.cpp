@@ -199,6 +199,7 @@ private slots:
   void toonShadingChangesPicture();
   void sessionMatchesBaseline();
   void editOneTuftOfThousand();
+  void editStartOfLargeFill();
 };
 
 void ModelerTest::initTestCase() {
@@ -444,6 +445,25 @@ void ModelerTest::dSliderChangesDiameter() {
   QCOMPARE(document->project().findTuft(id)->d, 80);
   QCOMPARE(window->tuftPanel()->dControl()->spinBox()->value(), 80);
   QVERIFY(std::abs(maxRadius(*document, id) - 80 * scale / 2) < 1e-3 * scale);
+  // One tuft changed with the same sizes: its ranges were rewritten in place, and the hair
+  // is exactly what a build from scratch makes.
+  QVERIFY(document->lastTiming().patched);
+  {
+    const auto fresh = Document::build(document->project(), "", nullptr);
+    const HairMesh& patched = document->mesh();
+    QVERIFY(fresh->mesh.positions == patched.positions);
+    QVERIFY(fresh->mesh.normals == patched.normals);
+    QVERIFY(fresh->mesh.radius == patched.radius);
+    QVERIFY(fresh->mesh.triangles == patched.triangles);
+    QVERIFY(fresh->mesh.vertexTuft == patched.vertexTuft);
+    QVERIFY(fresh->mesh.triangleTuft == patched.triangleTuft);
+    vtkPolyData* shown = document->hairPolyData();
+    QCOMPARE(shown->GetNumberOfPoints(), static_cast<vtkIdType>(patched.vertexCount()));
+    for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); i += 7) {
+      const double* p = shown->GetPoint(i);
+      QCOMPARE(static_cast<float>(p[2]), patched.positions[static_cast<std::size_t>(i)].z);
+    }
+  }
   // The merged hair follows.
   double range[2];
   document->hairPolyData()->GetPointData()->GetArray(tuft::vtk::arrays::kRadius)->GetRange(range);
@@ -986,22 +1006,70 @@ void ModelerTest::editOneTuftOfThousand() {
 
   window->tools()->select({Selection::Kind::Tuft, 500});
   QSlider* slider = window->tuftPanel()->dControl()->slider();
-  std::vector<qint64> times;
+  std::vector<qint64> edits, frames;
   for (int d : {31, 32, 33, 34, 35}) {
     clock.restart();
     slider->setValue(d);
+    edits.push_back(clock.elapsed());
+    clock.restart();
     window->view()->render();
-    times.push_back(clock.elapsed());
+    frames.push_back(clock.elapsed());
     QCOMPARE(document->lastTiming().swept, 1);
     QCOMPARE(document->lastTiming().reused, 999);
+    QVERIFY(document->lastTiming().patched);
   }
   QCOMPARE(document->project().findTuft(500)->d, 35);
-  std::sort(times.begin(), times.end());
+  std::sort(edits.begin(), edits.end());
+  std::sort(frames.begin(), frames.end());
   const RebuildTiming& t = document->lastTiming();
-  qInfo("1000 tufts, %zu triangles: first build and render %lld ms; one d change, re-sweep "
-        "and redraw: median %lld ms (fills %.2f, sweep %.2f, merge %.2f, polydata %.2f ms)",
+  qInfo("1000 tufts, %zu triangles: first build and frame %lld ms; one d change: edit (re-sweep, "
+        "merge, panels) median %lld ms [fills %.2f, sweep %.2f, merge %.2f, polydata %.2f ms], "
+        "frame median %lld ms",
         document->mesh().triangleCount(), static_cast<long long>(full),
-        static_cast<long long>(times[times.size() / 2]), t.expand, t.sweep, t.merge, t.convert);
+        static_cast<long long>(edits[edits.size() / 2]), t.expand, t.sweep, t.merge, t.convert,
+        static_cast<long long>(frames[frames.size() / 2]));
+}
+
+void ModelerTest::editStartOfLargeFill() {
+  auto window = makeWindow();
+  Document* document = window->document();
+  const std::int32_t a = drawTuft(*window, {0.55, -0.55, 0.6}, {{20, 20}, {35, 90}});
+  QVERIFY(a != 0);
+  // Once around the head from one tuft, dense: about a thousand generated tufts.
+  Project project = document->project();
+  project.settings.k = 4.0;
+  Fill fill;
+  fill.id = 1;
+  fill.start = a;
+  fill.end = a;
+  fill.mW = 100;
+  fill.mU = 90;
+  fill.mD = 60;
+  project.fills.push_back(fill);
+  document->change("Large fill", project);
+  const std::size_t generated = document->generatedTufts(1).size();
+  QVERIFY2(generated >= 800, qPrintable(QString::number(generated)));
+  window->tools()->select({Selection::Kind::Tuft, a});
+  QElapsedTimer clock;
+  std::vector<qint64> edits, frames;
+  for (int d : {51, 52, 53}) {
+    clock.start();
+    window->tuftPanel()->dControl()->slider()->setValue(d);
+    edits.push_back(clock.elapsed());
+    clock.restart();
+    window->view()->render();
+    frames.push_back(clock.elapsed());
+    // The start tuft and everything its fill makes, nothing else.
+    QCOMPARE(document->lastTiming().swept, static_cast<int>(1 + generated));
+  }
+  std::sort(edits.begin(), edits.end());
+  std::sort(frames.begin(), frames.end());
+  const RebuildTiming& t = document->lastTiming();
+  qInfo("fill of %zu tufts, %zu triangles: d of its start tuft: edit median %lld ms [fills %.2f, "
+        "sweep %.2f, merge %.2f, polydata %.2f ms], frame median %lld ms",
+        generated, document->mesh().triangleCount(),
+        static_cast<long long>(edits[edits.size() / 2]), t.expand, t.sweep, t.merge, t.convert,
+        static_cast<long long>(frames[frames.size() / 2]));
 }
 
 int main(int argc, char* argv[]) {

@@ -51,6 +51,7 @@ if(TUFT_SANITIZE_SUITE AND NOT TUFT_SANITIZE)
   add_test(NAME sanitize.suite COMMAND ${CMAKE_COMMAND}
     "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DTREE=${TUFT_SANITIZE_TREE}" "-DJOBS=${cores}"
     "-DLABELS=^(unit|vtk|cli|hostile|fuzz|reliability)$"
+    "-DEXCLUDE_LABELS=^(render|screenshot|memcheck|sanitize)$"
     "-DEXCLUDE=\\.render|\\.baseline\\."
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize.cmake)
   set_tests_properties(sanitize.suite PROPERTIES LABELS sanitize TIMEOUT 3000 RUN_SERIAL TRUE)

@@ -127,7 +127,9 @@ bool readLine(const Child& child, std::string& line) {
   }
 }
 
-void sleepMicroseconds(long us) { std::this_thread::sleep_for(std::chrono::microseconds(us)); }
+void sleepMicroseconds(long us) {
+  std::this_thread::sleep_for(std::chrono::microseconds(us));
+}
 
 // The names in `folder` other than `keep`; each must match `temporary` (a leftover of a
 // killed write), which is then removed. Returns how many there were.
@@ -167,12 +169,14 @@ int runSave(const std::string& victim, const fs::path& folder, int kills) {
   // One save here, to size the delays to this machine.
   const Clock::time_point before = Clock::now();
   tuft::saveProject(projects[0], path.string());
-  const long saveUs = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before).count();
+  const long saveUs =
+      std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before).count();
   std::cout << "one save of " << texts[0].size() << " bytes takes " << saveUs / 1000.0 << " ms\n";
 
   std::mt19937_64 random = randomEngine();
   std::uniform_int_distribution<long> delay(0, 3 * saveUs);
-  const std::regex temporary("\\." + escapeForRegex(path.filename().string()) + "\\.tmp-[0-9]+-[0-9]+");
+  const std::regex temporary("\\." + escapeForRegex(path.filename().string()) +
+                             "\\.tmp-[0-9]+-[0-9]+");
   int found[2] = {0, 0}, leftovers = 0;
   for (int kill = 0; kill < kills; ++kill) {
     Child child = spawn({victim, path.string()}, true, true);
@@ -210,7 +214,7 @@ int runSave(const std::string& victim, const fs::path& folder, int kills) {
 
 // --- export ----------------------------------------------------------------------------------
 
-// Tufts of the exported hairstyle: about 36 000 triangles (a 4 MB .vtp, a 35 MB .obj).
+// Tufts of the exported hairstyle: a 4 MB .vtp, a 33 MB .obj.
 constexpr std::size_t kExportTufts = 30;
 
 int runExport(const std::string& tuftProgram, const fs::path& head, const fs::path& folder,
@@ -230,10 +234,11 @@ int runExport(const std::string& tuftProgram, const fs::path& head, const fs::pa
                                          target.filename().string(), reference.filename().string()};
 
   const Clock::time_point before = Clock::now();
-  Child first = spawn({tuftProgram, "export", projectPath.string(), "-o", reference.string()},
-                      false, true);
+  Child first =
+      spawn({tuftProgram, "export", projectPath.string(), "-o", reference.string()}, false, true);
   const int firstStatus = reap(first);
-  const long runUs = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before).count();
+  const long runUs =
+      std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before).count();
   if (!WIFEXITED(firstStatus) || WEXITSTATUS(firstStatus) != 0) fail("the reference export failed");
   const std::string complete = readFile(reference);
   std::cout << "one export of " << complete.size() << " bytes takes " << runUs / 1000.0 << " ms\n";
@@ -248,8 +253,8 @@ int runExport(const std::string& tuftProgram, const fs::path& head, const fs::pa
     const bool existed = kill % 2 == 1;
     fs::remove(target);
     if (existed) fs::copy_file(reference, target);
-    Child child = spawn({tuftProgram, "export", projectPath.string(), "-o", target.string()},
-                        false, false);
+    Child child =
+        spawn({tuftProgram, "export", projectPath.string(), "-o", target.string()}, false, false);
     sleepMicroseconds(delay(random));
     ::kill(child.pid, SIGKILL);
     const int status = reap(child);
@@ -284,8 +289,7 @@ int runExport(const std::string& tuftProgram, const fs::path& head, const fs::pa
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.size() == 4 && args[0] == "save")
-      return runSave(args[1], args[2], std::stoi(args[3]));
+    if (args.size() == 4 && args[0] == "save") return runSave(args[1], args[2], std::stoi(args[3]));
     if (args.size() == 6 && args[0] == "export")
       return runExport(args[1], args[2], args[3], std::stoi(args[4]), args[5]);
   } catch (const std::exception& e) {

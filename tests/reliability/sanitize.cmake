@@ -7,6 +7,7 @@
 #   TREE     the sanitizer build tree
 #   JOBS     parallel jobs for the build and the tests
 #   LABELS   ctest label regex of the tests to run
+#   EXCLUDE_LABELS  ctest label regex of tests left out (those whose programs are not built)
 #   EXCLUDE  ctest name regex of tests left out
 if(NOT EXISTS "${TREE}/CMakeCache.txt")
   execute_process(COMMAND ${CMAKE_COMMAND} --preset asan WORKING_DIRECTORY "${SOURCE}"
@@ -26,7 +27,7 @@ set(ENV{ASAN_OPTIONS} "detect_leaks=1:strict_string_checks=1:detect_stack_use_af
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
 set(ENV{LSAN_OPTIONS} "suppressions=${SOURCE}/tests/reliability/lsan.supp")
 execute_process(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${TREE}" -j ${JOBS}
-    --output-on-failure --no-tests=error -L "${LABELS}" -E "${EXCLUDE}"
+    --output-on-failure --no-tests=error -L "${LABELS}" -LE "${EXCLUDE_LABELS}" -E "${EXCLUDE}"
   RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "tests fail under AddressSanitizer/UndefinedBehaviorSanitizer in ${TREE}")

@@ -274,34 +274,47 @@ TEST(Curl, OffsetsFollowTheirDefinitions) {
   spiral.kind = CurlKind::Spiral;
   spiral.amplitude = 1.0;
   spiral.turns = 2.0;
-  // The envelope ramps over a quarter turn (u = 1/8 for two turns) with a smoothstep.
-  EXPECT_EQ(curlEnvelope(spiral, 0.0), 0.0);
-  EXPECT_DOUBLE_EQ(curlEnvelope(spiral, 1.0 / 16), 0.5);
-  EXPECT_DOUBLE_EQ(curlEnvelope(spiral, 1.0 / 8), 1.0);
-  EXPECT_DOUBLE_EQ(curlEnvelope(spiral, 0.7), 1.0);
+  // A quarter turn is u = 1/8 for two turns; the envelope is a smoothstep over the ramp.
+  const double ramp = 1.0 / 8;
+  EXPECT_EQ(curlEnvelope(0.0, ramp), 0.0);
+  EXPECT_DOUBLE_EQ(curlEnvelope(1.0 / 16, ramp), 0.5);
+  EXPECT_DOUBLE_EQ(curlEnvelope(1.0 / 32, ramp), 0.25 * 0.25 * 2.5);
+  EXPECT_DOUBLE_EQ(curlEnvelope(1.0 / 8, ramp), 1.0);
+  EXPECT_DOUBLE_EQ(curlEnvelope(0.7, ramp), 1.0);
   EXPECT_DOUBLE_EQ(curlPhase(spiral, 0.5), 2 * kPi);
   // u = 0.3: phi = 1.2 pi, full amplitude 0.4 (world units).
-  const Vec2 s = curlOffset(spiral, 0.3, 0.4);
+  const Vec2 s = curlOffset(spiral, 0.3, 0.4, ramp);
   EXPECT_NEAR(s.x, 0.4 * std::cos(1.2 * kPi), 1e-15);
   EXPECT_NEAR(s.y, 0.4 * std::sin(1.2 * kPi), 1e-15);
   EXPECT_NEAR(glm::length(s), 0.4, 1e-15);
+  // Inside the ramp the radius is the envelope's.
+  EXPECT_NEAR(glm::length(curlOffset(spiral, 1.0 / 16, 0.4, ramp)), 0.2, 1e-15);
   Curl wave = spiral;
   wave.kind = CurlKind::Wave;
-  const Vec2 w = curlOffset(wave, 0.3, 0.4);
+  const Vec2 w = curlOffset(wave, 0.3, 0.4, ramp);
   EXPECT_EQ(w.x, 0.0);
   EXPECT_NEAR(w.y, 0.4 * std::sin(1.2 * kPi), 1e-15);
   // Negative turns wind the other way.
   Curl left = spiral;
   left.turns = -2.0;
-  EXPECT_NEAR(curlOffset(left, 0.3, 0.4).y, -s.y, 1e-15);
-  EXPECT_NEAR(curlOffset(left, 0.3, 0.4).x, s.x, 1e-15);
+  EXPECT_NEAR(curlOffset(left, 0.3, 0.4, ramp).y, -s.y, 1e-15);
+  EXPECT_NEAR(curlOffset(left, 0.3, 0.4, ramp).x, s.x, 1e-15);
   // Before the start, and for an inactive curl, nothing moves.
-  EXPECT_EQ(curlOffset(spiral, -0.1, 0.4), Vec2(0.0));
-  EXPECT_EQ(curlOffset(Curl{}, 0.5, 0.4), Vec2(0.0));
-  // Less than a quarter turn ramps over the whole curl.
-  Curl slow = spiral;
-  slow.turns = 0.2;
-  EXPECT_DOUBLE_EQ(curlEnvelope(slow, 0.5), 0.5);
+  EXPECT_EQ(curlOffset(spiral, -0.1, 0.4, ramp), Vec2(0.0));
+  EXPECT_EQ(curlOffset(Curl{}, 0.5, 0.4, ramp), Vec2(0.0));
+}
+
+TEST(Curl, RampIsAQuarterTurnOrLongerForWideCurls) {
+  Curl c{CurlKind::Spiral, 1.0, 2.0, 0.0};
+  // A small amplitude: a quarter turn (1/8 of two turns). sqrt(6 * 0.01 * 0.5 / 0.5) / 10 =
+  // 0.0245 is shorter.
+  EXPECT_DOUBLE_EQ(curlRamp(c, 0.01, 10.0, 0.5), 0.125);
+  // A large one: sqrt(6 A reach / 0.5) / length = sqrt(6 * 1.5 * 0.5 / 0.5) / 10 = 0.3.
+  EXPECT_DOUBLE_EQ(curlRamp(c, 1.5, 10.0, 0.5), 0.3);
+  // Never more than the whole curl; less than a quarter turn ramps over all of it.
+  EXPECT_DOUBLE_EQ(curlRamp(c, 100.0, 10.0, 0.5), 1.0);
+  c.turns = 0.2;
+  EXPECT_DOUBLE_EQ(curlRamp(c, 0.01, 10.0, 0.5), 1.0);
 }
 
 TEST(Curl, SafeAmplitudeByHand) {
@@ -317,17 +330,14 @@ TEST(Curl, SafeAmplitudeByHand) {
   Curl spiral = wave;
   spiral.kind = CurlKind::Spiral;
   EXPECT_EQ(safeCurlAmplitude(spiral, 2.0, 10.0, 0.5), 2.0);
-  // Five turns over 10: w = pi > 2, the band of amplitudes bending more than c = 1 is
-  // (1 -+ sqrt(1 - 4/pi^2)) / 2 = (0.114411, 0.885589). The turns lie 2 apart, more than 2.2
-  // reaches, so a wide spiral above the band is kept; one inside it comes down to its bottom.
+  // Five turns over 10: w = pi > 2, so amplitudes above (1 - sqrt(1 - 4/pi^2)) / 2 = 0.114411
+  // bend more than c = 1 (up to the second root, 0.885589) and are brought down to it.
   spiral.turns = 5.0;
-  const double root = std::sqrt(1.0 - 4.0 / (kPi * kPi));
+  const double low = (1 - std::sqrt(1.0 - 4.0 / (kPi * kPi))) / 2;
+  EXPECT_NEAR(low, 0.114411, 1e-6);
   EXPECT_EQ(safeCurlAmplitude(spiral, 0.05, 10.0, 0.5), 0.05);
-  EXPECT_NEAR(safeCurlAmplitude(spiral, 0.5, 10.0, 0.5), (1 - root) / 2, 1e-15);
-  EXPECT_EQ(safeCurlAmplitude(spiral, 1.0, 10.0, 0.5), 1.0);
-  // With reach 1 the turns (2 apart) are closer than 2.2 reaches: even a wide one comes down.
-  const double root1 = std::sqrt(1.0 - 1.0 / (kPi * kPi));
-  EXPECT_NEAR(safeCurlAmplitude(spiral, 3.0, 10.0, 1.0), 1 - root1, 1e-15);
+  EXPECT_NEAR(safeCurlAmplitude(spiral, 0.5, 10.0, 0.5), low, 1e-15);
+  EXPECT_NEAR(safeCurlAmplitude(spiral, 3.0, 10.0, 0.5), low, 1e-15);
   // Nothing to curl.
   EXPECT_EQ(safeCurlAmplitude(Curl{}, 3.0, 10.0, 1.0), 0.0);
 }
@@ -544,14 +554,17 @@ TEST(StyleFill, ProfileCurvesOfDifferentLengthsTakeTheStartTufts) {
 
 TEST(Curl, DerivativeIsTheDerivativeOfTheOffset) {
   for (CurlKind kind : {CurlKind::Wave, CurlKind::Spiral})
-    for (double turns : {0.1, 1.0, -3.5}) {
-      const Curl curl{kind, 1.0, turns, 0.2};
-      for (int i = 1; i < 200; ++i) {
-        const double u = i / 200.0, h = 1e-6;
-        const Vec2 numeric = (curlOffset(curl, u + h, 0.7) - curlOffset(curl, u - h, 0.7)) / (2 * h);
-        const Vec2 exact = curlOffsetDerivative(curl, u, 0.7);
-        EXPECT_NEAR(exact.x, numeric.x, 1e-6 * (1 + std::abs(turns) * 30)) << u;
-        EXPECT_NEAR(exact.y, numeric.y, 1e-6 * (1 + std::abs(turns) * 30)) << u;
+    for (double turns : {0.1, 1.0, -3.5})
+      for (double ramp : {0.05, 0.3, 1.0}) {
+        const Curl curl{kind, 1.0, turns, 0.2};
+        for (int i = 1; i < 200; ++i) {
+          const double u = i / 200.0, h = 1e-6;
+          if (std::abs(u - ramp) < 2 * h) continue; // the envelope's second derivative jumps
+          const Vec2 numeric =
+              (curlOffset(curl, u + h, 0.7, ramp) - curlOffset(curl, u - h, 0.7, ramp)) / (2 * h);
+          const Vec2 exact = curlOffsetDerivative(curl, u, 0.7, ramp);
+          EXPECT_NEAR(exact.x, numeric.x, 1e-6 * (1 + std::abs(turns) * 30 + 1 / ramp)) << u;
+          EXPECT_NEAR(exact.y, numeric.y, 1e-6 * (1 + std::abs(turns) * 30 + 1 / ramp)) << u;
+        }
       }
-    }
 }

@@ -148,9 +148,13 @@ TEST_F(SceneExport, GltfHasOneNodePerTuftAMaterialPerColourAndItsBin) {
   std::vector<std::string> nodes;
   for (const auto& n : gltf["nodes"]) nodes.push_back(n["name"]);
   EXPECT_EQ(nodes, (std::vector<std::string>{"bob", "hair", "tuft 7", "tuft 9 fringe"}));
-  // Z up, face -Y  ->  Y up, front +Z; glTF matrices are column-major.
-  EXPECT_EQ(gltf["nodes"][0]["matrix"],
-            nlohmann::json({1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1}));
+  // Z up, face -Y  ->  Y up, front +Z, and centimetres to metres, on "hair"; glTF matrices
+  // are column-major.
+  EXPECT_FALSE(gltf["nodes"][0].contains("matrix"));
+  const std::vector<double> frame = {0.01, 0, 0, 0, 0, 0, -0.01, 0, 0, 0.01, 0, 0, 0, 0, 0, 1};
+  ASSERT_EQ(gltf["nodes"][1]["matrix"].size(), 16u);
+  for (int i = 0; i < 16; ++i)
+    EXPECT_NEAR(gltf["nodes"][1]["matrix"][i].get<double>(), frame[i], 1e-9) << i;
   ASSERT_EQ(gltf["materials"].size(), 2u);
   EXPECT_EQ(gltf["materials"][0]["name"], "hair #c81e28");
   EXPECT_EQ(gltf["materials"][1]["name"], "hair #14b43c");

@@ -31,7 +31,8 @@ constexpr double kMaxCurlTurns = 20.0;
 constexpr double kMaxCurlAmplitude = 10.0;
 //! The curl bends the centre line at most this much relative to the tube: curvature times the
 //! ring's reach from the centre line stays at or below it (1 would fold the inner side of the
-//! bend onto itself; the margin covers the stroke's own bending and the ramp).
+//! bend onto itself; the margin covers the stroke's own bending, the ramp and the polygonal
+//! rings). The sweep checks the curled centre line sample by sample as well (docs/styles.md).
 constexpr double kCurlBendLimit = 0.5;
 
 //! A curl: off by default.
@@ -57,27 +58,34 @@ std::optional<CurlKind> curlFromName(const std::string& name);
 //! The phase phi(u) = 2 pi turns u.
 double curlPhase(const Curl& curl, double u);
 
-//! The envelope e(u) in [0, 1]: a smoothstep from 0 at u = 0 to 1 a quarter turn later (or at
-//! the tip when there is less than a quarter turn), then 1, so that the curled centre line
-//! leaves the stroke with the stroke's own tangent.
-double curlEnvelope(const Curl& curl, double u);
+//! The ramp of the envelope, as a fraction of the curled part: a quarter turn (the whole curl
+//! when it has less), or longer where the amplitude A (world units) is large for the tube: the
+//! envelope's own bend, 6 A / (ramp length)^2 at its start, is kept at or below
+//! kCurlBendLimit / ringReach. At most 1.
+double curlRamp(const Curl& curl, double amplitude, double curledLength, double ringReach);
 
-//! The offset of the centre line from the stroke at u, for amplitude A in world units:
-//! x along the frame normal, y along the binormal. (0, 0) for u <= 0 or an inactive curl.
-Vec2 curlOffset(const Curl& curl, double u, double amplitude);
+//! The envelope e(u) in [0, 1]: a smoothstep from 0 at u = 0 to 1 at u = ramp, then 1, so that
+//! the curled centre line leaves the stroke with the stroke's own tangent.
+double curlEnvelope(double u, double ramp);
+
+//! The offset of the centre line from the stroke at u, for amplitude A in world units and the
+//! envelope's ramp: x along the frame normal, y along the binormal. (0, 0) for u <= 0 or an
+//! inactive curl.
+Vec2 curlOffset(const Curl& curl, double u, double amplitude, double ramp);
 
 //! d(curlOffset)/du at u: what the sweep needs for the tangent of the curled centre line.
-Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude);
+Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude, double ramp);
 
 //! The amplitude (world units) to curl with when `amplitude` is asked for: `amplitude` itself
 //! when the curl's own curvature times `ringReach` (how far the tuft's surface reaches from its
 //! centre line, at the widest ring of the curled part) stays at or below kCurlBendLimit, else
 //! the largest smaller amplitude that does, for a curl spread over `curledLength` of stroke.
 //! With the angular rate w = 2 pi |turns| / curledLength, a wave bends most at its crests, by
-//! A w^2; a spiral (a helix of radius A) by A w^2 / (1 + A^2 w^2), which is small again for
-//! wide spirals: a wide spiral is kept when its turns lie more than 2.2 reaches apart (else
-//! it would pass through itself), a narrower one too tight to follow is brought down to the
-//! largest amplitude below the band of tight ones.
+//! A w^2; a spiral (a helix of radius A) by A w^2 / (1 + A^2 w^2). That is at most w / 2 for
+//! any A, so a slow spiral keeps any amplitude; a fast one bends too much for A between two
+//! roots, and is held below the smaller one. (Above the larger one a wide, loose helix would
+//! bend little, but its radius must grow through the band where it bends too much, and its
+//! turns would lie closer than the tube is thick.)
 double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
                          double ringReach);
 

@@ -231,11 +231,16 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
   scene->mRootNode =
       makeNode(options.projectName.empty() ? "hairstyle" : options.projectName, nullptr);
   aiNode* root = scene->mRootNode;
-  // Z up, face towards -Y  ->  Y up, front towards +Z: (x, y, z) -> (x, z, -y).
-  root->mTransformation = aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1);
+  // Z up, face towards -Y  ->  Y up, front towards +Z: (x, y, z) -> (x, z, -y). On "hair" and
+  // "head", not on the root: the FBX writer makes the root FBX's implicit root node, whose
+  // transformation it drops. Project units are centimetres (those of the bundled head):
+  // FBX's own unit, while glTF's is the metre, hence the 0.01 there.
+  const ai_real unit = gltf ? ai_real(0.01) : ai_real(1);
+  const aiMatrix4x4 frame(unit, 0, 0, 0, 0, 0, unit, 0, 0, -unit, 0, 0, 0, 0, 0, 1);
 
   std::vector<aiNode*> rootChildren;
   aiNode* hair = makeNode("hair", root);
+  hair->mTransformation = frame;
   rootChildren.push_back(hair);
   std::vector<aiNode*> tuftNodes;
   for (std::size_t i = 0; i < mesh.tufts.size(); ++i) {
@@ -267,6 +272,7 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
     meshes.push_back(makeAiMesh(head, splitPart(head, head.tufts.front(), false), "head",
                                 static_cast<unsigned>(materials.size() - 1), false, false, skin));
     aiNode* node = makeNode("head", root);
+    node->mTransformation = frame;
     setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
     rootChildren.push_back(node);
   }

@@ -4,11 +4,13 @@
 //! Unity, Unreal), written through Assimp: glTF 2.0 (.gltf with its .bin, and .glb) and
 //! binary FBX. docs/interop.md describes the layout for the people who load these files.
 //!
-//! - Nodes: a root node named after the project carries the rotation from the modelling frame
-//!   (Z up, face towards -Y) into the frame of glTF and FBX (Y up, front towards +Z); under it
-//!   "hair" holds one node per tuft ("tuft <id>", or "tuft <id> <name>"), each with the one
-//!   mesh of that tuft, so a tuft can be selected, hidden or deleted on its own; "head" (its
-//!   own node and mesh) sits beside "hair" when the head is written.
+//! - Nodes: a root node named after the project; under it "hair" holds one node per tuft
+//!   ("tuft <id>", or "tuft <id> <name>"), each with the one mesh of that tuft, so a tuft can
+//!   be selected, hidden or deleted on its own; "head" (its own node and mesh) sits beside
+//!   "hair" when the head is written. "hair" and "head" carry the rotation from the modelling
+//!   frame (Z up, face towards -Y) into the frame of glTF and FBX (Y up, front towards +Z)
+//!   and, in glTF, the scale from centimetres (the project's unit, FBX's unit) to metres; the
+//!   vertex positions themselves stay in project units.
 //! - Materials: one per distinct tuft colour ("hair #rrggbb"), shared by every tuft of that
 //!   colour, and "skin" for the head. glTF multiplies the base colour by the vertex colours,
 //!   so there the hair materials' base colour is white and COLOR_0 carries the tuft colour
