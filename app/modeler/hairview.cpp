@@ -288,6 +288,7 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   planeRepresentation_->GetPlaneProperty()->SetOpacity(0.22);
   planeRepresentation_->GetPlaneProperty()->SetColor(0.3, 0.6, 1.0);
   planeRepresentation_->GetSelectedPlaneProperty()->SetOpacity(0.32);
+  planeRepresentation_->GetEdgesProperty()->SetColor(0.3, 0.6, 1.0);
   planeRepresentation_->SetCropPlaneToBoundingBox(true);
   planeWidget_ = vtkSmartPointer<vtkImplicitPlaneWidget2>::New();
   planeWidget_->SetInteractor(interactor());
@@ -348,7 +349,7 @@ void HairView::setHead(vtkPolyData* head) {
   const double* b = headData_->GetBounds();
   const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
                                     (b[5] - b[4]) * (b[5] - b[4]));
-  handleRadius_ = std::max(1e-6, 0.007 * diagonal);
+  handleRadius_ = std::max(1e-6, 0.012 * diagonal);
   static_cast<vtkGlyph3DMapper*>(handleActor_->GetMapper())->SetScaleFactor(handleRadius_);
   static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())->SetScaleFactor(handleRadius_);
 }

@@ -94,10 +94,13 @@ CrossSectionRing crossSectionRing(CrossSectionShape shape, double flatness, int 
       ring.normals[j] = ring.points[j];
       continue;
     }
-    // The chord from the previous to the next vertex runs counter-clockwise (theta grows from
-    // +x to +y), so the outward normal is the chord turned clockwise.
-    const Vec2 chord = ring.points[(j + 1) % m] - ring.points[(j + m - 1) % m];
-    ring.normals[j] = glm::normalize(Vec2(chord.y, -chord.x));
+    // The bisector of the two sides at the vertex: the sides run counter-clockwise (theta grows
+    // from +x to +y), so each one's outward normal is the side turned clockwise. Equal weights,
+    // so that a coarse ring of a thin shape (5 sides of a flat ribbon) gets the direction its
+    // corner faces, not the direction of the smooth curve through it.
+    const Vec2 before = glm::normalize(ring.points[j] - ring.points[(j + m - 1) % m]);
+    const Vec2 after = glm::normalize(ring.points[(j + 1) % m] - ring.points[j]);
+    ring.normals[j] = glm::normalize(Vec2(before.y + after.y, -before.x - after.x));
   }
   return ring;
 }

@@ -158,10 +158,12 @@ private:
   }
 
   // Depth-first bisection of [a, b]; appends the samples after a, up to and including b.
-  // A starting sample b (depth 0) enters with s = 0: its arc length is only integrated once
-  // its interval is accepted, so the width test reads its diameter as 0 there. The sampling
-  // has always worked this way; it is kept so that the samples stay exactly the same.
+  // A starting sample b (depth 0) gets its arc length here; below, its parent's split set it.
   void refine(Node& a, Node b, int depth) {
+    if (depth == 0) {
+      b.s = a.s + length(a.t, b.t);
+      b.diameter = -1.0;
+    }
     const double mid = 0.5 * (a.t + b.t);
     if (depth < maxDepth_) {
       const bool bends = glm::dot(a.tangent, b.tangent) < cosMaxAngle_;
@@ -183,11 +185,6 @@ private:
         refine(m, b, depth + 1);
         return;
       }
-    }
-    // Below the top level, b's arc length was integrated when its parent split.
-    if (depth == 0) {
-      b.s = a.s + length(a.t, b.t);
-      b.diameter = -1.0;
     }
     push(b);
   }

@@ -231,17 +231,25 @@ TEST(CrossSection, EveryRingSpansTheWidthAndIsSimpleAndCounterClockwise) {
       }
 }
 
-TEST(CrossSection, NormalsOfTheEllipseAreExact) {
-  // For equally spaced theta the chord between the neighbours of a vertex is parallel to the
-  // ellipse's tangent there, so the normal is the exact (cos t / a, sin t) direction.
-  const CrossSectionRing ring = crossSectionRing(CrossSectionShape::Ellipse, 0.6, 16);
+TEST(CrossSection, NormalsBisectTheSidesAndFollowTheCurve) {
+  // Many sides: close to the smooth ellipse's normal (cos t / a, sin t).
+  const CrossSectionRing ring = crossSectionRing(CrossSectionShape::Ellipse, 0.6, 64);
   const double a = thicknessRatio(0.6);
-  for (int j = 0; j < 16; ++j) {
-    const double t = 2 * kPi * j / 16;
+  for (int j = 0; j < 64; ++j) {
+    const double t = 2 * kPi * j / 64;
     const Vec2 exact = glm::normalize(Vec2(std::cos(t) / a, std::sin(t)));
-    EXPECT_NEAR(ring.normals[std::size_t(j)].x, exact.x, 1e-14);
-    EXPECT_NEAR(ring.normals[std::size_t(j)].y, exact.y, 1e-14);
+    EXPECT_GT(glm::dot(ring.normals[std::size_t(j)], exact), std::cos(0.01)) << j;
   }
+  // Few sides of a flat ribbon: the corner at theta = 72 degrees faces the end of the ribbon,
+  // the bisector of its two sides (the smooth curve's normal there would point across it).
+  const CrossSectionRing coarse = crossSectionRing(CrossSectionShape::Ellipse, 1.0, 5);
+  const Vec2 p0 = coarse.points[0], p1 = coarse.points[1], p2 = coarse.points[2];
+  const Vec2 n01 = glm::normalize(Vec2((p1 - p0).y, -(p1 - p0).x));
+  const Vec2 n12 = glm::normalize(Vec2((p2 - p1).y, -(p2 - p1).x));
+  const Vec2 bisector = glm::normalize(n01 + n12);
+  EXPECT_NEAR(coarse.normals[1].x, bisector.x, 1e-15);
+  EXPECT_NEAR(coarse.normals[1].y, bisector.y, 1e-15);
+  EXPECT_GT(coarse.normals[1].y, 0.99);
   // A triangle's normal in the middle of a side is the side's normal.
   const CrossSectionRing tri = crossSectionRing(CrossSectionShape::Triangle, 0.0, 12);
   EXPECT_NEAR(tri.normals[6].x, -1.0, 1e-14);

@@ -63,8 +63,9 @@ struct CrossSectionRing {
 };
 
 //! The ring of `sides` (3..64) vertices. Normals: the exact circle's for Round; for the other
-//! shapes perpendicular to the chord between the two neighbouring vertices (an ellipse's exact
-//! normal for equally spaced theta; the mean of the two sides at a polygon's corner).
+//! shapes the bisector of the outward normals of the two sides that meet at the vertex (a
+//! side's own normal in the middle of a straight side; close to the smooth curve's normal for
+//! many sides).
 CrossSectionRing crossSectionRing(CrossSectionShape shape, double flatness, int sides);
 
 } // namespace tuft
