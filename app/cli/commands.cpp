@@ -82,13 +82,13 @@ SweepOptions exportSweep(const vtk::Scene& scene, const ExportOptions& options) 
   if (options.sides != 0) budget.sides = options.sides;
   if (options.samples != 0) budget.samplesPerSegment = options.samples;
   const ProjectSettings& settings = scene.project.settings;
-  const vtk::BudgetChoice choice =
-      vtk::fitTriangleBudget(hairGeometry(scene.hairstyle.tufts, settings), scene.head.center,
-                             settings.f, base, budget);
+  const vtk::BudgetChoice choice = vtk::fitTriangleBudget(
+      hairGeometry(scene.hairstyle.tufts, settings), scene.head.center, settings.f, base, budget);
   std::cout << "sweep: " << vtk::describeSweep(choice.sweep) << ": " << choice.triangles
             << " triangles";
   if (options.maxTriangles != 0) {
-    std::cout << " (" << formatNumber(100.0 * double(choice.triangles) / double(options.maxTriangles), 3)
+    std::cout << " ("
+              << formatNumber(100.0 * double(choice.triangles) / double(options.maxTriangles), 3)
               << "% of --max-triangles " << options.maxTriangles << ")";
   }
   std::cout << "\n";

@@ -20,9 +20,9 @@ struct ExportOptions {
   std::string output;           //!< mesh file; its extension picks the format
   std::size_t maxTriangles = 0; //!< fit the sweep into this many triangles; 0 = no budget
   int sides = 0;                //!< ring sides (3..64); 0 = the project's or the budget's choice
-  int samples = 0;              //!< uniform sampling, K samples per Bezier segment (1..64); 0 = not fixed
-  bool withHead = false;        //!< write the head too
-  int threads = 0;              //!< sweep threads, 0 = all
+  int samples = 0;       //!< uniform sampling, K samples per Bezier segment (1..64); 0 = not fixed
+  bool withHead = false; //!< write the head too
+  int threads = 0;       //!< sweep threads, 0 = all
 };
 ExitStatus runExport(const ExportOptions& options);
 

@@ -12,3 +12,8 @@ target_link_libraries(tuft-make-samples PRIVATE tuft::vtk tuft_warnings)
 # (run `tuft-make-fill-samples data/samples` to remake them).
 add_executable(tuft-make-fill-samples make_fill_samples.cpp)
 target_link_libraries(tuft-make-fill-samples PRIVATE tuft::vtk tuft_warnings)
+
+# The program that made data/samples/styles-shapes, styles-curls and styles-hairstyle.tuft.json
+# (run `tuft-make-style-samples data/samples` to remake them; docs/styles.md).
+add_executable(tuft-make-style-samples make_style_samples.cpp)
+target_link_libraries(tuft-make-style-samples PRIVATE tuft::vtk tuft_warnings)

@@ -1102,6 +1102,8 @@ TuftGeometry tuftGeometry(const Tuft& tuft, const ProjectSettings& settings) {
   geometry.peak = peakFraction(tuft.p);                   // p' (spec 1.2)
   geometry.profile = tuft.profile;
   geometry.color = tuft.color;
+  geometry.profileCurve = tuft.profileCurve;
+  geometry.style = tuft.style;
   return geometry;
 }
 

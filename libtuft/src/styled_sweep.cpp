@@ -136,8 +136,12 @@ void applyCurl(const Stroke& stroke, const StyleInput& in, double length, double
       amplitude = 0.0;
       break;
     }
+    // A longer ramp first; then a wide spiral becomes a narrow one; then lower.
+    const double narrow = narrowCurlLimit(c, curledLength, reach);
     if (ramp < 1.0)
       ramp = std::min(1.0, 2.0 * ramp);
+    else if (amplitude > narrow)
+      amplitude = narrow;
     else
       amplitude *= 0.7;
   }
@@ -164,7 +168,7 @@ void styleSamples(const Stroke& stroke, const StyleInput& in, const SweepOptions
   // angle per step is at most maxAngleDegrees (or the whole turn over kMaxStyleSamples).
   const auto turnAt = [&](double s) { return twistAngle(style, s, rootFraction); };
   const double curlTurn = curled ? 2.0 * kPi * std::abs(curl.turns) : 0.0;
-  const double totalTurn = std::abs(twistAngle(style, 1.0, rootFraction)) + curlTurn;
+  const double totalTurn = std::abs(twistAngle(style, 1.0, rootFraction)) + 2.0 * curlTurn;
   const double step = std::max(options.maxAngleDegrees * kPi / 180.0,
                                totalTurn / double(kMaxStyleSamples));
   std::vector<StrokeSample> refined;
@@ -176,8 +180,10 @@ void styleSamples(const Stroke& stroke, const StyleInput& in, const SweepOptions
     if (k + 1 == samples.size()) break;
     const double s0 = samples[k].s, s1 = samples[k + 1].s;
     const double twistStep = std::abs(turnAt(s1) - turnAt(s0));
+    // The phase advances with the envelope, at most twice its mean rate (a ramp over the
+    // whole curl).
     const double curlStep =
-        curled ? curlTurn * (curlFraction(s1, curlFrom) - curlFraction(s0, curlFrom)) : 0.0;
+        curled ? 2.0 * curlTurn * (curlFraction(s1, curlFrom) - curlFraction(s0, curlFrom)) : 0.0;
     const auto pieces = std::size_t(std::ceil(std::max(twistStep, curlStep) / step - 1e-9));
     for (std::size_t i = 1; i < pieces; ++i)
       refined.push_back(sampleAt(stroke, in, s0 + (s1 - s0) * double(i) / double(pieces), length));

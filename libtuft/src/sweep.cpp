@@ -1,6 +1,7 @@
 #include "tuft/sweep.h"
 
 #include "bezier.h"
+#include "styled_sweep.h"
 #include "tuft/error.h"
 
 #include <glm/geometric.hpp>
@@ -88,9 +89,10 @@ struct Node {
 // piece is integrated once (a piece's end is known from its parent's split).
 class Sampler {
 public:
-  Sampler(const Stroke& stroke, ProfileShape profile, double maxDiameter, double peak,
-          double length, const SweepOptions& options, std::vector<StrokeSample>& out)
-      : stroke_(stroke), profile_(profile), maxDiameter_(maxDiameter), peak_(peak), length_(length),
+  Sampler(const Stroke& stroke, ProfileShape profile, const std::vector<double>& curve,
+          double maxDiameter, double peak, double length, const SweepOptions& options,
+          std::vector<StrokeSample>& out)
+      : stroke_(stroke), profile_(profile), curve_(curve), maxDiameter_(maxDiameter), peak_(peak), length_(length),
         cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
         diameterTolerance_(options.radiusTolerance * maxDiameter), maxDepth_(options.maxDepth),
         out_(out) {}
@@ -141,9 +143,15 @@ private:
     return n;
   }
 
+  // The profile at arc fraction x; the curve's branch is the only addition to the paper's.
+  double diameterAt(double x) const {
+    return profile_ == ProfileShape::Curve ? curveDiameter(curve_, x, maxDiameter_)
+                                           : profileDiameter(profile_, x, maxDiameter_, peak_);
+  }
+
   double diameter(Node& n) const {
     if (n.diameter < 0.0)
-      n.diameter = profileDiameter(profile_, n.s / length_, maxDiameter_, peak_);
+      n.diameter = diameterAt(n.s / length_);
     return n.diameter;
   }
 
@@ -171,7 +179,7 @@ private:
       double midDiameter = -1.0;
       bool widthChanges = false;
       if (!bends) {
-        midDiameter = profileDiameter(profile_, (a.s + toMid) / length_, maxDiameter_, peak_);
+        midDiameter = diameterAt((a.s + toMid) / length_);
         widthChanges =
             std::abs(midDiameter - 0.5 * (diameter(a) + diameter(b))) > diameterTolerance_;
       }
@@ -191,6 +199,7 @@ private:
 
   const Stroke& stroke_;
   ProfileShape profile_;
+  const std::vector<double>& curve_;
   double maxDiameter_, peak_, length_, cosMaxAngle_, diameterTolerance_;
   int maxDepth_;
   std::vector<StrokeSample>& out_;
@@ -212,13 +221,14 @@ void checkOptions(const SweepOptions& o) {
 }
 
 // sampleStroke without the option check, into `out` (emptied first).
-void sampleInto(const Stroke& stroke, ProfileShape profile, double maxDiameter, double peak,
-                const SweepOptions& options, std::vector<StrokeSample>& out) {
+void sampleInto(const Stroke& stroke, ProfileShape profile, const std::vector<double>& curve,
+                double maxDiameter, double peak, const SweepOptions& options,
+                std::vector<StrokeSample>& out) {
   const double length = strokeLength(stroke);
   if (!(length > 0.0) || !std::isfinite(length)) throw InvalidInput("the stroke has no length");
   out.clear();
   out.reserve(stroke.segments.size() * options.minSamplesPerSegment * 4 + 2);
-  Sampler(stroke, profile, maxDiameter, peak, length, options, out)
+  Sampler(stroke, profile, curve, maxDiameter, peak, length, options, out)
       .run(options.minSamplesPerSegment);
   // Arc length fractions from the accumulated lengths (exactly 0 and 1 at the ends), then the
   // profile at each.
@@ -226,8 +236,8 @@ void sampleInto(const Stroke& stroke, ProfileShape profile, double maxDiameter, 
   const double slopeScale = 0.5 / total; // d(radius)/dl = (dD/ds) / 2 / L
   for (StrokeSample& sample : out) {
     sample.s = sample.s / total;
-    sample.radius = 0.5 * profileDiameter(profile, sample.s, maxDiameter, peak);
-    sample.radiusSlope = slopeScale * profileSlope(profile, sample.s, maxDiameter, peak);
+    sample.radius = 0.5 * profileDiameter(profile, curve, sample.s, maxDiameter, peak);
+    sample.radiusSlope = slopeScale * profileSlope(profile, curve, sample.s, maxDiameter, peak);
   }
   out.front().s = 0.0;
   out.back().s = 1.0;
@@ -243,8 +253,19 @@ struct TuftPlan {
   std::vector<StrokeSample> samples;
   std::size_t root = 0; //!< the first sample at or after S_1
   Vec3 away{0.0};       //!< S_1 - H
+  detail::StyledPlan styled; //!< cross-section, twist and curl; inactive for a plain tuft
   std::uint32_t vertexCount = 0, triangleCount = 0;
 };
+
+// The rules of tuft/profile.h for a profile curve (the project file gives the same with paths).
+void checkProfileCurve(const std::vector<double>& curve, const std::string& who) {
+  if (curve.size() < kMinProfileCurveValues || curve.size() > kMaxProfileCurveValues)
+    throw InvalidInput(who + ": the profile curve has " + std::to_string(curve.size()) +
+                       " values, it needs 1 to 16");
+  for (double v : curve)
+    if (!(v > 0.0 && v <= 1.0))
+      throw InvalidInput(who + ": a profile curve value is outside (0, 1]");
+}
 
 void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
               const SweepOptions& options, TuftPlan& plan) {
@@ -256,17 +277,24 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   for (const Vec3& p : tuft.controlPoints)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InvalidInput(who + ": a control point is not finite");
+  checkStyle(tuft.style, who);
+  if (tuft.profile == ProfileShape::Curve) checkProfileCurve(tuft.profileCurve, who);
   Stroke stroke;
   try {
     stroke = makeStroke(tuft.controlPoints, headCenter, f);
   } catch (const InvalidInput& e) {
     throw InvalidInput(who + ": " + e.what());
   }
-  sampleInto(stroke, tuft.profile, tuft.maxDiameter, tuft.peak, options, plan.samples);
+  sampleInto(stroke, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak, options,
+             plan.samples);
   const std::vector<StrokeSample>& s = plan.samples;
   plan.root = 0;
   while (plan.root + 1 < s.size() && s[plan.root].t < stroke.knots[1]) ++plan.root;
   plan.away = tuft.controlPoints.front() - headCenter;
+  detail::styleSamples(stroke,
+                       {tuft.style, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak,
+                        plan.away},
+                       options, plan.samples, plan.root, plan.styled);
   const auto rings = static_cast<std::uint32_t>(s.size() - 2);
   const auto sides = static_cast<std::uint32_t>(options.sides);
   plan.vertexCount = rings * sides + 2;
@@ -395,6 +423,16 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     const Frame& fr = frames[k];
     const StrokeSample& sample = s[k];
     const float v = float(sample.s), r = float(sample.radius);
+    if (plan.styled.active) {
+      detail::writeStyledRing(plan.styled, k, sample, fr, position, normal);
+      for (std::uint32_t j = 0; j < sides; ++j) {
+        texCoord[j] = glm::vec2(tables.u[j], v);
+        radius[j] = r;
+        arcFraction[j] = v;
+      }
+      position += sides, normal += sides, texCoord += sides, radius += sides, arcFraction += sides;
+      continue;
+    }
     // Outward normal of a tube whose radius changes along it: the radial direction tilted
     // against the tangent by the slope dr/dl. The radial direction is a unit vector
     // perpendicular to the tangent, so every normal of the ring has the same length
@@ -508,7 +546,16 @@ std::vector<StrokeSample> sampleStroke(const Stroke& stroke, ProfileShape profil
                                        const SweepOptions& options) {
   checkOptions(options);
   std::vector<StrokeSample> out;
-  sampleInto(stroke, profile, maxDiameter, peak, options, out);
+  sampleInto(stroke, profile, {}, maxDiameter, peak, options, out);
+  return out;
+}
+
+std::vector<StrokeSample> sampleStroke(const Stroke& stroke, ProfileShape profile,
+                                       const std::vector<double>& curve, double maxDiameter,
+                                       double peak, const SweepOptions& options) {
+  checkOptions(options);
+  std::vector<StrokeSample> out;
+  sampleInto(stroke, profile, curve, maxDiameter, peak, options, out);
   return out;
 }
 

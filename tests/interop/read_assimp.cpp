@@ -60,12 +60,18 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) std::exit(usage());
       return std::atol(argv[++i]);
     };
-    if (arg == "--points") expected.points = value();
-    else if (arg == "--triangles") expected.triangles = value();
-    else if (arg == "--tufts") expected.tufts = value();
-    else if (arg == "--head") expected.head = true;
-    else if (arg == "--join") expected.join = true;
-    else return usage();
+    if (arg == "--points")
+      expected.points = value();
+    else if (arg == "--triangles")
+      expected.triangles = value();
+    else if (arg == "--tufts")
+      expected.tufts = value();
+    else if (arg == "--head")
+      expected.head = true;
+    else if (arg == "--join")
+      expected.join = true;
+    else
+      return usage();
   }
 
   Assimp::Importer importer;
@@ -83,8 +89,10 @@ int main(int argc, char** argv) {
     const aiMesh* mesh = scene->mMeshes[m];
     points += mesh->mNumVertices;
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      if (mesh->mFaces[f].mNumIndices == 3) ++triangles;
-      else ++other;
+      if (mesh->mFaces[f].mNumIndices == 3)
+        ++triangles;
+      else
+        ++other;
     }
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       if (!finite(mesh->mVertices[v])) ++notFinite;
@@ -107,8 +115,7 @@ int main(int argc, char** argv) {
 
   std::cout << file << ": " << scene->mNumMeshes << " meshes, " << points << " points, "
             << triangles << " triangles, " << tuftNodes << " tuft nodes"
-            << (headNode ? ", a head node" : "") << ", " << scene->mNumMaterials
-            << " materials\n";
+            << (headNode ? ", a head node" : "") << ", " << scene->mNumMaterials << " materials\n";
   int status = 0;
   auto fail = [&](const std::string& what) {
     std::cout << "  MISMATCH: " << what << "\n";

@@ -29,10 +29,10 @@ endforeach()
 
 # --- The sanitizer tree ----------------------------------------------------------------------------
 # sanitize_targets: what the sanitizer tree (preset "asan") builds for `make test`: libtuft, its
-# VTK bridge and the CLI, their tests, the fuzz targets and the kill tests. Not the modeler, the
+# VTK bridge and the CLI, their tests and the fuzz targets. Not the modeler, the
 # benchmarks or the render tests: a second build of everything would double `make test`.
 add_custom_target(sanitize_targets)
-add_dependencies(sanitize_targets tuft tuft_unit_tests save_victim kill_test)
+add_dependencies(sanitize_targets tuft tuft_unit_tests)
 foreach(target tuft_vtk_tests fuzz_replay_project fuzz_replay_head_obj fuzz_replay_head_ply
     fuzz_replay_head_stl fuzz_replay_head_vtp fuzz_project fuzz_head_obj fuzz_head_ply
     fuzz_head_stl fuzz_head_vtp)
@@ -42,7 +42,10 @@ foreach(target tuft_vtk_tests fuzz_replay_project fuzz_replay_head_obj fuzz_repl
 endforeach()
 
 # sanitize.suite, in the tree `make test` runs (the preset "default" sets TUFT_SANITIZE_SUITE):
-# builds the sanitizer tree when needed and runs those tests there (sanitize.cmake).
+# builds the sanitizer tree when needed and runs there the tests of libtuft, the CLI, the
+# hostile catalogue and the fuzz targets (sanitize.cmake). Left out, to keep `make test` short:
+# the rendering tests (not built there), the kill tests (they test renames, not memory) and
+# the CLI tests of the Fig. 11 variants b to h (the same code as variant a).
 option(TUFT_SANITIZE_SUITE "Run the tests of the sanitizer tree (preset asan) as sanitize.suite" OFF)
 set(TUFT_SANITIZE_TREE ${PROJECT_SOURCE_DIR}/build/asan CACHE PATH
   "The sanitizer tree that sanitize.suite builds and tests")
@@ -50,9 +53,9 @@ if(TUFT_SANITIZE_SUITE AND NOT TUFT_SANITIZE)
   cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
   add_test(NAME sanitize.suite COMMAND ${CMAKE_COMMAND}
     "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DTREE=${TUFT_SANITIZE_TREE}" "-DJOBS=${cores}"
-    "-DLABELS=^(unit|vtk|cli|hostile|fuzz|reliability)$"
-    "-DEXCLUDE_LABELS=^(render|screenshot|memcheck|sanitize)$"
-    "-DEXCLUDE=\\.render|\\.baseline\\."
+    "-DLABELS=^(unit|vtk|cli|hostile|fuzz)$"
+    "-DEXCLUDE_LABELS=^(render|screenshot|memcheck|sanitize|reliability)$"
+    "-DEXCLUDE=\\.render|\\.baseline\\.|^cli\\.fig11[b-h]\\."
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize.cmake)
   set_tests_properties(sanitize.suite PROPERTIES LABELS sanitize TIMEOUT 3000 RUN_SERIAL TRUE)
 endif()

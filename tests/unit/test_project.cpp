@@ -1109,6 +1109,20 @@ TEST(ProjectStyles, BadValuesGiveTheirMessages) {
             "no error");
 }
 
+TEST(ProjectStyles, GeometryCarriesTheStyle) {
+  Tuft tuft = makeTuft(3, 0.5);
+  tuft.profile = ProfileShape::Curve;
+  tuft.profileCurve = {0.5, 1.0};
+  tuft.style.shape = CrossSectionShape::Ellipse;
+  tuft.style.flatness = 0.5;
+  tuft.style.twist = 30;
+  tuft.style.curl = {CurlKind::Wave, 1, 2, 0.5};
+  const TuftGeometry geometry = tuftGeometry(tuft, ProjectSettings{});
+  EXPECT_EQ(geometry.profile, ProfileShape::Curve);
+  EXPECT_EQ(geometry.profileCurve, tuft.profileCurve);
+  EXPECT_TRUE(geometry.style == tuft.style);
+}
+
 TEST(ProjectHead, BuiltinOrPath) {
   Json json = validJson();
   json["head"]["path"] = "heads/x.obj";

@@ -32,9 +32,8 @@ Loaded load(const std::string& name) {
 }
 
 BudgetChoice fit(const Loaded& l, const TriangleBudget& budget) {
-  return tuft::vtk::fitTriangleBudget(l.geometry, l.scene.head.center,
-                                      l.scene.project.settings.f, l.scene.project.settings.sweep,
-                                      budget);
+  return tuft::vtk::fitTriangleBudget(l.geometry, l.scene.head.center, l.scene.project.settings.f,
+                                      l.scene.project.settings.sweep, budget);
 }
 
 // The sweep itself, not the prediction.
@@ -84,11 +83,12 @@ TEST(BudgetSampling, UniformSamplingGivesKnMinusOneRings) {
   std::size_t segments = 0;
   for (const tuft::TuftGeometry& t : l.geometry) segments += t.controlPoints.size();
   for (const int k : {1, 2, 5}) {
-    const tuft::SweepOptions options = tuft::vtk::uniformSampling(l.scene.project.settings.sweep, k);
+    const tuft::SweepOptions options =
+        tuft::vtk::uniformSampling(l.scene.project.settings.sweep, k);
     EXPECT_EQ(options.maxDepth, 0);
     EXPECT_EQ(options.minSamplesPerSegment, k);
-    const std::size_t rings = tuft::vtk::countRings(l.geometry, l.scene.head.center,
-                                                    l.scene.project.settings.f, options);
+    const std::size_t rings =
+        tuft::vtk::countRings(l.geometry, l.scene.head.center, l.scene.project.settings.f, options);
     EXPECT_EQ(rings, k * segments - l.geometry.size());
     EXPECT_EQ(sweptTriangles(l, options), 2 * rings * std::size_t(options.sides));
   }

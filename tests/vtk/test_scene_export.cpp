@@ -179,7 +179,8 @@ TEST_F(SceneExport, GltfHasOneNodePerTuftAMaterialPerColourAndItsBin) {
 
   ASSERT_EQ(gltf["buffers"].size(), 1u);
   EXPECT_EQ(gltf["buffers"][0]["uri"], "hair.bin");
-  EXPECT_EQ(gltf["buffers"][0]["byteLength"].get<std::uintmax_t>(), fs::file_size(path("hair.bin")));
+  EXPECT_EQ(gltf["buffers"][0]["byteLength"].get<std::uintmax_t>(),
+            fs::file_size(path("hair.bin")));
 }
 
 TEST_F(SceneExport, GltfWithTheHeadAsItsOwnNode) {

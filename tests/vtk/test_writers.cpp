@@ -63,8 +63,8 @@ protected:
 } // namespace
 
 TEST(HairFormats, ListsTheSevenFormats) {
-  EXPECT_EQ(tuft::vtk::hairFormats(), (std::vector<std::string>{".vtp", ".ply", ".obj", ".stl",
-                                                                ".gltf", ".glb", ".fbx"}));
+  EXPECT_EQ(tuft::vtk::hairFormats(),
+            (std::vector<std::string>{".vtp", ".ply", ".obj", ".stl", ".gltf", ".glb", ".fbx"}));
 }
 
 TEST_F(HairWriters, VtpReadsBackWithEveryArray) {

@@ -55,9 +55,6 @@ const char* curlName(CurlKind kind);
 //! The kind with that name (as curlName writes it), or nullopt.
 std::optional<CurlKind> curlFromName(const std::string& name);
 
-//! The phase phi(u) = 2 pi turns u.
-double curlPhase(const Curl& curl, double u);
-
 //! The ramp of the envelope, as a fraction of the curled part: a quarter turn (the whole curl
 //! when it has less), or longer where the amplitude A (world units) is large for the tube: the
 //! envelope's own bend, 6 A / (ramp length)^2 at its start, is kept at or below
@@ -67,6 +64,12 @@ double curlRamp(const Curl& curl, double amplitude, double curledLength, double 
 //! The envelope e(u) in [0, 1]: a smoothstep from 0 at u = 0 to 1 at u = ramp, then 1, so that
 //! the curled centre line leaves the stroke with the stroke's own tangent.
 double curlEnvelope(double u, double ramp);
+
+//! The phase phi(u) = 2 pi turns E(u) / E(1), E(u) the integral of the envelope from 0 to u: it
+//! advances with the envelope, so a curl winds up as it widens (a spiral that turned at full
+//! rate while still narrow would be a tight coil the tube cannot follow), and reaches 2 pi
+//! turns at the tip.
+double curlPhase(const Curl& curl, double u, double ramp);
 
 //! The offset of the centre line from the stroke at u, for amplitude A in world units and the
 //! envelope's ramp: x along the frame normal, y along the binormal. (0, 0) for u <= 0 or an
@@ -81,12 +84,21 @@ Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude, double r
 //! centre line, at the widest ring of the curled part) stays at or below kCurlBendLimit, else
 //! the largest smaller amplitude that does, for a curl spread over `curledLength` of stroke.
 //! With the angular rate w = 2 pi |turns| / curledLength, a wave bends most at its crests, by
-//! A w^2; a spiral (a helix of radius A) by A w^2 / (1 + A^2 w^2). That is at most w / 2 for
-//! any A, so a slow spiral keeps any amplitude; a fast one bends too much for A between two
-//! roots, and is held below the smaller one. (Above the larger one a wide, loose helix would
-//! bend little, but its radius must grow through the band where it bends too much, and its
-//! turns would lie closer than the tube is thick.)
+//! A w^2; a spiral (a helix of radius A) by A w^2 / (1 + A^2 w^2), at most w / 2 for any A. So a
+//! slow spiral keeps any amplitude; a fast one bends too much for A between two roots: below
+//! them it is a narrow coil, above them a wide, loose one (a drill curl), kept when its turns
+//! lie at least kSpiralSpacing reaches apart (closer, the tube would pass through its own
+//! neighbouring turn); anything else is brought down to the smaller root.
 double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
                          double ringReach);
+
+//! The largest amplitude (world units) of a narrow curl whose own curvature times `ringReach`
+//! stays at or below kCurlBendLimit: c / w^2 for a wave (c = kCurlBendLimit / ringReach), the
+//! smaller root above for a fast spiral, infinity for a slow one.
+double narrowCurlLimit(const Curl& curl, double curledLength, double ringReach);
+
+//! A wide spiral's turns must lie at least this many ring reaches apart along the stroke (two
+//! reaches and the tube touches its neighbouring turn; the rest is a margin).
+constexpr double kSpiralSpacing = 2.2;
 
 } // namespace tuft

@@ -8,6 +8,7 @@
 #include "tuft/mesh.h"
 #include "tuft/profile.h"
 #include "tuft/stroke.h"
+#include "tuft/style.h"
 #include "tuft/types.h"
 
 #include <vector>
@@ -32,6 +33,8 @@ struct TuftGeometry {
   double peak = 0.5;                        //!< p' in [0.01, 0.99]
   ProfileShape profile = ProfileShape::Smooth; //!< rise and fall of the diameter
   Color color;                              //!< per-tuft colour
+  std::vector<double> profileCurve;         //!< values of ProfileShape::Curve (profile.h)
+  TuftStyle style;                          //!< cross-section, twist and curl (style.h)
 };
 
 //! One sample along a stroke.
@@ -57,6 +60,11 @@ std::vector<StrokeSample> sampleStroke(const Stroke& stroke, ProfileShape profil
                                        double maxDiameter, double peak,
                                        const SweepOptions& options = {});
 
+//! sampleStroke for any profile: ProfileShape::Curve reads `curve` (profile.h).
+std::vector<StrokeSample> sampleStroke(const Stroke& stroke, ProfileShape profile,
+                                       const std::vector<double>& curve, double maxDiameter,
+                                       double peak, const SweepOptions& options = {});
+
 //! Rotation-minimising frames at the given points and unit tangents, by the double
 //! reflection method; the first normal is `firstNormal` made perpendicular to the first
 //! tangent (any perpendicular when it is parallel to it).
@@ -66,7 +74,8 @@ std::vector<Frame> rotationMinimizingFrames(const std::vector<Vec3>& points,
 
 //! Appends the swept mesh of one tuft to `out`. `headCenter` is H (the root is buried
 //! towards it, and the first frame's normal points away from it); `f` is the burying
-//! distance.
+//! distance. A tuft with a style (docs/styles.md) gets its cross-section, twist and curl; a
+//! plain one (round, no twist, no curl) the paper's tube, exactly as before styles existed.
 void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
                const SweepOptions& options, HairMesh& out);
 

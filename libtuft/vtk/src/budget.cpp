@@ -1,7 +1,6 @@
 #include "tuft/vtk/budget.h"
 
 #include "tuft/error.h"
-#include "tuft/stroke.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +12,7 @@ namespace tuft::vtk {
 
 namespace {
 
-constexpr int kMinSides = 3;  // the sweep's limits (SweepOptions::sides)
+constexpr int kMinSides = 3; // the sweep's limits (SweepOptions::sides)
 constexpr int kMaxSides = 64;
 constexpr int kMaxSamplesPerSegment = 64;
 // The adaptive candidates: angle tolerances from kFinestAngle to kCoarsestAngle degrees,
@@ -24,35 +23,38 @@ constexpr int kAngleSteps = 24;
 constexpr int kUniformCandidates = 8; // uniform sampling, 1..8 samples per segment
 constexpr int kBisections = 12;       // refinement of the chosen angle between two grid steps
 
-// The strokes are built once; every candidate sampling reuses them.
-struct Strokes {
-  std::vector<Stroke> strokes;
-  const std::vector<TuftGeometry>* tufts = nullptr;
+// Rings are counted by the sweep itself, with the fewest sides (rings do not depend on the
+// sides, and three make the sweep cheapest): a tuft's style may add samples of its own
+// (docs/styles.md), which the sampling alone would not show. The mesh's allocations are
+// reused from one candidate to the next.
+class RingCounter {
+public:
+  RingCounter(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f)
+      : tufts_(tufts), headCenter_(headCenter), f_(f) {}
+
+  std::size_t rings(const SweepOptions& options) {
+    return triangles(options, kCountingSides) / (2 * std::size_t(kCountingSides));
+  }
+
+  // The triangles of the real sweep with `sides`.
+  std::size_t triangles(const SweepOptions& options, int sides) {
+    SweepOptions o = options;
+    o.sides = sides;
+    sweepHairstyle(tufts_, headCenter_, f_, o, mesh_);
+    return mesh_.triangleCount();
+  }
+
+  std::size_t tuftCount() const { return tufts_.size(); }
+
+private:
+  static constexpr int kCountingSides = 3;
+  const std::vector<TuftGeometry>& tufts_;
+  Vec3 headCenter_;
+  double f_;
+  HairMesh mesh_;
 };
-
-Strokes makeStrokes(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f) {
-  Strokes out;
-  out.tufts = &tufts;
-  out.strokes.reserve(tufts.size());
-  for (const TuftGeometry& tuft : tufts) {
-    try {
-      out.strokes.push_back(makeStroke(tuft.controlPoints, headCenter, f));
-    } catch (const InvalidInput& e) {
-      throw InvalidInput("tuft " + std::to_string(tuft.id) + ": " + e.what());
-    }
-  }
-  return out;
-}
-
-std::size_t ringsOf(const Strokes& s, const SweepOptions& options) {
-  std::size_t rings = 0;
-  for (std::size_t i = 0; i < s.strokes.size(); ++i) {
-    const TuftGeometry& tuft = (*s.tufts)[i];
-    // sampleStroke is what the sweep samples with; its end samples are the two apexes.
-    rings += sampleStroke(s.strokes[i], tuft.profile, tuft.maxDiameter, tuft.peak, options).size() -
-             2;
-  }
-  return rings;
+std::size_t ringsOf(RingCounter& counter, const SweepOptions& options) {
+  return counter.rings(options);
 }
 
 // Adaptive sampling with the angle tolerance `angle` and the radius tolerance scaled by the
@@ -61,8 +63,7 @@ SweepOptions adaptiveSampling(const SweepOptions& base, int minSamples, double a
   SweepOptions o = base;
   o.minSamplesPerSegment = minSamples;
   o.maxAngleDegrees = std::min(angle, 90.0);
-  o.radiusTolerance =
-      std::clamp(base.radiusTolerance * angle / base.maxAngleDegrees, 1e-6, 1.0);
+  o.radiusTolerance = std::clamp(base.radiusTolerance * angle / base.maxAngleDegrees, 1e-6, 1.0);
   // A project that samples uniformly (maxDepth 0) still gets refinement to choose from.
   if (o.maxDepth == 0) o.maxDepth = SweepOptions{}.maxDepth;
   return o;
@@ -76,13 +77,13 @@ struct Candidate {
   double angle = 0;
 };
 
-std::vector<Candidate> samplingCandidates(const Strokes& strokes, const SweepOptions& base,
+std::vector<Candidate> samplingCandidates(RingCounter& counter, const SweepOptions& base,
                                           std::optional<int> samplesPerSegment) {
   std::vector<Candidate> out;
   if (samplesPerSegment) {
     Candidate c;
     c.sampling = uniformSampling(base, *samplesPerSegment);
-    c.rings = ringsOf(strokes, c.sampling);
+    c.rings = ringsOf(counter, c.sampling);
     out.push_back(c);
     return out;
   }
@@ -94,7 +95,7 @@ std::vector<Candidate> samplingCandidates(const Strokes& strokes, const SweepOpt
           kFinestAngle * std::pow(kCoarsestAngle / kFinestAngle, double(i) / (kAngleSteps - 1));
       Candidate c;
       c.sampling = adaptiveSampling(base, family, angle);
-      c.rings = ringsOf(strokes, c.sampling);
+      c.rings = ringsOf(counter, c.sampling);
       c.adaptive = true;
       c.family = family;
       c.angle = angle;
@@ -109,14 +110,14 @@ std::vector<Candidate> samplingCandidates(const Strokes& strokes, const SweepOpt
       c.sampling = adaptiveSampling(base, 1, kCoarsestAngle);
       c.sampling.radiusTolerance = tolerance;
       if (depth > 0) c.sampling.maxDepth = std::min(depth, c.sampling.maxDepth);
-      c.rings = ringsOf(strokes, c.sampling);
+      c.rings = ringsOf(counter, c.sampling);
       out.push_back(c);
     }
   }
   for (int k = 1; k <= kUniformCandidates; ++k) {
     Candidate c;
     c.sampling = uniformSampling(base, k);
-    c.rings = ringsOf(strokes, c.sampling);
+    c.rings = ringsOf(counter, c.sampling);
     out.push_back(c);
   }
   return out;
@@ -139,7 +140,7 @@ const Candidate* bestFor(const std::vector<Candidate>& candidates, int sides, st
 // Between the chosen adaptive angle (which fits) and the next finer grid angle of its family
 // (which does not), the finest angle that still fits: the grid steps are about 22% apart,
 // bisection closes the gap.
-Candidate refineAngle(const Strokes& strokes, const SweepOptions& base,
+Candidate refineAngle(RingCounter& counter, const SweepOptions& base,
                       const std::vector<Candidate>& candidates, const Candidate& chosen, int sides,
                       std::size_t limit) {
   if (!chosen.adaptive) return chosen;
@@ -156,7 +157,7 @@ Candidate refineAngle(const Strokes& strokes, const SweepOptions& base,
     const double mid = std::sqrt(lo * hi);
     Candidate c = chosen;
     c.sampling = adaptiveSampling(base, chosen.family, mid);
-    c.rings = ringsOf(strokes, c.sampling);
+    c.rings = ringsOf(counter, c.sampling);
     c.angle = mid;
     if (trianglesOf(sides, c.rings) <= limit) {
       lo = mid;
@@ -199,7 +200,8 @@ SweepOptions uniformSampling(const SweepOptions& base, int samplesPerSegment) {
 
 std::size_t countRings(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
                        const SweepOptions& options) {
-  return ringsOf(makeStrokes(tufts, headCenter, f), options);
+  RingCounter counter(tufts, headCenter, f);
+  return counter.rings(options);
 }
 
 BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter,
@@ -207,31 +209,31 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
   if (budget.sides && (*budget.sides < kMinSides || *budget.sides > kMaxSides)) {
     throw InvalidInput("sides " + std::to_string(*budget.sides) + " is outside 3..64");
   }
-  const Strokes strokes = makeStrokes(tufts, headCenter, f);
+  RingCounter counter(tufts, headCenter, f);
   const std::size_t limit = budget.maxTriangles;
 
   if (limit == 0) { // no budget: the user's overrides on the project's options
     Candidate c;
     c.sampling = budget.samplesPerSegment ? uniformSampling(base, *budget.samplesPerSegment) : base;
-    c.rings = ringsOf(strokes, c.sampling);
+    c.rings = ringsOf(counter, c.sampling);
     return makeChoice(base, c, budget.sides.value_or(base.sides));
   }
 
   const std::vector<Candidate> candidates =
-      samplingCandidates(strokes, base, budget.samplesPerSegment);
+      samplingCandidates(counter, base, budget.samplesPerSegment);
   std::size_t fewestRings = std::numeric_limits<std::size_t>::max();
   for (const Candidate& c : candidates) fewestRings = std::min(fewestRings, c.rings);
   const int fewestSides = budget.sides.value_or(kMinSides);
   if (trianglesOf(fewestSides, fewestRings) > limit) {
-    throw InvalidInput(
-        "a budget of " + std::to_string(limit) + " triangles is below the " +
-        std::to_string(trianglesOf(fewestSides, fewestRings)) +
-        " triangles of the coarsest sweep of this hairstyle (" + std::to_string(tufts.size()) +
-        " tufts, " + std::to_string(fewestSides) + " sides, " +
-        (budget.samplesPerSegment && *budget.samplesPerSegment > 1
-             ? std::to_string(*budget.samplesPerSegment) + " samples"
-             : std::string("1 sample")) +
-        " per segment)");
+    throw InvalidInput("a budget of " + std::to_string(limit) + " triangles is below the " +
+                       std::to_string(trianglesOf(fewestSides, fewestRings)) +
+                       " triangles of the coarsest sweep of this hairstyle (" +
+                       std::to_string(tufts.size()) + " tufts, " + std::to_string(fewestSides) +
+                       " sides, " +
+                       (budget.samplesPerSegment && *budget.samplesPerSegment > 1
+                            ? std::to_string(*budget.samplesPerSegment) + " samples"
+                            : std::string("1 sample")) +
+                       " per segment)");
   }
 
   // Each number of sides with the sampling that fills the budget best.
@@ -252,10 +254,10 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
 
   // The sides that keep the project's proportions: both sides and rings scaled by the same
   // factor, so triangles scale by its square.
-  const std::size_t baseTriangles = trianglesOf(base.sides, ringsOf(strokes, base));
-  const double preferredSides =
-      baseTriangles > 0 ? base.sides * std::sqrt(double(limit) / double(baseTriangles))
-                        : double(base.sides);
+  const std::size_t baseTriangles = trianglesOf(base.sides, ringsOf(counter, base));
+  const double preferredSides = baseTriangles > 0
+                                    ? base.sides * std::sqrt(double(limit) / double(baseTriangles))
+                                    : double(base.sides);
   auto closeness = [&](int sides) { return std::abs(std::log(sides / preferredSides)); };
   const Option* chosen = nullptr;
   // Fixed samples fix the rings: then the most sides that fit are the best use of N.
@@ -273,8 +275,21 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
     if (chosen) break;
   }
   const Candidate refined =
-      refineAngle(strokes, base, candidates, *chosen->sampling, chosen->sides, limit);
-  return makeChoice(base, refined, chosen->sides);
+      refineAngle(counter, base, candidates, *chosen->sampling, chosen->sides, limit);
+  // The sweep with the chosen sides has the last word: should a style ever make the rings
+  // depend on the sides, fewer sides are taken until the budget holds.
+  BudgetChoice choice = makeChoice(base, refined, chosen->sides);
+  for (;;) {
+    choice.triangles = counter.triangles(choice.sweep, choice.sweep.sides);
+    choice.rings = choice.triangles / (2 * std::size_t(choice.sweep.sides));
+    if (choice.triangles <= limit) return choice;
+    if (choice.sweep.sides == minSides) break;
+    --choice.sweep.sides;
+  }
+  throw InvalidInput("a budget of " + std::to_string(limit) +
+                     " triangles cannot be met: the sweep with " +
+                     std::to_string(choice.sweep.sides) + " sides makes " +
+                     std::to_string(choice.triangles));
 }
 
 std::string describeSweep(const SweepOptions& o) {

@@ -10,7 +10,8 @@ namespace {
 
 // "Kaydara FBX Binary  \0" 0x1a 0x00, then the version (uint32).
 constexpr std::size_t kHeaderSize = 27;
-constexpr std::size_t kRecordHeader = 25; // end offset, property count, property bytes (uint64), name length (uint8)
+constexpr std::size_t kRecordHeader =
+    25; // end offset, property count, property bytes (uint64), name length (uint8)
 constexpr std::size_t kNullRecord = 25;
 constexpr std::size_t kFooterId = 16;
 constexpr std::size_t kFooterMagic = 16;
@@ -36,7 +37,8 @@ public:
     }
     const std::uint32_t version = std::uint32_t(in_[23]) | std::uint32_t(in_[24]) << 8 |
                                   std::uint32_t(in_[25]) << 16 | std::uint32_t(in_[26]) << 24;
-    if (version < kFirst64BitVersion) fail("FBX version " + std::to_string(version) + " is not 7500 or later");
+    if (version < kFirst64BitVersion)
+      fail("FBX version " + std::to_string(version) + " is not 7500 or later");
     out_.assign(in_.begin(), in_.begin() + kHeaderSize);
     std::size_t at = kHeaderSize;
     // Top-level records until the null record that Assimp does write at the top level.
@@ -80,7 +82,8 @@ private:
     const std::uint64_t propertyBytes = readU64(in_, at + 16);
     const std::size_t nameLength = in_[at + 24];
     const std::size_t propertiesEnd = at + kRecordHeader + nameLength + propertyBytes;
-    if (end <= at || end > limit || propertiesEnd > end) fail("a node's end offset is out of range");
+    if (end <= at || end > limit || propertiesEnd > end)
+      fail("a node's end offset is out of range");
 
     const std::size_t start = out_.size();
     out_.insert(out_.end(), in_.begin() + at, in_.begin() + propertiesEnd);

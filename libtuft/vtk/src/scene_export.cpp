@@ -32,9 +32,12 @@ namespace {
 // Assimp's format ids (Assimp::Exporter::GetExportFormatDescription).
 const char* assimpFormatId(SceneFormat format) {
   switch (format) {
-  case SceneFormat::Gltf: return "gltf2";
-  case SceneFormat::Glb: return "glb2";
-  case SceneFormat::Fbx: return "fbx";
+  case SceneFormat::Gltf:
+    return "gltf2";
+  case SceneFormat::Glb:
+    return "glb2";
+  case SceneFormat::Fbx:
+    return "fbx";
   }
   return "";
 }
@@ -66,15 +69,16 @@ bool crossesSeam(float ua, float ub, float uc) {
 
 // One tuft (or the head) as the vertex and index lists of an aiMesh, with the seam cut.
 struct MeshPart {
-  std::vector<std::uint32_t> source;   // mesh vertex of each part vertex
-  std::vector<bool> shifted;           // u + 1 (a seam copy)
-  std::vector<std::uint32_t> indices;  // three per triangle, into the part's vertices
+  std::vector<std::uint32_t> source;  // mesh vertex of each part vertex
+  std::vector<bool> shifted;          // u + 1 (a seam copy)
+  std::vector<std::uint32_t> indices; // three per triangle, into the part's vertices
 };
 
 MeshPart splitPart(const HairMesh& mesh, const TuftRange& range, bool cutSeam) {
   MeshPart part;
   part.source.reserve(range.vertexCount + range.vertexCount / 3);
-  for (std::uint32_t i = 0; i < range.vertexCount; ++i) part.source.push_back(range.firstVertex + i);
+  for (std::uint32_t i = 0; i < range.vertexCount; ++i)
+    part.source.push_back(range.firstVertex + i);
   part.shifted.assign(range.vertexCount, false);
   std::unordered_map<std::uint32_t, std::uint32_t> copies; // mesh vertex -> its seam copy
   part.indices.reserve(3 * std::size_t(range.triangleCount));
@@ -160,8 +164,8 @@ aiMesh* makeAiMesh(const HairMesh& mesh, const MeshPart& part, const std::string
   for (unsigned f = 0; f < faces; ++f) {
     aiFace& face = out->mFaces[f];
     face.mNumIndices = 3;
-    face.mIndices = new unsigned[3]{part.indices[3 * f], part.indices[3 * f + 1],
-                                    part.indices[3 * f + 2]};
+    face.mIndices =
+        new unsigned[3]{part.indices[3 * f], part.indices[3 * f + 1], part.indices[3 * f + 2]};
   }
   return out.release();
 }
@@ -257,8 +261,8 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
     std::string name = "tuft " + std::to_string(range.tuftId);
     if (i < options.tuftNames.size() && !options.tuftNames[i].empty())
       name += " " + options.tuftNames[i];
-    meshes.push_back(makeAiMesh(mesh, splitPart(mesh, range, true), name, found->second, true,
-                                true, fileColor(c, format)));
+    meshes.push_back(makeAiMesh(mesh, splitPart(mesh, range, true), name, found->second, true, true,
+                                fileColor(c, format)));
     aiNode* node = makeNode(name, hair);
     setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
     tuftNodes.push_back(node);
@@ -333,8 +337,8 @@ std::size_t sceneVertexCount(const HairMesh& mesh) {
 
 void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat format,
                     const HairFileOptions& options) {
-  validateHairMesh(mesh, options.projectName.empty() ? "hair mesh"
-                                                     : options.projectName + ": hair mesh");
+  validateHairMesh(mesh,
+                   options.projectName.empty() ? "hair mesh" : options.projectName + ": hair mesh");
   requireTuftsCoverTriangles(mesh);
   std::unique_ptr<aiScene> scene = buildScene(mesh, format, options);
 
@@ -369,7 +373,8 @@ void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat f
   }
   for (const fs::path& file : companions) {
     fs::rename(file, folder / file.filename(), ec);
-    if (ec) throw IoError("cannot write " + (folder / file.filename()).string() + ": " + ec.message());
+    if (ec)
+      throw IoError("cannot write " + (folder / file.filename()).string() + ": " + ec.message());
   }
   fs::rename(inner, target, ec);
   if (ec) throw IoError("cannot write " + path + ": " + ec.message());

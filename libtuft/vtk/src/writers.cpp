@@ -162,8 +162,8 @@ HairMesh headAsHairMesh(const HeadMesh& head) {
   std::vector<Vec3> sum(n, Vec3(0.0));
   out.triangles.reserve(3 * head.triangles.size());
   for (const auto& t : head.triangles) {
-    const Vec3 normal =
-        glm::cross(head.vertices[t[1]] - head.vertices[t[0]], head.vertices[t[2]] - head.vertices[t[0]]);
+    const Vec3 normal = glm::cross(head.vertices[t[1]] - head.vertices[t[0]],
+                                   head.vertices[t[2]] - head.vertices[t[0]]);
     for (std::uint32_t v : t) {
       sum[v] += normal;
       out.triangles.push_back(v);

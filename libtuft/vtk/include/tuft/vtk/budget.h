@@ -2,10 +2,11 @@
 //! \file budget.h
 //! Fitting a hairstyle into a triangle budget. Game artists work to budgets (a character's
 //! hair is typically a few thousand triangles), so `tuft export --max-triangles N` chooses the
-//! ring sides and the sampling along the strokes (SweepOptions) that fit N. The counts come
-//! from the sweep's own sampling (sampleStroke), so they are exact: a tuft of R rings of M
-//! sides has 2 R M triangles. Plain geometry, no VTK: it lives beside the scene because the
-//! front ends call it between loadSceneUnswept and sweepScene.
+//! ring sides and the sampling along the strokes (SweepOptions) that fit N. A tuft of R rings
+//! of M sides has 2 R M triangles, and the rings are counted by the sweep itself (with 3
+//! sides, the cheapest), styles and all, so the counts are exact; the final choice is swept
+//! once more with its own sides. Plain geometry, no VTK: it lives beside the scene because
+//! the front ends call it between loadSceneUnswept and sweepScene.
 
 #include "tuft/sweep.h"
 #include "tuft/types.h"
@@ -19,9 +20,10 @@ namespace tuft::vtk {
 
 //! What the sweep must fit.
 struct TriangleBudget {
-  std::size_t maxTriangles = 0;          //!< N, the most triangles allowed; 0 = no budget
-  std::optional<int> sides;              //!< ring sides fixed by the user (--sides), else chosen
-  std::optional<int> samplesPerSegment;  //!< uniform sampling fixed by the user (--samples), else chosen
+  std::size_t maxTriangles = 0; //!< N, the most triangles allowed; 0 = no budget
+  std::optional<int> sides;     //!< ring sides fixed by the user (--sides), else chosen
+  //! uniform sampling fixed by the user (--samples), else chosen
+  std::optional<int> samplesPerSegment;
 };
 
 //! The sweep options chosen for a budget and what they make.
@@ -36,8 +38,8 @@ struct BudgetChoice {
 //! exactly K n - 1 rings. Throws InvalidInput for K outside 1..64.
 tuft::SweepOptions uniformSampling(const tuft::SweepOptions& base, int samplesPerSegment);
 
-//! Rings of all tufts together when swept with `options` (the sweep's own sampling; nothing
-//! is built). Throws what sweepHairstyle would throw for a bad tuft or bad options.
+//! Rings of all tufts together when swept with `options` (counted by sweeping them with 3
+//! sides). Throws what sweepHairstyle throws for a bad tuft or bad options.
 std::size_t countRings(const std::vector<tuft::TuftGeometry>& tufts, const tuft::Vec3& headCenter,
                        double f, const tuft::SweepOptions& options);
 

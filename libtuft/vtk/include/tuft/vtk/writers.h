@@ -36,9 +36,10 @@ constexpr tuft::Color kHeadColor{255, 227, 204};
 
 //! What a hair file holds besides the hair.
 struct HairFileOptions {
-  std::string projectName;            //!< .vtp field data, .stl header, glTF/FBX root node name
+  std::string projectName;              //!< .vtp field data, .stl header, glTF/FBX root node name
   const tuft::HeadMesh* head = nullptr; //!< also write this head (see writeHair)
-  std::vector<std::string> tuftNames; //!< glTF/FBX node names, one per mesh.tufts entry; empty = "tuft <id>"
+  std::vector<std::string>
+      tuftNames; //!< glTF/FBX node names, one per mesh.tufts entry; empty = "tuft <id>"
 };
 
 //! Writes `mesh` to `path` in the format of its extension (case-insensitive). With
@@ -48,8 +49,7 @@ struct HairFileOptions {
 //! .gltf/.glb/.fbx as its own node "head". Throws InvalidInput for an unknown extension
 //! (listing the supported ones) or an invalid mesh or head, IoError when the file cannot be
 //! written; the target is then left as it was.
-void writeHair(const tuft::HairMesh& mesh, const std::string& path,
-               const HairFileOptions& options);
+void writeHair(const tuft::HairMesh& mesh, const std::string& path, const HairFileOptions& options);
 
 //! writeHair with the project's name only.
 void writeHair(const tuft::HairMesh& mesh, const std::string& path, const std::string& projectName);

@@ -1,0 +1,284 @@
+// tuft-make-style-samples OUTDIR: writes the samples of the tuft styles (docs/styles.md) on
+// the builtin head:
+//   styles-shapes.tuft.json     the cross-sections and twists side by side, seen from behind
+//   styles-curls.tuft.json      waves, spirals, a tip curl and profile curves side by side
+//   styles-hairstyle.tuft.json  an anime hairstyle made with them: ribbon fringe, twisted side
+//                               locks, drill curls and a twisted ahoge
+// Every tuft is described by where its root sits (azimuth and elevation seen from H) and by the
+// path its control points take around the head, as in tuft-make-samples, so the strokes follow
+// the real scalp.
+
+#include "tuft/error.h"
+#include "tuft/head.h"
+#include "tuft/project.h"
+#include "tuft/vtk/head_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using tuft::CrossSectionShape;
+using tuft::CurlKind;
+using tuft::Vec3;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+Vec3 direction(double azimuthDeg, double elevationDeg) {
+  const double a = azimuthDeg * kDeg, e = elevationDeg * kDeg;
+  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
+}
+
+class Placer {
+public:
+  explicit Placer(const tuft::HeadSurface& head) : head_(head) {}
+
+  // The point `lift` above the scalp in the direction (azimuth, elevation) from H.
+  Vec3 onScalp(double azimuthDeg, double elevationDeg, double lift) const {
+    const Vec3 d = direction(azimuthDeg, elevationDeg);
+    const auto hit = head_.scalpPoint(d);
+    if (!hit) throw tuft::Error("no scalp in direction " + std::to_string(azimuthDeg));
+    return hit->point + lift * d;
+  }
+
+  // A point of hair hanging straight down at height z, on the azimuth's side, `lift` outside
+  // the widest part of the head above z (so it clears ears and jaw).
+  Vec3 hanging(double azimuthDeg, double z, double lift) const {
+    const Vec3 d{std::cos(azimuthDeg * kDeg), std::sin(azimuthDeg * kDeg), 0.0};
+    double widest = 0.0;
+    const Vec3& h = head_.center();
+    for (double zz = z; zz <= h.z; zz += 0.5)
+      if (const auto hit = head_.lastHit({h.x, h.y, zz}, d))
+        widest = std::max(widest, hit->distance);
+    return Vec3{h.x, h.y, z} + (widest + lift) * d;
+  }
+
+private:
+  const tuft::HeadSurface& head_;
+};
+
+tuft::Color color(unsigned rgb) {
+  return {std::uint8_t(rgb >> 16), std::uint8_t(rgb >> 8), std::uint8_t(rgb)};
+}
+
+tuft::Project newProject(const std::string& name) {
+  tuft::Project project;
+  project.name = name;
+  project.head.builtin = "mannequin";
+  return project;
+}
+
+tuft::Tuft& tuftOf(tuft::Project& project, const std::string& name, std::vector<Vec3> points,
+                   int d, int p, unsigned rgb) {
+  tuft::Tuft t;
+  t.id = project.nextTuftId();
+  t.name = name;
+  t.points = std::move(points);
+  t.d = d;
+  t.p = p;
+  t.color = color(rgb);
+  project.tufts.push_back(std::move(t));
+  return project.tufts.back();
+}
+
+// One lock of the samplers: from high on the back of the head, over the scalp, then hanging
+// straight down behind the neck, like the first stroke of Fig. 9.
+std::vector<Vec3> samplerStroke(const Placer& at, double azimuth) {
+  return {at.onScalp(azimuth, 55, 0), at.onScalp(azimuth, 30, 1.0), at.onScalp(azimuth, 5, 1.4),
+          at.hanging(azimuth, -8, 1.4), at.hanging(azimuth, -16, 1.6)};
+}
+
+// The samplers' tufts stand side by side around the back, from one ear to the other.
+double samplerAzimuth(int i, int count) { return 22.0 + (180.0 - 2 * 22.0) * i / (count - 1); }
+
+// Cross-sections and twists, left to right as seen from behind.
+tuft::Project shapesSampler(const Placer& at) {
+  tuft::Project project = newProject("Tuft styles: cross-sections and twists");
+  struct Setting {
+    const char* name;
+    CrossSectionShape shape;
+    double flatness, twist;
+  };
+  const Setting settings[] = {
+      {"round", CrossSectionShape::Round, 0.0, 0.0},
+      {"ellipse, flatness 0.85", CrossSectionShape::Ellipse, 0.85, 0.0},
+      {"triangle", CrossSectionShape::Triangle, 0.0, 0.0},
+      {"diamond, flatness 0.6", CrossSectionShape::Diamond, 0.6, 0.0},
+      {"crescent, flatness 0.3", CrossSectionShape::Crescent, 0.3, 0.0},
+      {"ellipse 0.85, twist 180", CrossSectionShape::Ellipse, 0.85, 180.0},
+      {"ellipse 0.85, twist -540", CrossSectionShape::Ellipse, 0.85, -540.0},
+      {"crescent 0.3, twist 360", CrossSectionShape::Crescent, 0.3, 360.0},
+  };
+  const int count = int(std::size(settings));
+  // Seen from behind, azimuth grows from right to left: list the tufts from the right ear so
+  // that the picture reads left to right in this order.
+  for (int i = 0; i < count; ++i) {
+    const Setting& s = settings[i];
+    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(count - 1 - i, count)),
+                           62, 35, i < 5 ? 0x5a6fb8 : 0xb8663f);
+    t.style.shape = s.shape;
+    t.style.flatness = s.flatness;
+    t.style.twist = s.twist;
+  }
+  return project;
+}
+
+// Curls and profile curves, left to right as seen from behind.
+tuft::Project curlsSampler(const Placer& at) {
+  tuft::Project project = newProject("Tuft styles: curls and profile curves");
+  struct Setting {
+    const char* name;
+    tuft::Curl curl;
+    std::vector<double> profile; // empty: the smooth profile
+    CrossSectionShape shape;
+    double flatness;
+  };
+  const Setting settings[] = {
+      {"wave", {CurlKind::Wave, 0.5, 2.0, 0.2}, {}, CrossSectionShape::Round, 0.0},
+      {"wave, ribbon", {CurlKind::Wave, 0.6, 3.0, 0.3}, {}, CrossSectionShape::Ellipse, 0.8},
+      {"spiral", {CurlKind::Spiral, 0.3, 3.0, 0.3}, {}, CrossSectionShape::Round, 0.0},
+      {"spiral the other way", {CurlKind::Spiral, 0.3, -3.0, 0.3}, {}, CrossSectionShape::Round,
+       0.0},
+      {"tip curl", {CurlKind::Spiral, 0.6, 1.25, 0.7}, {}, CrossSectionShape::Round, 0.0},
+      {"profile: two bulges", {}, {0.5, 1.0, 0.45, 0.9, 0.5, 0.2}, CrossSectionShape::Round, 0.0},
+      {"profile: thin root, wide tip", {}, {0.25, 0.35, 0.5, 0.75, 1.0, 0.8},
+       CrossSectionShape::Ellipse, 0.7},
+      {"profile with a wave", {CurlKind::Wave, 0.4, 2.0, 0.5}, {0.6, 1.0, 0.7, 0.5, 0.6, 0.3},
+       CrossSectionShape::Diamond, 0.5},
+  };
+  const int count = int(std::size(settings));
+  for (int i = 0; i < count; ++i) {
+    const Setting& s = settings[i];
+    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(count - 1 - i, count)),
+                           52, 35, i < 5 ? 0x6a4aa0 : 0x3f8f6f);
+    t.style.curl = s.curl;
+    t.style.shape = s.shape;
+    t.style.flatness = s.flatness;
+    if (!s.profile.empty()) {
+      t.profile = tuft::ProfileShape::Curve;
+      t.profileCurve = s.profile;
+    }
+  }
+  return project;
+}
+
+// An anime hairstyle in the styles' own words: a fringe of flat ribbons, twisted locks framing
+// the face, a crescent-shaped back, twin drill curls and a twisted ahoge.
+tuft::Project styledHairstyle(const Placer& at) {
+  tuft::Project project = newProject("Styled anime hairstyle");
+  const unsigned base = 0xc89a4a, light = 0xd8ae62, dark = 0xa87a36;
+
+  // Fringe: flat ribbons (ellipse) from the front of the crown over the forehead, the middle
+  // ones shortest, each with a slight twist towards the outside.
+  const double fringe[7] = {-90, -77, -103, -64, -116, -51, -129};
+  for (int i = 0; i < 7; ++i) {
+    const double a = fringe[i], out = (a + 90) * 0.25;
+    const double end = -1.0 - 0.6 * std::abs(a + 90) / 13.0;
+    tuft::Tuft& t = tuftOf(project, "fringe " + std::to_string(i + 1),
+                           {at.onScalp(a, 62, 0), at.onScalp(a + out * 0.3, 42, 0.9),
+                            at.onScalp(a + out * 0.7, 22, 1.3), at.onScalp(a + out, 8 + end, 1.4)},
+                           i == 0 ? 48 : 52, 30, i % 2 ? light : base);
+    t.style.shape = CrossSectionShape::Ellipse;
+    t.style.flatness = 0.75;
+    t.style.twist = (a + 90) * 0.8;
+  }
+
+  // Side locks framing the face: twisted ribbons down to the chin.
+  for (int mirror = 0; mirror < 2; ++mirror) {
+    const double a = mirror ? -180 + 30 : -30;
+    tuft::Tuft& t =
+        tuftOf(project, std::string(mirror ? "right" : "left") + " side lock",
+               {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
+                at.hanging(a, -6, 1.5), at.hanging(a + (mirror ? -6 : 6), -11, 1.3)},
+               60, 35, light);
+    t.style.shape = CrossSectionShape::Ellipse;
+    t.style.flatness = 0.8;
+    t.style.twist = mirror ? -200 : 200;
+  }
+
+  // Back: crescent-shaped tufts that hug the head, from the crown to the nape.
+  for (int i = 0; i < 9; ++i) {
+    const double a = 15 + 150.0 * i / 8.0;
+    const double flare = (a - 90) * 0.08;
+    tuft::Tuft& t = tuftOf(project, "back " + std::to_string(i + 1),
+                           {at.onScalp(a, 58, 0), at.onScalp(a, 30, 1.2), at.onScalp(a, 0, 1.6),
+                            at.hanging(a + flare, -8, 1.8), at.hanging(a + 2 * flare, -12, 2.2)},
+                           82, 30, i % 2 ? dark : base);
+    t.style.shape = CrossSectionShape::Crescent;
+    t.style.flatness = 0.35;
+  }
+  // Crown: wide flat tufts over the top.
+  for (int i = 0; i < 5; ++i) {
+    const double a = 50 + 20.0 * i;
+    tuft::Tuft& t = tuftOf(project, "crown " + std::to_string(i + 1),
+                           {at.onScalp(a - 180, 70, 0), at.onScalp(a, 84, 0.5),
+                            at.onScalp(a, 60, 0.9), at.onScalp(a, 30, 1.1)},
+                           85, 35, i % 2 ? base : light);
+    t.style.shape = CrossSectionShape::Ellipse;
+    t.style.flatness = 0.5;
+  }
+  // Temples, between the crown and the side locks.
+  const double temples[4] = {-15, 10, -165, 170};
+  for (int i = 0; i < 4; ++i) {
+    tuft::Tuft& t = tuftOf(project, "temple " + std::to_string(i + 1),
+                           {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0),
+                            at.onScalp(temples[i], 62, 0.8), at.onScalp(temples[i], 40, 1.3),
+                            at.onScalp(temples[i], 20, 1.5)},
+                           80, 35, i % 2 ? base : light);
+    t.style.shape = CrossSectionShape::Ellipse;
+    t.style.flatness = 0.5;
+  }
+
+  // Twin drills: spiral curls hanging behind the ears, with a profile that stays wide to the
+  // end and closes quickly.
+  for (int mirror = 0; mirror < 2; ++mirror) {
+    const double a = mirror ? -180 - 15 : 15;
+    tuft::Tuft& t = tuftOf(project, std::string(mirror ? "right" : "left") + " drill",
+                           {at.onScalp(a, 35, 0), at.onScalp(a, 15, 1.5), at.hanging(a, -6, 2.5),
+                            at.hanging(a, -14, 3.0), at.hanging(a, -22, 3.0)},
+                           60, 50, light);
+    t.style.curl = {CurlKind::Spiral, 0.35, mirror ? -4.0 : 4.0, 0.3};
+    t.profile = tuft::ProfileShape::Curve;
+    t.profileCurve = {0.45, 0.8, 0.95, 1.0, 1.0, 0.9, 0.6};
+  }
+
+  // Ahoge: the antenna lock, a thin twisted ribbon standing up from the crown.
+  tuft::Tuft& ahoge = tuftOf(project, "ahoge",
+                             {at.onScalp(-60, 80, 0), at.onScalp(-70, 84, 2.5),
+                              at.onScalp(-85, 78, 4.5), at.onScalp(-95, 68, 4.8)},
+                             26, 25, light);
+  ahoge.style.shape = CrossSectionShape::Ellipse;
+  ahoge.style.flatness = 0.8;
+  ahoge.style.twist = 120;
+  return project;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: tuft-make-style-samples OUTDIR\n");
+    return 2;
+  }
+  try {
+    const tuft::HeadMesh head = tuft::vtk::loadBuiltinHead("mannequin");
+    const tuft::HeadSurface surface(head);
+    const Placer placer(surface);
+    const std::string dir = argv[1];
+    for (const auto& [file, project] :
+         {std::pair{"styles-shapes.tuft.json", shapesSampler(placer)},
+          std::pair{"styles-curls.tuft.json", curlsSampler(placer)},
+          std::pair{"styles-hairstyle.tuft.json", styledHairstyle(placer)}}) {
+      tuft::validateProject(project, file);
+      tuft::saveProject(project, dir + "/" + file);
+      std::printf("%s/%s: %zu tufts\n", dir.c_str(), file, project.tufts.size());
+    }
+  } catch (const tuft::Error& e) {
+    std::fprintf(stderr, "tuft-make-style-samples: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
