@@ -16,3 +16,11 @@ render anime-fill anime-fill-three-quarter three-quarter
 render fig9 fig9-back back
 render fig10-base fig10-base back
 for v in a b c d e f g h; do render fig11$v fig11$v back; done
+# The Fig. 11 overview in the README: the eight variants in two rows (ImageMagick).
+i=$out
+convert $i/fig11a.png $i/fig11b.png $i/fig11c.png $i/fig11d.png +append /tmp/fig11-row1.png
+convert $i/fig11e.png $i/fig11f.png $i/fig11g.png $i/fig11h.png +append /tmp/fig11-row2.png
+convert /tmp/fig11-row1.png /tmp/fig11-row2.png -append -resize 50% $i/fig11-all.png
+# docs/images/modeler.png is the modeler's own window:
+#   xvfb-run -a -s "-screen 0 1280x1024x24" build/default/app/modeler/tuft-modeler \
+#     data/samples/anime-fill.tuft.json --toon --select 1 --screenshot docs/images/modeler.png

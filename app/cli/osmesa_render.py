@@ -24,18 +24,19 @@ import sys
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkOSOpenGLRenderWindow")
 
 from vtkmodules.vtkCommonCore import vtkObject  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGWriter  # noqa: E402
 from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
 from vtkmodules.vtkRenderingCore import (  # noqa: E402
     vtkActor,
+    vtkLightKit,
     vtkPolyDataMapper,
     vtkRenderer,
     vtkRenderWindow,
     vtkWindowToImageFilter,
 )
-from vtkmodules.vtkRenderingCore import vtkLightKit  # noqa: E402
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (registers the OpenGL windows)
 
 # The views of tuft::vtk::renderViews: direction from the focal point to the camera, view up.
@@ -153,7 +154,6 @@ def render(data, width=400, height=400, view="three-quarter"):
     grab.SetInputBufferTypeToRGB()
     grab.ReadFrontBufferOff()
     grab.Update()
-    from vtkmodules.vtkCommonDataModel import vtkImageData
     image = vtkImageData()
     image.DeepCopy(grab.GetOutput())
     window.Finalize()
