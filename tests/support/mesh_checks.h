@@ -6,10 +6,14 @@
 
 // OpenMesh's PropertyT<VectorT>::push_back() appends a default-constructed (deliberately
 // uninitialised) vector, which GCC 12 reports as maybe-uninitialized in every includer.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #include <glm/geometric.hpp>
 
 #include <cmath>
