@@ -91,4 +91,6 @@ vtk_module_autoinit(TARGETS fuzz_make_seeds MODULES ${VTK_LIBRARIES})
 
 # Known failure, disabled until fixed (docs/reliability.md, "Open defects"): one of the hostile
 # head files, fed to the PLY importer, crashes inside it.
-set_tests_properties(fuzz.replay.head_ply PROPERTIES DISABLED TRUE)
+if(TEST fuzz.replay.head_ply)
+  set_tests_properties(fuzz.replay.head_ply PROPERTIES DISABLED TRUE)
+endif()

@@ -316,13 +316,16 @@ tuft_hostile_capped(head-solid-but-binary-stl PROJECT ${generated}/head-solid-bu
 # Known failures, disabled (ctest lists them as "Not Run (Disabled)") until the head importer
 # and the export limit are fixed: each one is a real defect these cases found, recorded in
 # docs/reliability.md under "Open defects".
-set_tests_properties(
-  hostile.head-nan-vertices-obj.export hostile.head-nan-vertices-obj.export.unchanged
-  hostile.head-nan-vertices-obj.bake hostile.head-nan-vertices-obj.bake.unchanged
-  hostile.head-only-degenerate-obj.export hostile.head-only-degenerate-obj.export.unchanged
-  hostile.head-only-degenerate-obj.bake hostile.head-only-degenerate-obj.bake.unchanged
-  hostile.head-extra-element-ply.export hostile.head-extra-element-ply.export.unchanged
-  hostile.head-extra-element-ply.bake hostile.head-extra-element-ply.bake.unchanged
-  hostile.head-solid-but-binary-stl.export
-  hostile.sweep-too-many-triangles.export
-  PROPERTIES DISABLED TRUE)
+foreach(test
+    hostile.head-nan-vertices-obj.export hostile.head-nan-vertices-obj.export.unchanged
+    hostile.head-nan-vertices-obj.bake hostile.head-nan-vertices-obj.bake.unchanged
+    hostile.head-only-degenerate-obj.export hostile.head-only-degenerate-obj.export.unchanged
+    hostile.head-only-degenerate-obj.bake hostile.head-only-degenerate-obj.bake.unchanged
+    hostile.head-extra-element-ply.export hostile.head-extra-element-ply.export.unchanged
+    hostile.head-extra-element-ply.bake hostile.head-extra-element-ply.bake.unchanged
+    hostile.head-solid-but-binary-stl.export
+    hostile.sweep-too-many-triangles.export)
+  if(TEST ${test}) # some exist only in the full tree, not in the sanitizer tree
+    set_tests_properties(${test} PROPERTIES DISABLED TRUE)
+  endif()
+endforeach()
