@@ -1,6 +1,7 @@
 // tuft-make-style-samples OUTDIR: writes the samples of the tuft styles (docs/styles.md) on
 // the builtin head:
-//   styles-shapes.tuft.json     the cross-sections and twists side by side, seen from behind
+//   styles-shapes.tuft.json     the cross-sections side by side, seen end-on from behind
+//   styles-twists.tuft.json     twisted ribbons side by side, seen from behind
 //   styles-curls.tuft.json      waves, spirals, a tip curl and profile curves side by side
 //   styles-hairstyle.tuft.json  an anime hairstyle made with them: ribbon fringe, twisted side
 //                               locks, drill curls and a twisted ahoge
@@ -11,6 +12,7 @@
 #include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
+#include "tuft/sweep.h"
 #include "tuft/vtk/head_io.h"
 
 #include <algorithm>
@@ -71,8 +73,8 @@ tuft::Project newProject(const std::string& name) {
   return project;
 }
 
-tuft::Tuft& tuftOf(tuft::Project& project, const std::string& name, std::vector<Vec3> points,
-                   int d, int p, unsigned rgb) {
+tuft::Tuft& tuftOf(tuft::Project& project, const std::string& name, std::vector<Vec3> points, int d,
+                   int p, unsigned rgb) {
   tuft::Tuft t;
   t.id = project.nextTuftId();
   t.name = name;
@@ -92,33 +94,76 @@ std::vector<Vec3> samplerStroke(const Placer& at, double azimuth) {
 }
 
 // The samplers' tufts stand side by side around the back, from one ear to the other.
-double samplerAzimuth(int i, int count) { return 22.0 + (180.0 - 2 * 22.0) * i / (count - 1); }
+double samplerAzimuth(int i, int count) {
+  return 22.0 + (180.0 - 2 * 22.0) * i / (count - 1);
+}
 
-// Cross-sections and twists, left to right as seen from behind.
+// Cross-sections, seen end-on: locks that leave the back of the head and turn straight towards
+// a camera behind it, so that each one's outline is its cross-section at its widest. Two rows
+// of five, left to right and top to bottom as seen from behind.
 tuft::Project shapesSampler(const Placer& at) {
-  tuft::Project project = newProject("Tuft styles: cross-sections and twists");
+  tuft::Project project = newProject("Tuft styles: cross-sections, seen end-on from behind");
+  struct Setting {
+    const char* name;
+    CrossSectionShape shape;
+    double flatness, twist;
+  };
+  const Setting rows[2][5] = {{{"round", CrossSectionShape::Round, 0.0, 0.0},
+                               {"ellipse, flatness 0.5", CrossSectionShape::Ellipse, 0.5, 0.0},
+                               {"triangle", CrossSectionShape::Triangle, 0.0, 0.0},
+                               {"diamond", CrossSectionShape::Diamond, 0.0, 0.0},
+                               {"crescent", CrossSectionShape::Crescent, 0.0, 0.0}},
+                              {{"ellipse, flatness 0.9", CrossSectionShape::Ellipse, 0.9, 0.0},
+                               {"ellipse 0.9, twist 90", CrossSectionShape::Ellipse, 0.9, 90.0},
+                               {"triangle, flatness 0.6", CrossSectionShape::Triangle, 0.6, 0.0},
+                               {"diamond, flatness 0.7", CrossSectionShape::Diamond, 0.7, 0.0},
+                               {"crescent, flatness 0.7", CrossSectionShape::Crescent, 0.7, 0.0}}};
+  const double elevations[2] = {38, 3};
+  const Vec3 towardsCamera{0, 1, 0}; // the back of the head looks towards +y
+  for (int row = 0; row < 2; ++row)
+    for (int i = 0; i < 5; ++i) {
+      const Setting& s = rows[row][i];
+      // Seen from behind, azimuth grows from left to right; the roots are 3.2 cm apart across
+      // the back (x), wherever the head is narrower.
+      const double across = at.onScalp(90.0, elevations[row], 0).y;
+      const double azimuth = 90.0 + std::asin(3.2 * (i - 2) / across) / kDeg;
+      const Vec3 root = at.onScalp(azimuth, elevations[row], 0);
+      const Vec3 bend = at.onScalp(azimuth, elevations[row] - 6, 1.0);
+      tuft::Tuft& t = tuftOf(project, s.name,
+                             {root, bend, bend + 3.0 * towardsCamera, bend + 8.0 * towardsCamera},
+                             56, 45, row == 0 ? 0x5a6fb8 : 0x4a8fb0);
+      t.style.shape = s.shape;
+      t.style.flatness = s.flatness;
+      t.style.twist = s.twist;
+    }
+  return project;
+}
+
+// Twists of flat locks hanging down the back, the untwisted one (blue) in the middle where it
+// faces the camera; left to right as seen from behind.
+tuft::Project twistSampler(const Placer& at) {
+  tuft::Project project = newProject("Tuft styles: twists");
   struct Setting {
     const char* name;
     CrossSectionShape shape;
     double flatness, twist;
   };
   const Setting settings[] = {
-      {"round", CrossSectionShape::Round, 0.0, 0.0},
-      {"ellipse, flatness 0.85", CrossSectionShape::Ellipse, 0.85, 0.0},
-      {"triangle", CrossSectionShape::Triangle, 0.0, 0.0},
-      {"diamond, flatness 0.6", CrossSectionShape::Diamond, 0.6, 0.0},
-      {"crescent, flatness 0.3", CrossSectionShape::Crescent, 0.3, 0.0},
-      {"ellipse 0.85, twist 180", CrossSectionShape::Ellipse, 0.85, 180.0},
-      {"ellipse 0.85, twist -540", CrossSectionShape::Ellipse, 0.85, -540.0},
-      {"crescent 0.3, twist 360", CrossSectionShape::Crescent, 0.3, 360.0},
+      {"crescent 0.3, twist 180", CrossSectionShape::Crescent, 0.3, 180.0},
+      {"twist 720", CrossSectionShape::Ellipse, 0.85, 720.0},
+      {"twist 90", CrossSectionShape::Ellipse, 0.85, 90.0},
+      {"ellipse 0.85, no twist", CrossSectionShape::Ellipse, 0.85, 0.0},
+      {"twist 180", CrossSectionShape::Ellipse, 0.85, 180.0},
+      {"twist 360", CrossSectionShape::Ellipse, 0.85, 360.0},
+      {"twist -360", CrossSectionShape::Ellipse, 0.85, -360.0},
+      {"diamond 0.6, twist 540", CrossSectionShape::Diamond, 0.6, 540.0},
   };
   const int count = int(std::size(settings));
-  // Seen from behind, azimuth grows from right to left: list the tufts from the right ear so
-  // that the picture reads left to right in this order.
+  // Seen from behind, azimuth grows from left to right (the left ear is on the left).
   for (int i = 0; i < count; ++i) {
     const Setting& s = settings[i];
-    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(count - 1 - i, count)),
-                           62, 35, i < 5 ? 0x5a6fb8 : 0xb8663f);
+    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 62, 35,
+                           s.twist == 0.0 ? 0x5a6fb8 : 0xb8663f);
     t.style.shape = s.shape;
     t.style.flatness = s.flatness;
     t.style.twist = s.twist;
@@ -138,22 +183,22 @@ tuft::Project curlsSampler(const Placer& at) {
   };
   const Setting settings[] = {
       {"wave", {CurlKind::Wave, 0.5, 2.0, 0.2}, {}, CrossSectionShape::Round, 0.0},
-      {"wave, ribbon", {CurlKind::Wave, 0.6, 3.0, 0.3}, {}, CrossSectionShape::Ellipse, 0.8},
-      {"spiral", {CurlKind::Spiral, 0.3, 3.0, 0.3}, {}, CrossSectionShape::Round, 0.0},
-      {"spiral the other way", {CurlKind::Spiral, 0.3, -3.0, 0.3}, {}, CrossSectionShape::Round,
-       0.0},
-      {"tip curl", {CurlKind::Spiral, 0.6, 1.25, 0.7}, {}, CrossSectionShape::Round, 0.0},
+      {"wave, ribbon", {CurlKind::Wave, 0.4, 2.0, 0.3}, {}, CrossSectionShape::Ellipse, 0.8},
+      {"narrow spiral", {CurlKind::Spiral, 0.12, 4.0, 0.3}, {}, CrossSectionShape::Round, 0.0},
+      {"wide spiral", {CurlKind::Spiral, 1.0, -2.5, 0.25}, {}, CrossSectionShape::Round, 0.0},
+      {"tip curl", {CurlKind::Spiral, 1.2, 1.25, 0.6}, {}, CrossSectionShape::Round, 0.0},
       {"profile: two bulges", {}, {0.5, 1.0, 0.45, 0.9, 0.5, 0.2}, CrossSectionShape::Round, 0.0},
-      {"profile: thin root, wide tip", {}, {0.25, 0.35, 0.5, 0.75, 1.0, 0.8},
-       CrossSectionShape::Ellipse, 0.7},
-      {"profile with a wave", {CurlKind::Wave, 0.4, 2.0, 0.5}, {0.6, 1.0, 0.7, 0.5, 0.6, 0.3},
-       CrossSectionShape::Diamond, 0.5},
+      {"profile: thin root, wide tip",
+       {},
+       {0.25, 0.35, 0.5, 0.75, 1.0, 0.8},
+       CrossSectionShape::Ellipse,
+       0.7},
   };
   const int count = int(std::size(settings));
   for (int i = 0; i < count; ++i) {
     const Setting& s = settings[i];
-    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(count - 1 - i, count)),
-                           52, 35, i < 5 ? 0x6a4aa0 : 0x3f8f6f);
+    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 44, 35,
+                           i < 5 ? 0x6a4aa0 : 0x3f8f6f);
     t.style.curl = s.curl;
     t.style.shape = s.shape;
     t.style.flatness = s.flatness;
@@ -189,11 +234,10 @@ tuft::Project styledHairstyle(const Placer& at) {
   // Side locks framing the face: twisted ribbons down to the chin.
   for (int mirror = 0; mirror < 2; ++mirror) {
     const double a = mirror ? -180 + 30 : -30;
-    tuft::Tuft& t =
-        tuftOf(project, std::string(mirror ? "right" : "left") + " side lock",
-               {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
-                at.hanging(a, -6, 1.5), at.hanging(a + (mirror ? -6 : 6), -11, 1.3)},
-               60, 35, light);
+    tuft::Tuft& t = tuftOf(project, std::string(mirror ? "right" : "left") + " side lock",
+                           {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
+                            at.hanging(a, -6, 1.5), at.hanging(a + (mirror ? -6 : 6), -11, 1.3)},
+                           60, 35, light);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.8;
     t.style.twist = mirror ? -200 : 200;
@@ -223,11 +267,11 @@ tuft::Project styledHairstyle(const Placer& at) {
   // Temples, between the crown and the side locks.
   const double temples[4] = {-15, 10, -165, 170};
   for (int i = 0; i < 4; ++i) {
-    tuft::Tuft& t = tuftOf(project, "temple " + std::to_string(i + 1),
-                           {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0),
-                            at.onScalp(temples[i], 62, 0.8), at.onScalp(temples[i], 40, 1.3),
-                            at.onScalp(temples[i], 20, 1.5)},
-                           80, 35, i % 2 ? base : light);
+    tuft::Tuft& t =
+        tuftOf(project, "temple " + std::to_string(i + 1),
+               {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0), at.onScalp(temples[i], 62, 0.8),
+                at.onScalp(temples[i], 40, 1.3), at.onScalp(temples[i], 20, 1.5)},
+               80, 35, i % 2 ? base : light);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.5;
   }
@@ -235,12 +279,12 @@ tuft::Project styledHairstyle(const Placer& at) {
   // Twin drills: spiral curls hanging behind the ears, with a profile that stays wide to the
   // end and closes quickly.
   for (int mirror = 0; mirror < 2; ++mirror) {
-    const double a = mirror ? -180 - 15 : 15;
+    const double a = mirror ? 180 - 35 : 35;
     tuft::Tuft& t = tuftOf(project, std::string(mirror ? "right" : "left") + " drill",
-                           {at.onScalp(a, 35, 0), at.onScalp(a, 15, 1.5), at.hanging(a, -6, 2.5),
+                           {at.onScalp(a, 40, 0), at.onScalp(a, 18, 1.5), at.hanging(a, -6, 2.5),
                             at.hanging(a, -14, 3.0), at.hanging(a, -22, 3.0)},
                            60, 50, light);
-    t.style.curl = {CurlKind::Spiral, 0.35, mirror ? -4.0 : 4.0, 0.3};
+    t.style.curl = {CurlKind::Spiral, 0.9, mirror ? -3.0 : 3.0, 0.3};
     t.profile = tuft::ProfileShape::Curve;
     t.profileCurve = {0.45, 0.8, 0.95, 1.0, 1.0, 0.9, 0.6};
   }
@@ -270,11 +314,22 @@ int main(int argc, char** argv) {
     const std::string dir = argv[1];
     for (const auto& [file, project] :
          {std::pair{"styles-shapes.tuft.json", shapesSampler(placer)},
+          std::pair{"styles-twists.tuft.json", twistSampler(placer)},
           std::pair{"styles-curls.tuft.json", curlsSampler(placer)},
           std::pair{"styles-hairstyle.tuft.json", styledHairstyle(placer)}}) {
       tuft::validateProject(project, file);
       tuft::saveProject(project, dir + "/" + file);
       std::printf("%s/%s: %zu tufts\n", dir.c_str(), file, project.tufts.size());
+      // Curls the sweep brings down (docs/styles.md), so that a sample shows what it says.
+      for (const tuft::Tuft& t : project.tufts) {
+        if (!t.style.curl.active()) continue;
+        const double used =
+            tuft::sweptCurlAmplitude(tuft::tuftGeometry(t, project.settings), surface.center(),
+                                     project.settings.f, project.settings.sweep);
+        if (used < t.style.curl.amplitude)
+          std::printf("  %s: curl amplitude %.3g is swept as %.3g\n", t.name.c_str(),
+                      t.style.curl.amplitude, used);
+      }
     }
   } catch (const tuft::Error& e) {
     std::fprintf(stderr, "tuft-make-style-samples: %s\n", e.what());

@@ -84,7 +84,8 @@ CrossSectionRing crossSectionRing(CrossSectionShape shape, double flatness, int 
   // one of the inner arc at its height, and the two arcs are straight between the same
   // heights, so the outer one stays outside. theta_j = 2 pi j / M is symmetric for even M; for
   // odd M the angles are turned by pi / (2M).
-  const double first = shape == CrossSectionShape::Crescent && sides % 2 == 1 ? kPi / (2.0 * sides) : 0.0;
+  const double first =
+      shape == CrossSectionShape::Crescent && sides % 2 == 1 ? kPi / (2.0 * sides) : 0.0;
   for (std::size_t j = 0; j < m; ++j)
     ring.points[j] = crossSectionPoint(shape, flatness, first + 2.0 * kPi * double(j) / sides);
   ring.reach = 0.0;

@@ -177,8 +177,7 @@ std::vector<double> profileCurveAt(const Tuft& start, const Tuft& end, double w)
   if (start.profile != ProfileShape::Curve || end.profile != ProfileShape::Curve ||
       end.profileCurve.size() != curve.size())
     return curve;
-  for (std::size_t i = 0; i < curve.size(); ++i)
-    curve[i] += (end.profileCurve[i] - curve[i]) * w;
+  for (std::size_t i = 0; i < curve.size(); ++i) curve[i] += (end.profileCurve[i] - curve[i]) * w;
   return curve;
 }
 

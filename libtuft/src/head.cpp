@@ -31,6 +31,17 @@ void validateHead(const HeadMesh& head, const std::string& source) {
                            std::to_string(index) + " of " + std::to_string(n));
     }
   }
+  // Degenerate faces are skipped by the ray queries, so a head of nothing else has no surface
+  // to grow hair on: the generator would keep its interpolated roots in the air.
+  const bool anyArea =
+      std::any_of(head.triangles.begin(), head.triangles.end(), [&](const auto& t) {
+        const Vec3 normal = glm::cross(head.vertices[t[1]] - head.vertices[t[0]],
+                                       head.vertices[t[2]] - head.vertices[t[0]]);
+        return normal.x != 0 || normal.y != 0 || normal.z != 0;
+      });
+  if (!anyArea)
+    throw InvalidInput(source + ": no triangle with a non-zero area: all " +
+                       std::to_string(head.triangles.size()) + " are degenerate");
   if (!std::isfinite(head.center.x) || !std::isfinite(head.center.y) ||
       !std::isfinite(head.center.z))
     throw InvalidInput(source + ": the centre H is not finite");

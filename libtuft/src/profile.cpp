@@ -31,8 +31,10 @@ struct CurveKnots {
       const double d0 = k == 0 ? secant(0) : -secant(last - 1);
       const double d1 = k == 0 ? secant(1) : -secant(last - 2);
       double m = 0.5 * (3.0 * d0 - d1);
-      if (m * d0 <= 0.0) m = 0.0;
-      else if (d0 * d1 <= 0.0 && std::abs(m) > 3.0 * std::abs(d0)) m = 3.0 * d0;
+      if (m * d0 <= 0.0)
+        m = 0.0;
+      else if (d0 * d1 <= 0.0 && std::abs(m) > 3.0 * std::abs(d0))
+        m = 3.0 * d0;
       return k == 0 ? m : -m;
     }
     const double a = secant(k - 1), b = secant(k);
@@ -50,7 +52,9 @@ std::ptrdiff_t curvePiece(std::size_t n, double s, double& local) {
 }
 } // namespace
 
-double peakFraction(int p) { return std::clamp(p / 100.0, 0.01, 0.99); }
+double peakFraction(int p) {
+  return std::clamp(p / 100.0, 0.01, 0.99);
+}
 
 // Spec 1.2: 0 at s = 0, D at s = p', 0 at s = 1.
 double profileDiameter(ProfileShape shape, double s, double maxDiameter, double peak) {
@@ -100,7 +104,8 @@ double curveSlope(const std::vector<double>& values, double s, double maxDiamete
   const std::ptrdiff_t k = curvePiece(knots.n, s, t);
   const double t2 = t * t;
   const double perPiece = (6 * t2 - 6 * t) * knots.y(k) + (3 * t2 - 4 * t + 1) * knots.tangent(k) +
-                          (-6 * t2 + 6 * t) * knots.y(k + 1) + (3 * t2 - 2 * t) * knots.tangent(k + 1);
+                          (-6 * t2 + 6 * t) * knots.y(k + 1) +
+                          (3 * t2 - 2 * t) * knots.tangent(k + 1);
   return maxDiameter * perPiece * double(knots.n + 1); // d/ds = d/dt * (n + 1)
 }
 
@@ -117,8 +122,7 @@ double profileSlope(ProfileShape shape, const std::vector<double>& curve, double
 }
 
 std::vector<double> resampleProfileCurve(const std::vector<double>& values, std::size_t count) {
-  if (values.empty())
-    throw InvalidInput("profile curve: there are no values to resample");
+  if (values.empty()) throw InvalidInput("profile curve: there are no values to resample");
   if (count < kMinProfileCurveValues || count > kMaxProfileCurveValues)
     throw InvalidInput("profile curve: " + std::to_string(count) + " values is outside " +
                        std::to_string(kMinProfileCurveValues) + ".." +

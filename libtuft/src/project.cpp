@@ -906,7 +906,9 @@ namespace {
 
 // Whether a style number differs from its default 0 (-0.0 too, so that it reads back bit for
 // bit).
-bool written(double value) { return value != 0.0 || std::signbit(value); }
+bool written(double value) {
+  return value != 0.0 || std::signbit(value);
+}
 
 // The style keys (docs/styles.md), each only when it differs from its default: a file of
 // round, straight tufts reads exactly as it did before styles existed.

@@ -24,13 +24,14 @@ std::string number(double value) {
 
 void checkRange(const std::string& who, const char* field, double value, double lo, double hi,
                 const char* range) {
-  if (!std::isfinite(value))
-    throw InvalidInput(who + ": " + field + " is not a finite number");
+  if (!std::isfinite(value)) throw InvalidInput(who + ": " + field + " is not a finite number");
   if (value < lo || value > hi)
     throw InvalidInput(who + ": " + field + " " + number(value) + " is outside " + range);
 }
 
-double lerp(double a, double b, double w) { return a + (b - a) * w; }
+double lerp(double a, double b, double w) {
+  return a + (b - a) * w;
+}
 
 } // namespace
 
@@ -39,8 +40,7 @@ void checkStyle(const TuftStyle& style, const std::string& who) {
     throw InvalidInput(who + ": not a known cross-section shape");
   checkRange(who, "flatness", style.flatness, 0.0, 1.0, "0..1");
   checkRange(who, "twist", style.twist, -kMaxTwistDegrees, kMaxTwistDegrees, "-3600..3600");
-  if (!curlFromName(curlName(style.curl.kind)))
-    throw InvalidInput(who + ": not a known curl kind");
+  if (!curlFromName(curlName(style.curl.kind))) throw InvalidInput(who + ": not a known curl kind");
   checkRange(who, "curl amplitude", style.curl.amplitude, 0.0, kMaxCurlAmplitude, "0..10");
   checkRange(who, "curl turns", style.curl.turns, -kMaxCurlTurns, kMaxCurlTurns, "-20..20");
   checkRange(who, "curl start", style.curl.start, 0.0, 1.0, "[0, 1)");

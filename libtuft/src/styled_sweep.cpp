@@ -169,8 +169,8 @@ void styleSamples(const Stroke& stroke, const StyleInput& in, const SweepOptions
   const auto turnAt = [&](double s) { return twistAngle(style, s, rootFraction); };
   const double curlTurn = curled ? 2.0 * kPi * std::abs(curl.turns) : 0.0;
   const double totalTurn = std::abs(twistAngle(style, 1.0, rootFraction)) + 2.0 * curlTurn;
-  const double step = std::max(options.maxAngleDegrees * kPi / 180.0,
-                               totalTurn / double(kMaxStyleSamples));
+  const double step =
+      std::max(options.maxAngleDegrees * kPi / 180.0, totalTurn / double(kMaxStyleSamples));
   std::vector<StrokeSample> refined;
   refined.reserve(samples.size() + std::size_t(totalTurn / step) + 2);
   std::size_t newRoot = 0;
@@ -200,8 +200,7 @@ void styleSamples(const Stroke& stroke, const StyleInput& in, const SweepOptions
   // 3. The twist at every sample, and its rate along the swept line.
   plan.twist.resize(n);
   plan.twistRate.resize(n);
-  const double rate =
-      style.twist * (kPi / 180.0) / std::max(1e-300, (1.0 - rootFraction) * length);
+  const double rate = style.twist * (kPi / 180.0) / std::max(1e-300, (1.0 - rootFraction) * length);
   for (std::size_t k = 0; k < n; ++k) {
     plan.twist[k] = twistAngle(style, samples[k].s, rootFraction);
     plan.twistRate[k] = samples[k].s > rootFraction ? rate / stretch[k] : 0.0;

@@ -92,9 +92,10 @@ public:
   Sampler(const Stroke& stroke, ProfileShape profile, const std::vector<double>& curve,
           double maxDiameter, double peak, double length, const SweepOptions& options,
           std::vector<StrokeSample>& out)
-      : stroke_(stroke), profile_(profile), curve_(curve), maxDiameter_(maxDiameter), peak_(peak), length_(length),
-        cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
+      : stroke_(stroke), profile_(profile), curve_(curve), maxDiameter_(maxDiameter), peak_(peak),
+        length_(length), cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
         diameterTolerance_(options.radiusTolerance * maxDiameter), maxDepth_(options.maxDepth),
+        maxSamples_(kMaxHairTriangles / (2 * static_cast<std::size_t>(options.sides)) + 2),
         out_(out) {}
 
   void run(int minSamplesPerSegment) {
@@ -150,12 +151,18 @@ private:
   }
 
   double diameter(Node& n) const {
-    if (n.diameter < 0.0)
-      n.diameter = diameterAt(n.s / length_);
+    if (n.diameter < 0.0) n.diameter = diameterAt(n.s / length_);
     return n.diameter;
   }
 
   void push(const Node& n) {
+    // The sampling settings allow up to 2^12 pieces per starting interval: bounded here so
+    // that the samples, and the mesh made of them, stay within kMaxHairTriangles.
+    if (out_.size() >= maxSamples_)
+      throw InvalidInput("the sampling settings (settings.sides, settings.sampling) would make "
+                         "more than " +
+                         std::to_string(kMaxHairTriangles) + " triangles, at most " +
+                         std::to_string(kMaxHairTriangles) + " are allowed");
     last_ = n;
     StrokeSample sample;
     sample.t = n.t;
@@ -202,6 +209,7 @@ private:
   const std::vector<double>& curve_;
   double maxDiameter_, peak_, length_, cosMaxAngle_, diameterTolerance_;
   int maxDepth_;
+  std::size_t maxSamples_;
   std::vector<StrokeSample>& out_;
   const std::array<Vec3, 4>* segment_ = nullptr;
   double t0_ = 0, t1_ = 0, span_ = 1;
@@ -251,8 +259,8 @@ void sampleInto(const Stroke& stroke, ProfileShape profile, const std::vector<do
 // hairstyle's frames never sit in memory all at once.
 struct TuftPlan {
   std::vector<StrokeSample> samples;
-  std::size_t root = 0; //!< the first sample at or after S_1
-  Vec3 away{0.0};       //!< S_1 - H
+  std::size_t root = 0;      //!< the first sample at or after S_1
+  Vec3 away{0.0};            //!< S_1 - H
   detail::StyledPlan styled; //!< cross-section, twist and curl; inactive for a plain tuft
   std::uint32_t vertexCount = 0, triangleCount = 0;
 };
@@ -285,20 +293,27 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   } catch (const InvalidInput& e) {
     throw InvalidInput(who + ": " + e.what());
   }
-  sampleInto(stroke, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak, options,
-             plan.samples);
+  try {
+    sampleInto(stroke, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak, options,
+               plan.samples);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(who + ": " + e.what());
+  }
   const std::vector<StrokeSample>& s = plan.samples;
   plan.root = 0;
   while (plan.root + 1 < s.size() && s[plan.root].t < stroke.knots[1]) ++plan.root;
   plan.away = tuft.controlPoints.front() - headCenter;
-  detail::styleSamples(stroke,
-                       {tuft.style, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak,
-                        plan.away},
-                       options, plan.samples, plan.root, plan.styled);
-  const auto rings = static_cast<std::uint32_t>(s.size() - 2);
-  const auto sides = static_cast<std::uint32_t>(options.sides);
-  plan.vertexCount = rings * sides + 2;
-  plan.triangleCount = 2 * rings * sides;
+  detail::styleSamples(
+      stroke, {tuft.style, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak, plan.away},
+      options, plan.samples, plan.root, plan.styled);
+  // In 64 bits: the limit below is what keeps the 32-bit counts from wrapping.
+  const std::uint64_t rings = s.size() - 2;
+  const std::uint64_t sides = static_cast<std::uint64_t>(options.sides);
+  if (2 * rings * sides > kMaxHairTriangles)
+    throw InvalidInput(who + ": " + std::to_string(2 * rings * sides) + " triangles, at most " +
+                       std::to_string(kMaxHairTriangles) + " are allowed");
+  plan.vertexCount = static_cast<std::uint32_t>(rings * sides + 2);
+  plan.triangleCount = static_cast<std::uint32_t>(2 * rings * sides);
 }
 
 // The frame starts at the root S_1 (the first point of the second segment), its normal the
@@ -595,6 +610,14 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
       {tuft.id, firstVertex, plan.vertexCount, firstTriangle, plan.triangleCount, tuft.color});
 }
 
+double sweptCurlAmplitude(const TuftGeometry& tuft, const Vec3& headCenter, double f,
+                          const SweepOptions& options) {
+  checkOptions(options);
+  TuftPlan plan;
+  planTuft(tuft, headCenter, f, options, plan);
+  return plan.styled.curlAmplitude / tuft.maxDiameter;
+}
+
 void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
                     const SweepOptions& options, HairMesh& out) {
   checkOptions(options);
@@ -622,9 +645,12 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
     vertices += plans[i].vertexCount;
     triangles += plans[i].triangleCount;
   }
-  if (vertices > 0xffffffffu / 2 || 3 * triangles > 0xffffffffu) {
+  // Checked before any memory is taken for the mesh (about 40 bytes per triangle).
+  if (triangles > kMaxHairTriangles) {
     out.clear();
-    throw InvalidInput("the hairstyle is too large for 32-bit indices");
+    throw InvalidInput("the hairstyle would have " + std::to_string(triangles) +
+                       " triangles (settings.sides, settings.sampling), at most " +
+                       std::to_string(kMaxHairTriangles) + " are allowed");
   }
   resizeForOverwrite(out, vertices, triangles);
   const RingTables tables(options.sides);

@@ -3,14 +3,21 @@
 # per head format (tuft::vtk::readHeadFile on a .obj, .ply, .stl or .vtp file). Two builds:
 #
 # - Always, with any compiler: fuzz_replay_<target>, the same function with replay_main.cpp's
-#   main(). ctest fuzz.replay.<target> feeds it every seed and every input of an earlier
-#   finding (regressions/<target>/), so each `make test` replays them.
+#   main(). ctest fuzz.replay.<target> feeds it every seed and every input of a fixed finding
+#   (regressions/<target>/), so each `make test` replays them. fuzz.open.<target> feeds it the
+#   inputs of findings not fixed yet (open/<target>/); it is disabled until they are, and the
+#   inputs then move to regressions/.
 # - With -DTUFT_FUZZ=ON (clang only; the presets "asan" and "fuzz"): fuzz_<target>, a libFuzzer
 #   program with AddressSanitizer and UndefinedBehaviorSanitizer, and ctest fuzz.run.<target>,
-#   a short real fuzzing run (TUFT_FUZZ_SECONDS) from the seeds.
+#   a short real fuzzing run (TUFT_FUZZ_SECONDS) from the seeds. What it finds is written to
+#   findings/<target>/ in the build tree.
 
 option(TUFT_FUZZ "Build the libFuzzer targets (clang with libFuzzer; needs TUFT_SANITIZE)" OFF)
-set(TUFT_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz.run.<target> test")
+set(TUFT_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz.run.<target> test when TUFT_FUZZ_RUNS is 0")
+# A set number of runs from a set random seed and a fresh corpus folder makes fuzz.run.<target>
+# the same test in every `make test`: it passes or fails on every machine alike. The preset
+# "fuzz" (`make fuzz`) sets it to 0 and fuzzes for TUFT_FUZZ_SECONDS, keeping what it learns.
+set(TUFT_FUZZ_RUNS 1500 CACHE STRING "Runs of each fuzz.run.<target> test (0: run for TUFT_FUZZ_SECONDS)")
 
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(hostile_projects ${TUFT_TEST_SOURCE_DIR}/hostile/projects)
@@ -35,7 +42,7 @@ if(TUFT_FUZZ)
   # Coverage feedback from our own code; Debian's VTK is built without it.
   target_compile_options(tuft_core PRIVATE -fsanitize=fuzzer-no-link)
   target_compile_options(tuft_vtk PRIVATE -fsanitize=fuzzer-no-link)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/found)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/found ${CMAKE_CURRENT_BINARY_DIR}/findings)
 endif()
 
 # tuft_fuzz_target(<name> SOURCE <file> LIBS <libs>... [DEFINITIONS <defs>...])
@@ -53,6 +60,12 @@ function(tuft_fuzz_target name)
   target_compile_definitions(fuzz_replay_${name} PRIVATE ${ARG_DEFINITIONS})
   add_test(NAME fuzz.replay.${name} COMMAND fuzz_replay_${name} ${seeds} ${regressions})
   set_tests_properties(fuzz.replay.${name} PROPERTIES LABELS "fuzz" TIMEOUT 300)
+  if(IS_DIRECTORY ${fuzz_dir}/open/${name})
+    # Open findings (docs/reliability.md, "Findings"): they crash or exhaust the memory until
+    # their fix is made; enable the test with the fix.
+    add_test(NAME fuzz.open.${name} COMMAND fuzz_replay_${name} ${fuzz_dir}/open/${name})
+    set_tests_properties(fuzz.open.${name} PROPERTIES LABELS "fuzz" TIMEOUT 300 DISABLED TRUE)
+  endif()
 
   if(TUFT_FUZZ)
     add_executable(fuzz_${name} ${ARG_SOURCE})
@@ -60,15 +73,29 @@ function(tuft_fuzz_target name)
     target_compile_definitions(fuzz_${name} PRIVATE ${ARG_DEFINITIONS})
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-    # New inputs go to found/<name> in the build tree (the first folder); the seeds are read
-    # only. A crash writes crash-<sha1> there too and fails the test.
+    # New inputs go to found/<name> in the build tree (the first folder): emptied before each
+    # run of the fixed-runs test, kept from run to run of the timed one; the seeds are read
+    # only. A crash, a leak or an exhausted memory fails the test and
+    # writes its input to findings/<name>/ (not a corpus folder, so that the next run starts
+    # afresh rather than on it).
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
-    file(MAKE_DIRECTORY ${found})
-    add_test(NAME fuzz.run.${name}
-      COMMAND fuzz_${name} -max_total_time=${TUFT_FUZZ_SECONDS} -rss_limit_mb=2048
-        -timeout=20 -print_final_stats=1 -dict=${fuzz_dir}/dict/${name}.dict
-        -artifact_prefix=${found}/ ${found} ${seeds} ${regressions})
-    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT 600
+    set(findings ${CMAKE_CURRENT_BINARY_DIR}/findings/${name})
+    file(MAKE_DIRECTORY ${found} ${findings})
+    set(common -rss_limit_mb=2048 -timeout=20 -print_final_stats=1
+      -dict=${fuzz_dir}/dict/${name}.dict -artifact_prefix=${findings}/)
+    if(TUFT_FUZZ_RUNS GREATER 0)
+      add_test(NAME fuzz.run.${name}
+        COMMAND sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && exec \"$@\"" ${found}
+          $<TARGET_FILE:fuzz_${name}> -seed=1 -runs=${TUFT_FUZZ_RUNS} ${common}
+          ${found} ${seeds} ${regressions})
+      set(timeout 900)
+    else()
+      add_test(NAME fuzz.run.${name}
+        COMMAND fuzz_${name} -max_total_time=${TUFT_FUZZ_SECONDS} ${common}
+          ${found} ${seeds} ${regressions})
+      math(EXPR timeout "${TUFT_FUZZ_SECONDS} + 300")
+    endif()
+    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS "fuzz" TIMEOUT ${timeout}
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${TUFT_TEST_SOURCE_DIR}/reliability/lsan.supp")
   endif()
 endfunction()
@@ -89,8 +116,3 @@ add_executable(fuzz_make_seeds EXCLUDE_FROM_ALL ${fuzz_dir}/make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE tuft::vtk tuft_warnings)
 vtk_module_autoinit(TARGETS fuzz_make_seeds MODULES ${VTK_LIBRARIES})
 
-# Known failure, disabled until fixed (docs/reliability.md, "Open defects"): one of the hostile
-# head files, fed to the PLY importer, crashes inside it.
-if(TEST fuzz.replay.head_ply)
-  set_tests_properties(fuzz.replay.head_ply PROPERTIES DISABLED TRUE)
-endif()

@@ -5,6 +5,9 @@
 //! `make test` runs the seed corpora and the inputs of earlier findings through the loaders.
 //! A finding aborts, as it would under libFuzzer; the input is printed before each call so
 //! that the last name printed is the culprit. Exits 1 when there was nothing to replay.
+//! Without AddressSanitizer the address space is capped at 4 GiB, as libFuzzer caps memory.
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -22,7 +25,37 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 namespace fs = std::filesystem;
 
+// AddressSanitizer needs far more address space than it uses (its shadow memory), so only a
+// build without it caps its own.
+#if defined(__SANITIZE_ADDRESS__)
+#define TUFT_REPLAY_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TUFT_REPLAY_UNDER_ASAN 1
+#endif
+#endif
+
+namespace {
+
+// libFuzzer stops an input that takes more than its memory limit; the replay does the same
+// with a cap on its address space, so that an input asking for gigabytes fails at once
+// (std::bad_alloc, an abort) instead of taking the machine's memory.
+constexpr rlim_t kAddressSpaceCap = rlim_t(4) << 30;
+
+void capAddressSpace() {
+#ifndef TUFT_REPLAY_UNDER_ASAN
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0) return;
+  if (limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur <= kAddressSpaceCap) return;
+  limit.rlim_cur = kAddressSpaceCap;
+  ::setrlimit(RLIMIT_AS, &limit);
+#endif
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
+  capAddressSpace();
   std::vector<fs::path> inputs;
   for (int i = 1; i < argc; ++i) {
     const fs::path arg(argv[i]);

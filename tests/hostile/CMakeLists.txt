@@ -305,27 +305,22 @@ tuft_hostile_head(only-degenerate.obj STDERR "[^\n]*degenerate")
 # reads the vertices and faces from the wrong bytes: garbage, or a crash (fuzz_head_ply).
 tuft_hostile_head(extra-element.ply STDERR "[^\n]*\"junk\"[^\n]*")
 tuft_hostile_head(two-vertex-elements.ply STDERR "[^\n]*vertex[^\n]*")
-# A binary STL whose header starts with "solid" and whose count says 400 million triangles: the
-# reader believes the count (fuzz_head_stl).
-set(HEAD solid-but-binary.stl)
-configure_file(head-case.tuft.json.in ${generated}/head-solid-but-binary-stl.tuft.json @ONLY)
-tuft_hostile_capped(head-solid-but-binary-stl PROJECT ${generated}/head-solid-but-binary-stl.tuft.json
-  FILES heads/solid-but-binary.stl=${sources}/heads/solid-but-binary.stl
-  STDERR "^tuft: [^\n]*/heads/solid-but-binary\\.stl: not an STL file[^\n]*\n$")
-
-# Known failures, disabled (ctest lists them as "Not Run (Disabled)") until the head importer
-# and the export limit are fixed: each one is a real defect these cases found, recorded in
-# docs/reliability.md under "Open defects".
-foreach(test
-    hostile.head-nan-vertices-obj.export hostile.head-nan-vertices-obj.export.unchanged
-    hostile.head-nan-vertices-obj.bake hostile.head-nan-vertices-obj.bake.unchanged
-    hostile.head-only-degenerate-obj.export hostile.head-only-degenerate-obj.export.unchanged
-    hostile.head-only-degenerate-obj.bake hostile.head-only-degenerate-obj.bake.unchanged
-    hostile.head-extra-element-ply.export hostile.head-extra-element-ply.export.unchanged
-    hostile.head-extra-element-ply.bake hostile.head-extra-element-ply.bake.unchanged
-    hostile.head-solid-but-binary-stl.export
-    hostile.sweep-too-many-triangles.export)
-  if(TEST ${test}) # some exist only in the full tree, not in the sanitizer tree
-    set_tests_properties(${test} PROPERTIES DISABLED TRUE)
-  endif()
+# Heads that ask the readers for more memory than there is (memory/, not seeds of the fuzz
+# targets), under the cap: a binary STL whose header starts with "solid" and whose count says
+# 400 million triangles, which the reader would believe (fuzz_head_stl); a compressed .vtp
+# whose compression header gives 2.8 billion blocks, which the reader would allocate
+# (fuzz_head_vtp). Both are refused before the reader runs.
+foreach(pair
+    "solid-but-binary.stl|not an STL file \\(neither ASCII \"solid\" nor a binary STL of the size its triangle count gives. truncated\\?\\)"
+    "huge-block-count.vtp|the compressed data array \"[A-Za-z]+\" claims [^\n]+")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 file)
+  list(GET pair 1 message)
+  string(REPLACE "." "-" case "head-${file}")
+  string(REPLACE "." "\\." escaped "${file}")
+  set(HEAD ${file})
+  configure_file(head-case.tuft.json.in ${generated}/${case}.tuft.json @ONLY)
+  tuft_hostile_capped(${case} PROJECT ${generated}/${case}.tuft.json
+    FILES heads/${file}=${CMAKE_CURRENT_SOURCE_DIR}/memory/${file}
+    STDERR "^tuft: [^\n]*/heads/${escaped}: ${message}\n$")
 endforeach()

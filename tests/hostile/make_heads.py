@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hostile head meshes of the catalogue (tests/hostile/projects/heads/) from the
+"""Writes the hostile head meshes of the catalogue (tests/hostile/projects/heads/ and memory/) from the
 sphere of the CLI tests (tests/cli/projects/sphere-head.obj, radius 10 around the origin).
 
 Every file is made from that sphere by one defect, so that a test failing on it names the
@@ -17,6 +17,7 @@ import struct
 HERE = pathlib.Path(__file__).resolve().parent
 SPHERE = HERE.parent / "cli" / "projects" / "sphere-head.obj"
 OUT = HERE / "projects" / "heads"
+MEMORY = HERE / "memory"
 
 
 def read_obj(path):
@@ -91,6 +92,9 @@ def main():
     rng = random.Random(7)
     OUT.mkdir(parents=True, exist_ok=True)
     files = {}
+    # Inputs that ask for more memory than there is go to memory/: they are not seeds of the
+    # fuzz targets (which would run out of memory on them), and they run under a cap.
+    memory_files = {}
 
     # The sound sphere in every format, for the projects that are hostile elsewhere.
     files["sphere.obj"] = obj_text(vertices, faces, "icosphere of radius 10").encode()
@@ -130,7 +134,7 @@ def main():
     stl = bytearray(files["sphere.stl"])
     stl[0:80] = b"solid but binary".ljust(80, b"\0")
     stl[80:84] = struct.pack("<I", 400_000_000)
-    files["solid-but-binary.stl"] = bytes(stl)
+    memory_files["solid-but-binary.stl"] = bytes(stl)
 
     # Vertices and no faces.
     files["no-triangles.obj"] = obj_text(vertices, [], "vertices only").encode()
@@ -171,7 +175,10 @@ def main():
 
     for name, data in sorted(files.items()):
         (OUT / name).write_bytes(data)
-    print(f"wrote {len(files)} files to {OUT}")
+    MEMORY.mkdir(parents=True, exist_ok=True)
+    for name, data in sorted(memory_files.items()):
+        (MEMORY / name).write_bytes(data)
+    print(f"wrote {len(files)} files to {OUT} and {len(memory_files)} to {MEMORY}")
 
 
 if __name__ == "__main__":

@@ -214,7 +214,7 @@ int runSave(const std::string& victim, const fs::path& folder, int kills) {
 
 // --- export ----------------------------------------------------------------------------------
 
-// Tufts of the exported hairstyle: a 4 MB .vtp, a 33 MB .obj.
+// Tufts of the exported hairstyle: about 2 MB as .vtp, 18 MB as .obj.
 constexpr std::size_t kExportTufts = 30;
 
 int runExport(const std::string& tuftProgram, const fs::path& head, const fs::path& folder,

@@ -41,8 +41,7 @@ inline bool segmentCrossesTriangle(const glm::dvec3& p, const glm::dvec3& q, con
 } // namespace detail
 
 //! Pairs of triangles of `range` that share no vertex and cross each other.
-inline std::size_t selfIntersections(const HairMesh& m, const TuftRange& range,
-                                     double eps = 1e-9) {
+inline std::size_t selfIntersections(const HairMesh& m, const TuftRange& range, double eps = 1e-9) {
   const std::uint32_t first = range.firstTriangle, count = range.triangleCount;
   std::vector<glm::dvec3> lo(count), hi(count);
   double size = 0.0;
@@ -66,7 +65,8 @@ inline std::size_t selfIntersections(const HairMesh& m, const TuftRange& range,
     const glm::dvec3 a = glm::floor(lo[t] / cell), b = glm::floor(hi[t] / cell);
     for (auto x = std::int64_t(a.x); x <= std::int64_t(b.x); ++x)
       for (auto y = std::int64_t(a.y); y <= std::int64_t(b.y); ++y)
-        for (auto z = std::int64_t(a.z); z <= std::int64_t(b.z); ++z) grid[key(x, y, z)].push_back(t);
+        for (auto z = std::int64_t(a.z); z <= std::int64_t(b.z); ++z)
+          grid[key(x, y, z)].push_back(t);
   }
   std::size_t crossings = 0;
   std::vector<std::uint64_t> tested;
@@ -95,7 +95,8 @@ inline std::size_t selfIntersections(const HairMesh& m, const TuftRange& range,
     const std::uint32_t* va = &m.triangles[3 * std::size_t(first + std::uint32_t(pair >> 32))];
     const std::uint32_t* vb = &m.triangles[3 * std::size_t(first + std::uint32_t(pair))];
     glm::dvec3 pa[3], pb[3];
-    for (int k = 0; k < 3; ++k) pa[k] = glm::dvec3(m.positions[va[k]]), pb[k] = glm::dvec3(m.positions[vb[k]]);
+    for (int k = 0; k < 3; ++k)
+      pa[k] = glm::dvec3(m.positions[va[k]]), pb[k] = glm::dvec3(m.positions[vb[k]]);
     bool crosses = false;
     for (int k = 0; k < 3 && !crosses; ++k)
       crosses = detail::segmentCrossesTriangle(pa[k], pa[(k + 1) % 3], pb[0], pb[1], pb[2], eps) ||

@@ -153,6 +153,17 @@ TEST(ValidateHead, DegenerateTrianglesAreAllowed) {
   EXPECT_NO_THROW(tuft::validateHead(m, "box"));
 }
 
+TEST(ValidateHead, OnlyDegenerateTrianglesIsNoSurface) {
+  HeadMesh m = tuft::test::box();
+  for (auto& t : m.triangles) t[2] = t[1]; // every triangle keeps a repeated corner
+  EXPECT_EQ(invalidInputMessage([&] { tuft::validateHead(m, "flat.obj"); }),
+            "flat.obj: no triangle with a non-zero area: all 12 are degenerate");
+  m.triangles.push_back({0, 1, 2}); // one with an area is enough
+  const HeadMesh box = tuft::test::box();
+  m.triangles.back() = box.triangles[3];
+  EXPECT_NO_THROW(tuft::validateHead(m, "flat.obj"));
+}
+
 TEST(HeadBounds, BoxBoundsAreExact) {
   const tuft::Bounds b = tuft::headBounds(tuft::test::box(Vec3(-1, -2, -3), Vec3(4, 5, 6)));
   EXPECT_EQ(b.min, Vec3(-1, -2, -3));
@@ -380,12 +391,13 @@ TEST(HeadSurface, DegenerateTrianglesAreSkipped) {
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->triangle, 2u);
   EXPECT_DOUBLE_EQ(hit->distance, 2.0);
+  // With no face to hit there is no surface at all: refused (validateHead).
   HeadMesh onlyDegenerate;
   onlyDegenerate.vertices = {{0, 0, 1}, {1, 0, 1}, {2, 0, 1}};
   onlyDegenerate.triangles = {{0, 1, 2}};
-  const HeadSurface empty(onlyDegenerate);
-  EXPECT_FALSE(empty.firstHit(Vec3(0.5, 0, 0), Vec3(0, 0, 1)));
-  EXPECT_FALSE(empty.scalpPoint(Vec3(0, 0, 1)));
+  onlyDegenerate.name = "line";
+  EXPECT_EQ(invalidInputMessage([&] { HeadSurface empty(onlyDegenerate); }),
+            "line: no triangle with a non-zero area: all 1 are degenerate");
 }
 
 TEST(HeadSurface, ZeroDirectionIsInvalid) {

@@ -813,12 +813,12 @@ TEST(ProjectRanges, TuftParameters) {
   EXPECT_EQ(with("id", 2147483648LL),
             message("tufts[0].id", "2147483648 is outside 1..2147483647"));
   EXPECT_EQ(with("fill", 0), message("tufts[0].fill", "0 is outside 1..2147483647"));
-  EXPECT_EQ(with("profile", "cubic"),
-            message("tufts[0].profile",
-                    "expected \"smooth\", \"linear\" or \"curve\", got \"cubic\""));
-  EXPECT_EQ(with("profile", "Linear"),
-            message("tufts[0].profile",
-                    "expected \"smooth\", \"linear\" or \"curve\", got \"Linear\""));
+  EXPECT_EQ(
+      with("profile", "cubic"),
+      message("tufts[0].profile", "expected \"smooth\", \"linear\" or \"curve\", got \"cubic\""));
+  EXPECT_EQ(
+      with("profile", "Linear"),
+      message("tufts[0].profile", "expected \"smooth\", \"linear\" or \"curve\", got \"Linear\""));
   EXPECT_EQ(with("profile", 1),
             message("tufts[0].profile", "expected \"smooth\", \"linear\" or \"curve\", got 1"));
 }
@@ -1043,7 +1043,8 @@ TEST(ProjectStyles, KeysAreRead) {
   EXPECT_EQ(t.style.curl, (Curl{CurlKind::Wave, 1.5, 3.0, 0.5}));
   // Only the curl's kind is required; the rest default to 0.
   json["tufts"][1]["curl"] = {{"kind", "spiral"}};
-  EXPECT_EQ(parseProject(json.dump(), kSource).tufts[1].style.curl, (Curl{CurlKind::Spiral, 0, 0, 0}));
+  EXPECT_EQ(parseProject(json.dump(), kSource).tufts[1].style.curl,
+            (Curl{CurlKind::Spiral, 0, 0, 0}));
   // The written form, in the order of the tables, after the keys of a plain tuft.
   Project q = validProject();
   q.tufts.resize(1);
@@ -1092,9 +1093,9 @@ TEST(ProjectStyles, BadValuesGiveTheirMessages) {
             message("tufts[0].profileCurve", "required when profile is \"curve\""));
   EXPECT_EQ(with("curl", "spiral"), message("tufts[0].curl", "expected an object, got \"spiral\""));
   EXPECT_EQ(with("curl", Json::object()), message("tufts[0].curl.kind", "required key is missing"));
-  EXPECT_EQ(with("curl", {{"kind", "zigzag"}}),
-            message("tufts[0].curl.kind",
-                    "expected \"none\", \"wave\" or \"spiral\", got \"zigzag\""));
+  EXPECT_EQ(
+      with("curl", {{"kind", "zigzag"}}),
+      message("tufts[0].curl.kind", "expected \"none\", \"wave\" or \"spiral\", got \"zigzag\""));
   EXPECT_EQ(with("curl", {{"kind", "wave"}, {"turn", 2}}),
             message("tufts[0].curl.turn", "unknown key (did you mean \"turns\"?)"));
   EXPECT_EQ(with("curl", {{"kind", "wave"}, {"amplitude", 10.5}}),
@@ -1333,7 +1334,9 @@ TEST(ProjectValidate, SameMessagesAsParse) {
        message("tufts[0].profileCurve", "required when profile is \"curve\"")},
       {[](Project& p) { p.tufts[0].profileCurve.assign(17, 0.5); },
        message("tufts[0].profileCurve", "17 values, at most 16 are allowed")},
-      {[](Project& p) { p.tufts[0].profileCurve = {0.5, 0.0}; },
+      {[](Project& p) {
+         p.tufts[0].profileCurve = {0.5, 0.0};
+       },
        message("tufts[0].profileCurve[1]", "0 is outside (0, 1]")},
       {[=](Project& p) { p.tufts[0].profileCurve = {nan}; },
        message("tufts[0].profileCurve[0]", "expected a finite number"), false},

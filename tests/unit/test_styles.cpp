@@ -81,9 +81,12 @@ TEST(ProfileCurve, HandComputedHermitePieces) {
 }
 
 TEST(ProfileCurve, NeverOvershootsNorGoesNegativeAndIsC1) {
-  const std::vector<std::vector<double>> curves = {
-      {1.0}, {0.05, 1.0, 0.05}, {1.0, 0.1, 1.0}, {0.3, 1.0, 0.6, 0.65}, {1.0, 1.0, 1.0, 1.0},
-      {0.01, 0.02, 1.0, 0.02, 0.01, 0.5}};
+  const std::vector<std::vector<double>> curves = {{1.0},
+                                                   {0.05, 1.0, 0.05},
+                                                   {1.0, 0.1, 1.0},
+                                                   {0.3, 1.0, 0.6, 0.65},
+                                                   {1.0, 1.0, 1.0, 1.0},
+                                                   {0.01, 0.02, 1.0, 0.02, 0.01, 0.5}};
   for (const auto& values : curves) {
     const std::size_t n = values.size();
     double largest = 0.0;
@@ -227,7 +230,8 @@ TEST(CrossSection, EveryRingSpansTheWidthAndIsSimpleAndCounterClockwise) {
             const auto side = [](Vec2 o, Vec2 p, Vec2 q) {
               return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
             };
-            const bool crosses = side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+            const bool crosses =
+                side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
             EXPECT_FALSE(crosses) << crossSectionName(shape) << " " << flatness << " " << sides;
           }
         }
@@ -414,8 +418,7 @@ TEST(Style, CheckGivesItsMessages) {
     return invalidInputMessage([&] { checkStyle(style, "tuft 4"); });
   };
   EXPECT_EQ(check([](TuftStyle&) {}), "no error");
-  EXPECT_EQ(check([](TuftStyle& s) { s.flatness = 1.5; }),
-            "tuft 4: flatness 1.5 is outside 0..1");
+  EXPECT_EQ(check([](TuftStyle& s) { s.flatness = 1.5; }), "tuft 4: flatness 1.5 is outside 0..1");
   EXPECT_EQ(check([](TuftStyle& s) { s.flatness = -0.25; }),
             "tuft 4: flatness -0.25 is outside 0..1");
   EXPECT_EQ(check([](TuftStyle& s) { s.twist = 3600.5; }),
@@ -511,7 +514,8 @@ Tuft hangingTuft(std::int32_t id, double theta, double phi) {
   Tuft t;
   t.id = id;
   t.points.push_back(sphereHead().scalpPoint(direction(theta, phi))->point);
-  for (int i = 1; i < 4; ++i) t.points.push_back((9.8 + 0.4 * i) * direction(theta + 0.05 * i, phi - 0.3 * i));
+  for (int i = 1; i < 4; ++i)
+    t.points.push_back((9.8 + 0.4 * i) * direction(theta + 0.05 * i, phi - 0.3 * i));
   return t;
 }
 
@@ -563,10 +567,10 @@ TEST(StyleFill, AroundInterpolatesCrownAndNeckCopyTheParent) {
     for (const Tuft& t : *list) {
       const std::size_t at = t.name.find_last_of("UD");
       const int o = std::stoi(t.name.substr(at + 1));
-      const TuftStyle expected = o == 1 ? a.style
+      const TuftStyle expected = o == 1   ? a.style
                                  : o == 5 ? b.style
                                           : r.around[std::size_t(o - 2)].style;
-      const std::vector<double> curve = o == 1 ? a.profileCurve
+      const std::vector<double> curve = o == 1   ? a.profileCurve
                                         : o == 5 ? b.profileCurve
                                                  : r.around[std::size_t(o - 2)].profileCurve;
       EXPECT_EQ(t.style, expected) << t.name;
@@ -648,7 +652,8 @@ TuftGeometry lyingTuft(int id = 2) {
   t.id = id;
   const double angle[5] = {0.0, 0.25, 0.5, 0.75, 0.95}, height[5] = {10.2, 11.2, 11.8, 12.1, 12.2};
   for (int i = 0; i < 5; ++i)
-    t.controlPoints.push_back({height[i] * std::sin(angle[i]), 0.0, height[i] * std::cos(angle[i])});
+    t.controlPoints.push_back(
+        {height[i] * std::sin(angle[i]), 0.0, height[i] * std::cos(angle[i])});
   t.maxDiameter = 1.5;
   t.peak = 0.4;
   return t;
@@ -701,7 +706,8 @@ TEST(StyledSweep, RoundFlatnessZeroNoTwistNoCurlGivesExactlyTodaysMesh) {
   std::vector<TuftGeometry> tufts(4);
   tufts[0] = straightTuft(1);
   tufts[1].id = 2;
-  tufts[1].controlPoints = {{0, 0, 10}, {3, 0, 9}, {4, 0, 5}, {3.2, 0, 2}, {2.8, 0, 2.05}, {3.5, 0, 4}};
+  tufts[1].controlPoints = {{0, 0, 10},  {3, 0, 9},      {4, 0, 5},
+                            {3.2, 0, 2}, {2.8, 0, 2.05}, {3.5, 0, 4}};
   tufts[1].maxDiameter = 1.2;
   tufts[1].peak = 0.3;
   tufts[2].id = 3;
@@ -750,13 +756,23 @@ TEST(StyledSweep, RingsOfAStraightStrokeMatchTheirShape) {
     std::vector<std::pair<int, Vec2>> points; // j -> (x, y) for unit radius, by hand
   };
   const Expect cases[] = {
-      {CrossSectionShape::Round, 0.0, {{0, {1, 0}}, {1, {r3 / 2, 0.5}}, {3, {0, 1}}, {7, {-r3 / 2, -0.5}}}},
-      {CrossSectionShape::Ellipse, 0.5, {{0, {0.55, 0}}, {1, {0.55 * r3 / 2, 0.5}}, {3, {0, 1}}, {6, {-0.55, 0}}}},
-      {CrossSectionShape::Triangle, 0.0,
+      {CrossSectionShape::Round,
+       0.0,
+       {{0, {1, 0}}, {1, {r3 / 2, 0.5}}, {3, {0, 1}}, {7, {-r3 / 2, -0.5}}}},
+      {CrossSectionShape::Ellipse,
+       0.5,
+       {{0, {0.55, 0}}, {1, {0.55 * r3 / 2, 0.5}}, {3, {0, 1}}, {6, {-0.55, 0}}}},
+      {CrossSectionShape::Triangle,
+       0.0,
        {{0, {1, 0}}, {1, {0.5, 0.5 / r3}}, {3, {0, 1 / r3}}, {4, {-0.5, r3 / 2}}, {6, {-0.5, 0}}}},
-      {CrossSectionShape::Diamond, 0.0,
-       {{0, {1, 0}}, {1, {(r3 / 2) / (r3 / 2 + 0.5), 0.5 / (r3 / 2 + 0.5)}}, {3, {0, 1}}, {9, {0, -1}}}},
-      {CrossSectionShape::Crescent, 0.0,
+      {CrossSectionShape::Diamond,
+       0.0,
+       {{0, {1, 0}},
+        {1, {(r3 / 2) / (r3 / 2 + 0.5), 0.5 / (r3 / 2 + 0.5)}},
+        {3, {0, 1}},
+        {9, {0, -1}}}},
+      {CrossSectionShape::Crescent,
+       0.0,
        {{0, {0.75, 0}}, {2, {0.125, r3 / 2}}, {3, {-0.25, 1}}, {6, {-0.25, 0}}, {9, {-0.25, -1}}}},
   };
   for (const Expect& e : cases) {
@@ -795,7 +811,8 @@ TEST(StyledSweep, FlatSideLiesAgainstTheScalp) {
     const std::uint32_t rings = (m.tufts[0].vertexCount - 2) / 12;
     // From the root S_1 on (the buried part before it stands on the scalp).
     const Stroke stroke = makeStroke(t.controlPoints, kH, 1.0);
-    const double root = strokeLength(stroke, stroke.knots[0], stroke.knots[1]) / strokeLength(stroke);
+    const double root =
+        strokeLength(stroke, stroke.knots[0], stroke.knots[1]) / strokeLength(stroke);
     int checked = 0;
     for (std::uint32_t k = 0; k + 2 < rings; ++k) {
       const double s = m.arcFraction[1 + k * 12];
@@ -860,9 +877,9 @@ TEST(StyledSweep, TwistAtTheTipEqualsTheGivenTwist) {
       }
       previous = angle;
       const double s = m.arcFraction[1 + k * 12];
-      const double expected = s <= kStraightRoot ? 0.0
-                                                  : twist * kPi / 180.0 * (s - kStraightRoot) /
-                                                        (1.0 - kStraightRoot);
+      const double expected =
+          s <= kStraightRoot ? 0.0
+                             : twist * kPi / 180.0 * (s - kStraightRoot) / (1.0 - kStraightRoot);
       EXPECT_NEAR(unwrapped, expected, 1e-5) << twist << " ring " << k;
     }
     // At the tip (s = 1), extrapolated linearly from the last ring.
@@ -905,7 +922,8 @@ TEST(StyledSweep, CurlDistanceFollowsTheAmplitude) {
       // The ramp the sweep chose: curlRamp for the widest ring of the curled part.
       double widest = 0.0;
       for (std::uint32_t k = 0; k < rings; ++k)
-        if (m.arcFraction[1 + k * 12] > from) widest = std::max(widest, double(m.radius[1 + k * 12]));
+        if (m.arcFraction[1 + k * 12] > from)
+          widest = std::max(widest, double(m.radius[1 + k * 12]));
       const double ramp = curlRamp(t.style.curl, amplitude, 8.0 * (1 - start), widest);
       double largest = 0.0;
       bool sawRoot = false;
@@ -1027,11 +1045,10 @@ TEST(StyledSweep, ClosedManifoldOutwardAndUnfoldedForEveryStyle) {
             t.style.curl = curl;
             const HairMesh m = sweepOne(t, sides);
             const TuftRange& r = m.tufts[0];
-            const std::string what = std::string(crossSectionName(shape)) + " flatness " +
-                                     std::to_string(flatness) + " twist " + std::to_string(twist) +
-                                     " curl " + curlName(curl.kind) + " " +
-                                     std::to_string(curl.amplitude) + " sides " +
-                                     std::to_string(sides);
+            const std::string what =
+                std::string(crossSectionName(shape)) + " flatness " + std::to_string(flatness) +
+                " twist " + std::to_string(twist) + " curl " + curlName(curl.kind) + " " +
+                std::to_string(curl.amplitude) + " sides " + std::to_string(sides);
             ASSERT_TRUE(test::allFinite(m)) << what;
             const test::TopologyReport topo = test::checkTopology(m, r);
             EXPECT_TRUE(topo.closedManifold()) << what;
@@ -1089,8 +1106,8 @@ TEST(StyledSweep, StyledFillsGiveClosedTufts) {
     t.points.push_back(head.scalpPoint(d)->point);
     for (int i = 1; i < 4; ++i) {
       const double th = theta + 0.05 * i, ph = 0.3 - 0.3 * i;
-      t.points.push_back((9.8 + 0.4 * i) *
-                         Vec3(std::cos(ph) * std::cos(th), std::cos(ph) * std::sin(th), std::sin(ph)));
+      t.points.push_back((9.8 + 0.4 * i) * Vec3(std::cos(ph) * std::cos(th),
+                                                std::cos(ph) * std::sin(th), std::sin(ph)));
     }
     return t;
   };
@@ -1114,8 +1131,8 @@ TEST(StyledSweep, StyledFillsGiveClosedTufts) {
   validateProject(project);
   const Hairstyle style = expandHairstyle(project, head);
   ASSERT_GT(style.tufts.size(), 10u);
-  const HairMesh m = sweepHairstyle(hairGeometry(style.tufts, project.settings), Vec3(0.0),
-                                    project.settings.f);
+  const HairMesh m =
+      sweepHairstyle(hairGeometry(style.tufts, project.settings), Vec3(0.0), project.settings.f);
   ASSERT_EQ(m.tufts.size(), style.tufts.size());
   for (const TuftRange& r : m.tufts) {
     EXPECT_TRUE(test::checkTopology(m, r).closedManifold()) << r.tuftId;
@@ -1127,4 +1144,44 @@ TEST(StyledSweep, StyledFillsGiveClosedTufts) {
     EXPECT_TRUE(geometry[i].style == style.tufts[i].style);
     EXPECT_EQ(geometry[i].profileCurve, style.tufts[i].profileCurve);
   }
+}
+
+// The style samples (data/samples/styles-*.tuft.json, made by tuft-make-style-samples): every
+// tuft, styled as the file says, is closed, 2-manifold, outward and unfolded, and no curl of
+// theirs is brought down (each shows what it says). Where a stroke turns sharply, as where the
+// buried part meets a lock lying on the scalp, a thick round tuft already has a few triangles
+// on the inside of the turn facing against its normals (the bundled fig9 and anime-bob have 1 to
+// 42 per tuft there); a style must not add to them.
+TEST(StyledSweep, EveryTuftOfTheStyleSamplesIsClosedAndUnfolded) {
+  const std::string samples = std::string(TUFT_TEST_DATA_DIR) + "/samples/";
+  const Vec3 h(0.0); // the builtin mannequin's H (data/heads/mannequin.json)
+  std::size_t tufts = 0, styled = 0;
+  for (const char* name : {"styles-shapes", "styles-twists", "styles-curls", "styles-hairstyle"}) {
+    const Project project = loadProject(samples + name + ".tuft.json");
+    ASSERT_TRUE(project.fills.empty()) << name;
+    const std::vector<TuftGeometry> geometry = hairGeometry(project.tufts, project.settings);
+    std::vector<TuftGeometry> plain = geometry;
+    for (TuftGeometry& t : plain) t.style = TuftStyle{};
+    const HairMesh m = sweepHairstyle(geometry, h, project.settings.f, project.settings.sweep);
+    const HairMesh q = sweepHairstyle(plain, h, project.settings.f, project.settings.sweep);
+    ASSERT_EQ(m.tufts.size(), project.tufts.size());
+    for (std::size_t i = 0; i < m.tufts.size(); ++i) {
+      const TuftRange& r = m.tufts[i];
+      const std::string what = std::string(name) + ": " + project.tufts[i].name;
+      EXPECT_TRUE(test::checkTopology(m, r).closedManifold()) << what;
+      EXPECT_GT(test::signedVolume(m, r), 0.0) << what;
+      EXPECT_LE(trianglesAgainstTheirNormals(m, r), trianglesAgainstTheirNormals(q, q.tufts[i]))
+          << what;
+      EXPECT_EQ(test::selfIntersections(m, r), 0u) << what;
+      if (!project.tufts[i].style.plain()) ++styled;
+      if (project.tufts[i].style.curl.active()) {
+        EXPECT_EQ(sweptCurlAmplitude(geometry[i], h, project.settings.f, project.settings.sweep),
+                  project.tufts[i].style.curl.amplitude)
+            << what;
+      }
+    }
+    tufts += m.tufts.size();
+  }
+  EXPECT_EQ(tufts, 55u);
+  EXPECT_GT(styled, 40u);
 }

@@ -129,7 +129,8 @@ TEST(Sampling, TangentTurnsAtMostTheMaximumAngleBetweenSamples) {
   o.maxDepth = 10;
   const auto samples = sampleStroke(s, t.profile, t.maxDiameter, t.peak, o);
   for (std::size_t i = 1; i < samples.size(); ++i)
-    EXPECT_GE(glm::dot(samples[i - 1].tangent, samples[i].tangent), std::cos(5.0 * kPi / 180) - 1e-12);
+    EXPECT_GE(glm::dot(samples[i - 1].tangent, samples[i].tangent),
+              std::cos(5.0 * kPi / 180) - 1e-12);
 }
 
 TEST(Sampling, AdaptsToCurvature) {
@@ -301,4 +302,61 @@ TEST(Sweep, RejectsBadTufts) {
     EXPECT_STREQ(e.what(), "tuft 6: point 2 coincides with the previous point");
   }
   EXPECT_TRUE(m.positions.empty()); // nothing was appended
+}
+
+// Sampling at the extremes the settings allow: 64 sides, 64 starting samples per segment and
+// a tangent turn of at most 0.001 degrees along a helix of three turns (over a million
+// samples). A tuft or a hairstyle beyond kMaxHairTriangles is refused before its mesh is
+// allocated, with the reason.
+TuftGeometry helixTuft(int id) {
+  TuftGeometry t;
+  t.id = id;
+  t.controlPoints = helix();
+  t.maxDiameter = 0.5;
+  return t;
+}
+
+SweepOptions extremeSampling(double maxAngleDegrees) {
+  SweepOptions o;
+  o.sides = 64;
+  o.minSamplesPerSegment = 64;
+  o.maxDepth = 12;
+  o.maxAngleDegrees = maxAngleDegrees;
+  return o;
+}
+
+TEST(Sweep, OneTuftBeyondTheTriangleLimitIsRefused) {
+  HairMesh m;
+  try {
+    sweepTuft(helixTuft(4), kH, 1.0, extremeSampling(0.001), m);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(),
+                 "tuft 4: the sampling settings (settings.sides, settings.sampling) would make "
+                 "more than 50000000 triangles, at most 50000000 are allowed");
+  }
+  EXPECT_TRUE(m.positions.empty());
+}
+
+TEST(Sweep, AHairstyleBeyondTheTriangleLimitIsRefusedBeforeItsMesh) {
+  // Each tuft alone is within the limit, three are not.
+  const SweepOptions o = extremeSampling(0.006);
+  const TuftGeometry t = helixTuft(1);
+  const std::size_t samples =
+      sampleStroke(makeStroke(t.controlPoints, kH, 1.0), t.profile, t.maxDiameter, t.peak, o)
+          .size();
+  const std::size_t each = 2 * (samples - 2) * 64; // rings of 64 sides between the two apexes
+  ASSERT_LT(each, kMaxHairTriangles);
+  ASSERT_GT(3 * each, kMaxHairTriangles);
+  HairMesh m;
+  try {
+    sweepHairstyle({helixTuft(1), helixTuft(2), helixTuft(3)}, kH, 1.0, o, m);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "the hairstyle would have " + std::to_string(3 * each) +
+                  " triangles (settings.sides, settings.sampling), at most 50000000 are allowed");
+  }
+  EXPECT_TRUE(m.positions.empty());
+  EXPECT_TRUE(m.tufts.empty());
 }

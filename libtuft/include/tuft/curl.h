@@ -89,8 +89,7 @@ Vec2 curlOffsetDerivative(const Curl& curl, double u, double amplitude, double r
 //! them it is a narrow coil, above them a wide, loose one (a drill curl), kept when its turns
 //! lie at least kSpiralSpacing reaches apart (closer, the tube would pass through its own
 //! neighbouring turn); anything else is brought down to the smaller root.
-double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength,
-                         double ringReach);
+double safeCurlAmplitude(const Curl& curl, double amplitude, double curledLength, double ringReach);
 
 //! The largest amplitude (world units) of a narrow curl whose own curvature times `ringReach`
 //! stays at or below kCurlBendLimit: c / w^2 for a wave (c = kCurlBendLimit / ringReach), the

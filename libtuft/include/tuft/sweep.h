@@ -11,39 +11,47 @@
 #include "tuft/style.h"
 #include "tuft/types.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace tuft {
 
+//! The most triangles one sweep makes (one tuft or a whole hairstyle): about 2 GB of mesh
+//! arrays, 40 times the densest sample hairstyle. It also keeps every index and count within
+//! 32 bits. sampleStroke, sweepTuft and sweepHairstyle throw InvalidInput beyond it, before
+//! the mesh is allocated.
+constexpr std::size_t kMaxHairTriangles = 50'000'000;
+
 //! How finely tufts are swept.
 struct SweepOptions {
-  int sides = 12;                //!< ring vertices (3..64)
-  double maxAngleDegrees = 6.0;  //!< largest turn of the tangent between two samples
-  double radiusTolerance = 0.02; //!< largest deviation of the radius from linear between samples, relative to D
-  int minSamplesPerSegment = 4;  //!< uniform start before adaptive refinement, per Bezier segment
-  int maxDepth = 6;              //!< refinements of one starting interval (2^maxDepth pieces at most)
-  int threads = 0;               //!< worker threads for a hairstyle; 0 = all hardware threads
+  int sides = 12;               //!< ring vertices (3..64)
+  double maxAngleDegrees = 6.0; //!< largest turn of the tangent between two samples
+  double radiusTolerance =
+      0.02; //!< largest deviation of the radius from linear between samples, relative to D
+  int minSamplesPerSegment = 4; //!< uniform start before adaptive refinement, per Bezier segment
+  int maxDepth = 6; //!< refinements of one starting interval (2^maxDepth pieces at most)
+  int threads = 0;  //!< worker threads for a hairstyle; 0 = all hardware threads
 };
 
 //! Everything the sweep needs to know of one tuft, in world units.
 struct TuftGeometry {
-  std::int32_t id = 0;                      //!< written to the TuftId arrays
-  std::vector<Vec3> controlPoints;          //!< S_1..S_n
-  double maxDiameter = 1.0;                 //!< D (world units)
-  double peak = 0.5;                        //!< p' in [0.01, 0.99]
+  std::int32_t id = 0;                         //!< written to the TuftId arrays
+  std::vector<Vec3> controlPoints;             //!< S_1..S_n
+  double maxDiameter = 1.0;                    //!< D (world units)
+  double peak = 0.5;                           //!< p' in [0.01, 0.99]
   ProfileShape profile = ProfileShape::Smooth; //!< rise and fall of the diameter
-  Color color;                              //!< per-tuft colour
-  std::vector<double> profileCurve;         //!< values of ProfileShape::Curve (profile.h)
-  TuftStyle style;                          //!< cross-section, twist and curl (style.h)
+  Color color;                                 //!< per-tuft colour
+  std::vector<double> profileCurve;            //!< values of ProfileShape::Curve (profile.h)
+  TuftStyle style;                             //!< cross-section, twist and curl (style.h)
 };
 
 //! One sample along a stroke.
 struct StrokeSample {
-  double t = 0;        //!< curve parameter
-  double s = 0;        //!< arc-length fraction in [0, 1]
-  Vec3 point{0.0};     //!< position
-  Vec3 tangent{0.0};   //!< unit tangent
-  double radius = 0;   //!< tube radius (diameter / 2)
+  double t = 0;           //!< curve parameter
+  double s = 0;           //!< arc-length fraction in [0, 1]
+  Vec3 point{0.0};        //!< position
+  Vec3 tangent{0.0};      //!< unit tangent
+  double radius = 0;      //!< tube radius (diameter / 2)
   double radiusSlope = 0; //!< d(radius)/d(arc length)
 };
 
@@ -79,13 +87,20 @@ std::vector<Frame> rotationMinimizingFrames(const std::vector<Vec3>& points,
 void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
                const SweepOptions& options, HairMesh& out);
 
+//! The curl amplitude, in units of D like Curl::amplitude, that sweeping `tuft` uses: the one
+//! asked for, or less when that would fold the tube (docs/styles.md, "Too tight a curl"), so
+//! that an editor can say so next to the value. 0 for a tuft without a curl. Throws like
+//! sweepTuft for a tuft it cannot sweep.
+double sweptCurlAmplitude(const TuftGeometry& tuft, const Vec3& headCenter, double f,
+                          const SweepOptions& options = {});
+
 //! Sweeps every tuft into one mesh, in order, in parallel (options.threads). `out` is
 //! cleared first; its allocations are reused.
 void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
                     const SweepOptions& options, HairMesh& out);
 
 //! Convenience: sweepHairstyle into a new mesh.
-HairMesh sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter,
-                        double f, const SweepOptions& options = {});
+HairMesh sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f,
+                        const SweepOptions& options = {});
 
 } // namespace tuft

@@ -19,6 +19,7 @@
 #include <vtkSTLReader.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <glm/geometric.hpp>
 
@@ -29,6 +30,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -191,6 +193,21 @@ public:
     if (!face) fail("not a triangle mesh (the PLY file has no face element)");
     if (!has(*face, "vertex_indices", true) && !has(*face, "vertex_index", true))
       fail("the PLY face has no vertex_indices list");
+    // vtkPLYReader reads the data of "vertex" and "face" in header order and does not skip
+    // the data of any other element: an element before them, or one of them declared twice,
+    // makes it read the wrong bytes (garbage vertices, face indices past the arrays). Elements
+    // after both (edges, materials) are never reached and so harmless.
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      const Element& e = elements_[i];
+      if ((e.name == "vertex" || e.name == "face") && &e != find(e.name))
+        fail("the PLY header declares the element \"" + e.name + "\" twice");
+      const bool core = e.name == "vertex" || e.name == "face";
+      const bool beforeBoth = i < indexOf(*vertex) || i < indexOf(*face);
+      if (!core && beforeBoth)
+        fail("PLY element \"" + e.name +
+             "\" comes before the vertices and faces; such files are not supported (move it "
+             "after them)");
+    }
     for (const Element& e : elements_) {
       for (std::uint64_t i = 0; i < e.count; ++i) {
         for (const Property& p : e.properties) {
@@ -236,6 +253,10 @@ private:
 
   [[noreturn]] void fail(const std::string& reason) const {
     throw InvalidInput(path_ + ": " + reason);
+  }
+
+  std::size_t indexOf(const Element& e) const {
+    return static_cast<std::size_t>(&e - elements_.data());
   }
 
   static std::string number(double v) {
@@ -427,9 +448,13 @@ void checkObj(const std::string& path) {
         std::string word;
         words >> word;
         char* end = nullptr;
-        std::strtod(word.c_str(), &end);
+        const double value = std::strtod(word.c_str(), &end);
+        // vtkOBJReader's own number parser reads "nan" and "inf" as 0: refused here, or a
+        // vertex that is not a number would silently move to the origin.
         if (word.empty() || *end != '\0')
           fail(n, "\"" + keyword + "\" needs " + std::to_string(needed) + " numbers");
+        if (!std::isfinite(value))
+          fail(n, "\"" + keyword + "\": \"" + word + "\" is not a finite number");
       }
       ++sofar[kind];
       continue;
@@ -484,9 +509,160 @@ void checkStlSize(const std::string& path) {
         static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24;
     if (size == 84 + 50 * static_cast<std::uintmax_t>(count)) return;
   }
-  if (std::string(header, std::min<std::uintmax_t>(got, 5)) == "solid") return;
+  // vtkSTLReader tells ASCII from binary by the bytes, not by the "solid" that binary headers
+  // may start with too: a "solid" file it takes for binary has to have the binary size, or
+  // its triangle count is believed (400 million triangles is 24 GB of allocations).
+  if (std::string(header, std::min<std::uintmax_t>(got, 5)) == "solid" &&
+      vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
+    return;
   throw InvalidInput(path + ": not an STL file (neither ASCII \"solid\" nor a binary STL of " +
                      "the size its triangle count gives; truncated?)");
+}
+
+// The most points or cells a head file may declare; far beyond any head (the default one has
+// 19 010 points), and small enough that the arrays the readers allocate for it fit in memory.
+constexpr double kMaxHeadElements = 20e6;
+
+// The value of attribute `name` in the XML start tag `tag` (from '<' to '>'), if present.
+std::optional<std::string> xmlAttribute(const std::string& tag, const std::string& name) {
+  for (std::size_t at = tag.find(name); at != std::string::npos; at = tag.find(name, at + 1)) {
+    const bool wordStart = at > 0 && std::isspace(static_cast<unsigned char>(tag[at - 1]));
+    std::size_t i = at + name.size();
+    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
+    if (!wordStart || i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) continue;
+    const std::size_t close = tag.find(tag[i], i + 1);
+    if (close == std::string::npos) return std::nullopt;
+    return tag.substr(i + 1, close - i - 1);
+  }
+  return std::nullopt;
+}
+
+// Decodes base64 from `text` at `pos` (white space skipped) until `bytes` bytes are out or the
+// text stops being base64; returns what it got.
+std::string decodeBase64(const std::string& text, std::size_t pos, std::size_t bytes) {
+  const auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (; pos < text.size() && out.size() < bytes; ++pos) {
+    const char c = text[pos];
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    const int v = value(c);
+    if (v < 0) break;
+    bits = bits << 6 | static_cast<std::uint32_t>(v);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> count) & 0xff);
+    }
+  }
+  return out;
+}
+
+// vtkXMLPolyDataReader believes the sizes a file declares: it allocates the arrays of a Piece's
+// NumberOfPoints and NumberOfPolys before reading them, and, for a compressed file, one entry
+// per block and one buffer of the block size that each data array's compression header
+// claims (a 2.8 KB file can claim 2.8 billion blocks: 11 GB written). So those are looked at
+// first, and refused when the file could not hold them.
+void checkVtpSizes(const std::string& path) {
+  std::string data;
+  {
+    std::ifstream in(path, std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto fail = [&](const std::string& reason) { throw InvalidInput(path + ": " + reason); };
+  // The raw appended data can hold any bytes: tags are looked for before it only.
+  const std::size_t appended = data.find("<AppendedData");
+  const std::string xml = data.substr(0, appended);
+  std::size_t binaryStart = std::string::npos;
+  bool appendedBase64 = false;
+  if (appended != std::string::npos) {
+    const std::size_t tagEnd = data.find('>', appended);
+    if (tagEnd == std::string::npos) return; // the reader's parse error says it
+    appendedBase64 =
+        xmlAttribute(data.substr(appended, tagEnd - appended + 1), "encoding").value_or("raw") ==
+        "base64";
+    binaryStart = data.find('_', tagEnd);
+    if (binaryStart != std::string::npos) ++binaryStart;
+  }
+  // Each start tag of `element`, with where its content begins.
+  const auto tags = [&](const std::string& element) {
+    std::vector<std::pair<std::string, std::size_t>> found;
+    const std::string open = "<" + element;
+    for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
+      const std::size_t next = at + open.size();
+      if (next < xml.size() && !std::isspace(static_cast<unsigned char>(xml[next])) &&
+          xml[next] != '>' && xml[next] != '/')
+        continue; // another element whose name starts the same
+      const std::size_t end = xml.find('>', at);
+      if (end == std::string::npos) break;
+      found.emplace_back(xml.substr(at, end - at + 1), end + 1);
+    }
+    return found;
+  };
+  for (const auto& [tag, content] : tags("Piece")) {
+    (void)content;
+    for (const char* count :
+         {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) {
+      const std::optional<std::string> text = xmlAttribute(tag, count);
+      if (!text) continue;
+      char* end = nullptr;
+      const double n = std::strtod(text->c_str(), &end);
+      if (end != text->c_str() && n > kMaxHeadElements)
+        fail(std::string(count) + " is " + *text + ", more than a head may have (" +
+             std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
+    }
+  }
+  const std::vector<std::pair<std::string, std::size_t>> files = tags("VTKFile");
+  if (files.empty()) return;
+  const std::string& fileTag = files.front().first;
+  if (xmlAttribute(fileTag, "compressor").value_or("").empty()) return;
+  const std::size_t word =
+      xmlAttribute(fileTag, "header_type").value_or("UInt32") == "UInt64" ? 8 : 4;
+  const bool bigEndian = xmlAttribute(fileTag, "byte_order").value_or("") == "BigEndian";
+  for (const auto& [tag, content] : tags("DataArray")) {
+    const std::string format = xmlAttribute(tag, "format").value_or("ascii");
+    std::string header; // the first three words: blocks, block size, last block size
+    if (format == "binary") {
+      header = decodeBase64(xml, content, 3 * word);
+    } else if (format == "appended" && binaryStart != std::string::npos) {
+      const std::optional<std::string> offsetText = xmlAttribute(tag, "offset");
+      if (!offsetText) continue;
+      char* end = nullptr;
+      const double offset = std::strtod(offsetText->c_str(), &end);
+      if (end == offsetText->c_str() || !(offset >= 0) ||
+          offset >= static_cast<double>(data.size() - binaryStart))
+        continue; // the reader says it
+      const std::size_t at = binaryStart + static_cast<std::size_t>(offset);
+      header = appendedBase64 ? decodeBase64(data, at, 3 * word) : data.substr(at, 3 * word);
+    }
+    if (header.size() < 3 * word) continue; // too short: the reader's own error
+    std::uint64_t words[3] = {0, 0, 0};
+    for (std::size_t w = 0; w < 3; ++w)
+      for (std::size_t b = 0; b < word; ++b) {
+        const auto byte =
+            static_cast<unsigned char>(header[w * word + (bigEndian ? b : word - 1 - b)]);
+        words[w] = words[w] << 8 | byte;
+      }
+    const std::string name = xmlAttribute(tag, "Name").value_or("?");
+    if (words[0] > data.size() / word)
+      fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
+           " blocks, more than the file can hold");
+    constexpr std::uint64_t kMaxBlockBytes = std::uint64_t(1) << 30;
+    if (words[1] > kMaxBlockBytes || words[2] > kMaxBlockBytes)
+      fail("the compressed data array \"" + name + "\" claims blocks of " +
+           std::to_string(std::max(words[1], words[2])) + " bytes, more than 1 GiB");
+  }
 }
 
 // Applies a row-major affine 4x4 to the vertices and H; a mirroring matrix also reverses the
@@ -571,6 +747,7 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
     }
     if (format == "STL") checkStlSize(path);
     if (format == "OBJ") checkObj(path);
+    if (format == "VTP") checkVtpSizes(path);
     reader->Update();
     if (!capture.empty() || reader->GetErrorCode() != 0)
       throw InvalidInput(path + ": cannot be read as " + format + ": " + capture.first());
