@@ -100,13 +100,14 @@ function(tuft_add_cli_test)
 endfunction()
 
 # tuft_add_screenshot_test(NAME <name> PROJECT <file> [VIEW <view>] [SIZE <WxH>]
-#                          [THRESHOLD <t>])
-# Renders PROJECT with `tuft render` to Testing/Temporary/<name>.png (always written) and
+#                          [THRESHOLD <t>] [STYLE <style>])
+# Renders PROJECT with `tuft render` (--style STYLE when given) to
+# Testing/Temporary/<name>.png (always written) and
 # compares it with tests/baselines/<name>.png (vtkTesting's legacy metric, default threshold
 # 0.15). A missing baseline fails with a message saying where the new picture is: look at it,
 # then copy it into tests/baselines/.
 function(tuft_add_screenshot_test)
-  cmake_parse_arguments(ARG "" "NAME;PROJECT;VIEW;SIZE;THRESHOLD" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;PROJECT;VIEW;SIZE;THRESHOLD;STYLE" "" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_PROJECT)
     message(FATAL_ERROR "tuft_add_screenshot_test: NAME and PROJECT are required")
   endif()
@@ -119,12 +120,16 @@ function(tuft_add_screenshot_test)
   if(NOT ARG_THRESHOLD)
     set(ARG_THRESHOLD 0.15)
   endif()
+  set(style_args "")
+  if(ARG_STYLE)
+    set(style_args --style ${ARG_STYLE})
+  endif()
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/Temporary)
   add_test(NAME screenshot.${ARG_NAME}
     COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
       $<TARGET_FILE:tuft> render ${ARG_PROJECT}
       -o ${CMAKE_BINARY_DIR}/Testing/Temporary/${ARG_NAME}.png
-      --view ${ARG_VIEW} --size ${ARG_SIZE}
+      --view ${ARG_VIEW} --size ${ARG_SIZE} ${style_args}
       --baseline ${PROJECT_SOURCE_DIR}/tests/baselines/${ARG_NAME}.png
       --threshold ${ARG_THRESHOLD})
   set_tests_properties(screenshot.${ARG_NAME} PROPERTIES LABELS "screenshot" TIMEOUT 300)

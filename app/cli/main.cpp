@@ -85,7 +85,10 @@ int main(int argc, char** argv) {
   renderCommand->add_option("--view", renderOptions.view, "camera position")
       ->check(CLI::IsMember(tuft::vtk::renderViews()))
       ->capture_default_str();
-  renderCommand->add_option("--style", renderOptions.style, "hair drawing style")
+  renderCommand
+      ->add_option("--style", renderOptions.style,
+                   "hair drawing style; toon: hair and head cel-shaded in flat colour bands, "
+                   "with dark outlines")
       ->check(CLI::IsMember(tuft::vtk::renderStyles()))
       ->capture_default_str();
   renderCommand->add_flag("--no-head", renderOptions.noHead, "leave the head out");

@@ -61,12 +61,24 @@ std::size_t geometryHash(const TuftGeometry& g) {
   hashCombine(seed, hashDouble(g.maxDiameter));
   hashCombine(seed, hashDouble(g.peak));
   hashCombine(seed, static_cast<std::size_t>(g.profile));
+  // A tuft keeps its curve under the other profiles, where the sweep ignores it; hashing it
+  // anyway only costs a re-sweep when it is edited.
+  for (double v : g.profileCurve) hashCombine(seed, hashDouble(v));
+  const TuftStyle& style = g.style;
+  hashCombine(seed, static_cast<std::size_t>(style.shape));
+  hashCombine(seed, hashDouble(style.flatness));
+  hashCombine(seed, hashDouble(style.twist));
+  hashCombine(seed, static_cast<std::size_t>(style.curl.kind));
+  hashCombine(seed, hashDouble(style.curl.amplitude));
+  hashCombine(seed, hashDouble(style.curl.turns));
+  hashCombine(seed, hashDouble(style.curl.start));
   return seed;
 }
 
 bool sameGeometry(const SweptTuft& cached, const TuftGeometry& g, std::size_t hash) {
   return cached.hash == hash && cached.maxDiameter == g.maxDiameter && cached.peak == g.peak &&
-         cached.profile == g.profile && cached.controlPoints == g.controlPoints;
+         cached.profile == g.profile && cached.style == g.style &&
+         cached.profileCurve == g.profileCurve && cached.controlPoints == g.controlPoints;
 }
 
 // Everything besides a tuft's own geometry that its sweep depends on.
@@ -307,6 +319,8 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
     swept->maxDiameter = geometry[i].maxDiameter;
     swept->peak = geometry[i].peak;
     swept->profile = geometry[i].profile;
+    swept->profileCurve = geometry[i].profileCurve;
+    swept->style = geometry[i].style;
     swept->hash = hashes[i];
     try {
       sweepTuft(geometry[i], head.mesh.center, project.settings.f, project.settings.sweep,

@@ -42,7 +42,9 @@ struct SweptTuft {
   double maxDiameter = 0;                                  //!< D
   double peak = 0;                                         //!< p'
   tuft::ProfileShape profile = tuft::ProfileShape::Smooth; //!< profile
-  std::size_t hash = 0;                                    //!< of the four fields above
+  std::vector<double> profileCurve;                        //!< the profile curve's values
+  tuft::TuftStyle style;                                   //!< cross-section, twist and curl
+  std::size_t hash = 0;                                    //!< of the six fields above
   tuft::HairMesh mesh;                                     //!< its sweep, alone
 };
 

@@ -472,15 +472,15 @@ void HairView::setToon(bool toon) {
   toon_ = toon;
   const int* size = renderWindow()->GetSize();
   if (toon_) {
-    applyToonShading(headActor_, toonOptions_);
-    applyToonShading(hairActor_, toonOptions_);
-    headOutline_ = makeOutlineActor(headData_, size[0], size[1], toonOptions_);
-    hairOutline_ = makeOutlineActor(hairData_, size[0], size[1], toonOptions_);
+    tuft::vtk::applyToonShading(headActor_, toonOptions_);
+    tuft::vtk::applyToonShading(hairActor_, toonOptions_);
+    headOutline_ = tuft::vtk::makeOutlineActor(headData_, size[0], size[1], toonOptions_);
+    hairOutline_ = tuft::vtk::makeOutlineActor(hairData_, size[0], size[1], toonOptions_);
     renderer_->AddActor(headOutline_);
     renderer_->AddActor(hairOutline_);
   } else {
-    removeToonShading(headActor_);
-    removeToonShading(hairActor_);
+    tuft::vtk::removeToonShading(headActor_);
+    tuft::vtk::removeToonShading(hairActor_);
     renderer_->RemoveActor(headOutline_);
     renderer_->RemoveActor(hairOutline_);
     headOutline_ = nullptr;
@@ -492,8 +492,8 @@ void HairView::setToon(bool toon) {
 void HairView::updateToonViewport() {
   if (!toon_) return;
   const int* size = renderer_->GetSize();
-  setOutlineViewport(headOutline_, size[0], size[1], toonOptions_);
-  setOutlineViewport(hairOutline_, size[0], size[1], toonOptions_);
+  tuft::vtk::setOutlineViewport(headOutline_, size[0], size[1], toonOptions_);
+  tuft::vtk::setOutlineViewport(hairOutline_, size[0], size[1], toonOptions_);
 }
 
 void HairView::setStandardView(const std::string& view) {

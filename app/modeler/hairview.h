@@ -5,10 +5,9 @@
 //! its projection plane (vtkImplicitPlaneWidget2); answers picking and ray queries; and
 //! hands mouse and key input to the current tool before VTK's trackball camera gets it.
 
-#include "toon.h"
-
 #include "tuft/mesh.h"
 #include "tuft/types.h"
+#include "tuft/vtk/toon.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -186,7 +185,7 @@ private:
   bool handlesVisible_ = true;
   bool planeVisible_ = true;
   bool toon_ = false;
-  ToonOptions toonOptions_;
+  tuft::vtk::ToonOptions toonOptions_;
   double handleRadius_ = 0.1;
 
   // Click detection: a press and release with no movement in between.

@@ -354,7 +354,43 @@ void MainWindow::buildDocks() {
   connect(tuftPanel_, &TuftPanel::pChanged, this,
           [this](int p) { editSelectedTuft(tr("Change p"), "p", [p](Tuft& t) { t.p = p; }); });
   connect(tuftPanel_, &TuftPanel::profileChanged, this, [this](ProfileShape profile) {
-    editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) { t.profile = profile; });
+    editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) {
+      // The first time a tuft gets the Curve profile, its curve starts as the profile it had.
+      if (profile == ProfileShape::Curve && t.profileCurve.empty())
+        t.profileCurve = startingProfileCurve(t);
+      t.profile = profile;
+    });
+  });
+  connect(tuftPanel_, &TuftPanel::profileCurveChanged, this,
+          [this](const std::vector<double>& values, bool resized) {
+            editSelectedTuft(resized ? tr("Change profile curve values") : tr("Edit profile curve"),
+                             resized ? QString() : QString("profileCurve"),
+                             [&values](Tuft& t) { t.profileCurve = values; });
+          });
+  connect(tuftPanel_, &TuftPanel::shapeChanged, this, [this](CrossSectionShape shape) {
+    editSelectedTuft(tr("Change cross-section"), "", [shape](Tuft& t) { t.style.shape = shape; });
+  });
+  connect(tuftPanel_, &TuftPanel::flatnessChanged, this, [this](double flatness) {
+    editSelectedTuft(tr("Change flatness"), "flatness",
+                     [flatness](Tuft& t) { t.style.flatness = flatness; });
+  });
+  connect(tuftPanel_, &TuftPanel::twistChanged, this, [this](double twist) {
+    editSelectedTuft(tr("Change twist"), "twist", [twist](Tuft& t) { t.style.twist = twist; });
+  });
+  connect(tuftPanel_, &TuftPanel::curlKindChanged, this, [this](CurlKind kind) {
+    editSelectedTuft(tr("Change curl"), "", [kind](Tuft& t) { t.style.curl.kind = kind; });
+  });
+  connect(tuftPanel_, &TuftPanel::curlAmplitudeChanged, this, [this](double amplitude) {
+    editSelectedTuft(tr("Change curl amplitude"), "curlAmplitude",
+                     [amplitude](Tuft& t) { t.style.curl.amplitude = amplitude; });
+  });
+  connect(tuftPanel_, &TuftPanel::curlTurnsChanged, this, [this](double turns) {
+    editSelectedTuft(tr("Change curl turns"), "curlTurns",
+                     [turns](Tuft& t) { t.style.curl.turns = turns; });
+  });
+  connect(tuftPanel_, &TuftPanel::curlStartChanged, this, [this](double start) {
+    editSelectedTuft(tr("Change curl start"), "curlStart",
+                     [start](Tuft& t) { t.style.curl.start = start; });
   });
   connect(tuftPanel_, &TuftPanel::colorChosen, this, [this](const Color& color) {
     editSelectedTuft(tr("Change colour"), "", [color](Tuft& t) { t.color = color; });

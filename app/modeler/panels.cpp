@@ -3,15 +3,19 @@
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <limits>
 
 namespace tuft::modeler {
@@ -135,12 +139,92 @@ Color DefaultsPanel::color() const {
   return color_->color();
 }
 
+std::vector<double> startingProfileCurve(const Tuft& tuft) {
+  const ProfileShape shape =
+      tuft.profile == ProfileShape::Curve ? ProfileShape::Smooth : tuft.profile;
+  std::vector<double> values(kStartingProfileCurveValues);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double s = curvePosition(i, values.size());
+    const double v = profileDiameter(shape, s, 1.0, peakFraction(tuft.p));
+    values[i] = std::clamp(v, kMinProfileCurveValue, 1.0);
+  }
+  return values;
+}
+
+namespace {
+
+// A spin box for one style value: changes are reported when a value is complete (Enter,
+// an arrow, leaving the box), not for every key typed, since each one re-sweeps the tuft.
+QDoubleSpinBox* styleSpinBox(double minimum, double maximum, double step, int decimals,
+                             const QString& tip) {
+  auto* box = new QDoubleSpinBox;
+  box->setDecimals(decimals);
+  box->setRange(minimum, maximum);
+  box->setSingleStep(step);
+  box->setKeyboardTracking(false);
+  box->setToolTip(tip);
+  return box;
+}
+
+void selectData(QComboBox* box, int data) {
+  const int index = box->findData(data);
+  if (index >= 0) box->setCurrentIndex(index);
+}
+
+} // namespace
+
 TuftPanel::TuftPanel(QWidget* parent)
     : QGroupBox(tr("Tuft"), parent), info_(new QLabel), name_(new QLineEdit), d_(new SliderSpin),
-      p_(new SliderSpin), profile_(new QComboBox), color_(new ColorButton) {
+      p_(new SliderSpin), profile_(new QComboBox), curveEditor_(new QWidget),
+      curveTable_(new QTableWidget(0, 2)), addCurveValue_(new QPushButton(tr("Add value"))),
+      removeCurveValue_(new QPushButton(tr("Remove value"))), color_(new ColorButton),
+      shape_(new QComboBox),
+      flatness_(styleSpinBox(0.0, 1.0, 0.05, 3,
+                             tr("Squash of the cross-section along the scalp normal (0..1; "
+                                "1: a tenth as thick as wide). Not used by Round"))),
+      twist_(styleSpinBox(-kMaxTwistDegrees, kMaxTwistDegrees, 15.0, 1,
+                          tr("Turn of the cross-section from the root to the tip, in degrees"))),
+      curlKind_(new QComboBox),
+      curlAmplitude_(styleSpinBox(0.0, kMaxCurlAmplitude, 0.1, 3,
+                                  tr("Distance of the curled centre line from the stroke, in "
+                                     "units of the diameter D (0..10)"))),
+      curlTurns_(styleSpinBox(-kMaxCurlTurns, kMaxCurlTurns, 0.5, 3,
+                              tr("Waves or turns from the start to the tip; the sign is the "
+                                 "direction"))),
+      curlStart_(styleSpinBox(0.0, 0.99, 0.05, 3,
+                              tr("Where the curl starts: 0 at the root, towards 1 at the tip"))) {
   info_->setWordWrap(true);
   profile_->addItem(tr("Smooth"), static_cast<int>(ProfileShape::Smooth));
   profile_->addItem(tr("Linear"), static_cast<int>(ProfileShape::Linear));
+  profile_->addItem(tr("Curve"), static_cast<int>(ProfileShape::Curve));
+  profile_->setToolTip(tr("Rise and fall of the diameter; Curve: the values below"));
+  for (CrossSectionShape shape :
+       {CrossSectionShape::Round, CrossSectionShape::Ellipse, CrossSectionShape::Triangle,
+        CrossSectionShape::Diamond, CrossSectionShape::Crescent}) {
+    QString name = QString::fromLatin1(crossSectionName(shape));
+    name[0] = name[0].toUpper();
+    shape_->addItem(name, static_cast<int>(shape));
+  }
+  shape_->setToolTip(tr("Cross-section of the tuft"));
+  for (CurlKind kind : {CurlKind::None, CurlKind::Wave, CurlKind::Spiral}) {
+    QString name = QString::fromLatin1(curlName(kind));
+    name[0] = name[0].toUpper();
+    curlKind_->addItem(name, static_cast<int>(kind));
+  }
+  curlKind_->setToolTip(tr("Wave: side to side across the scalp; spiral: around the stroke"));
+  twist_->setSuffix(tr(" deg"));
+
+  curveTable_->setHorizontalHeaderLabels({tr("Position"), tr("Diameter")});
+  curveTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  curveTable_->verticalHeader()->setVisible(false);
+  curveTable_->setSelectionMode(QAbstractItemView::NoSelection);
+  curveTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  curveTable_->setMaximumHeight(160);
+  curveTable_->setToolTip(tr("The profile curve: diameters relative to d at evenly spaced "
+                             "positions along the tuft (0 and 1 are always 0)"));
+  addCurveValue_->setToolTip(tr("One more value, keeping the curve's shape"));
+  removeCurveValue_->setToolTip(tr("One value less, keeping the curve's shape"));
+
   d_->setToolTip(tr("Maximum diameter d (1..100)"));
   p_->setToolTip(tr("Position p of the maximum diameter (1..100; small: near the root)"));
   auto* form = new QFormLayout(this);
@@ -149,7 +233,23 @@ TuftPanel::TuftPanel(QWidget* parent)
   form->addRow(tr("d"), d_);
   form->addRow(tr("p"), p_);
   form->addRow(tr("Profile"), profile_);
+  auto* curveLayout = new QVBoxLayout(curveEditor_);
+  curveLayout->setContentsMargins(0, 0, 0, 0);
+  curveLayout->addWidget(curveTable_);
+  auto* curveButtons = new QHBoxLayout;
+  curveButtons->addWidget(addCurveValue_);
+  curveButtons->addWidget(removeCurveValue_);
+  curveLayout->addLayout(curveButtons);
+  form->addRow(curveEditor_);
   form->addRow(tr("Colour"), color_);
+  form->addRow(tr("Cross-section"), shape_);
+  form->addRow(tr("Flatness"), flatness_);
+  form->addRow(tr("Twist"), twist_);
+  form->addRow(tr("Curl"), curlKind_);
+  form->addRow(tr("Amplitude"), curlAmplitude_);
+  form->addRow(tr("Turns"), curlTurns_);
+  form->addRow(tr("Curl start"), curlStart_);
+
   connect(name_, &QLineEdit::editingFinished, this, [this] {
     if (name_->isModified()) {
       name_->setModified(false);
@@ -160,21 +260,112 @@ TuftPanel::TuftPanel(QWidget* parent)
   connect(p_, &SliderSpin::valueChanged, this, &TuftPanel::pChanged);
   connect(d_, &SliderSpin::editingFinished, this, &TuftPanel::editingFinished);
   connect(p_, &SliderSpin::editingFinished, this, &TuftPanel::editingFinished);
-  connect(profile_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+  // currentIndexChanged rather than activated: setTuft blocks the boxes' signals, so only
+  // the user's (or a test's) choice arrives here.
+  connect(profile_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    updateEnabled();
     emit profileChanged(static_cast<ProfileShape>(profile_->itemData(index).toInt()));
   });
   connect(color_, &ColorButton::colorChosen, this, &TuftPanel::colorChosen);
+  connect(shape_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    updateEnabled();
+    emit shapeChanged(static_cast<CrossSectionShape>(shape_->itemData(index).toInt()));
+  });
+  connect(curlKind_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    updateEnabled();
+    emit curlKindChanged(static_cast<CurlKind>(curlKind_->itemData(index).toInt()));
+  });
+  const auto valueChanged = qOverload<double>(&QDoubleSpinBox::valueChanged);
+  connect(flatness_, valueChanged, this, &TuftPanel::flatnessChanged);
+  connect(twist_, valueChanged, this, &TuftPanel::twistChanged);
+  connect(curlAmplitude_, valueChanged, this, &TuftPanel::curlAmplitudeChanged);
+  connect(curlTurns_, valueChanged, this, &TuftPanel::curlTurnsChanged);
+  connect(curlStart_, valueChanged, this, &TuftPanel::curlStartChanged);
+  for (QDoubleSpinBox* box : {flatness_, twist_, curlAmplitude_, curlTurns_, curlStart_})
+    connect(box, &QDoubleSpinBox::editingFinished, this, &TuftPanel::editingFinished);
+  connect(addCurveValue_, &QPushButton::clicked, this, [this] {
+    if (curve_.empty() || curve_.size() >= kMaxProfileCurveValues) return;
+    emit profileCurveChanged(resampleProfileCurve(curve_, curve_.size() + 1), true);
+  });
+  connect(removeCurveValue_, &QPushButton::clicked, this, [this] {
+    if (curve_.size() <= kMinProfileCurveValues) return;
+    emit profileCurveChanged(resampleProfileCurve(curve_, curve_.size() - 1), true);
+  });
   setTuft(nullptr, false);
+}
+
+QDoubleSpinBox* TuftPanel::profileCurveValueBox(int row) const {
+  if (row < 0 || row >= curveTable_->rowCount()) return nullptr;
+  return qobject_cast<QDoubleSpinBox*>(curveTable_->cellWidget(row, 1));
+}
+
+void TuftPanel::showProfileCurve(const std::vector<double>& values) {
+  curve_ = values;
+  const int rows = static_cast<int>(values.size());
+  if (curveTable_->rowCount() != rows) {
+    curveTable_->setRowCount(rows);
+    for (int row = 0; row < rows; ++row) {
+      const double s = curvePosition(static_cast<std::size_t>(row), values.size());
+      auto* position = new QTableWidgetItem(QString::number(s, 'f', 3));
+      position->setFlags(Qt::ItemIsEnabled);
+      curveTable_->setItem(row, 0, position);
+      QDoubleSpinBox* box =
+          styleSpinBox(kMinProfileCurveValue, 1.0, 0.05, 3, tr("Diameter relative to d"));
+      box->setFrame(false);
+      connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+              [this, row](double value) {
+                if (static_cast<std::size_t>(row) >= curve_.size()) return;
+                std::vector<double> edited = curve_;
+                edited[static_cast<std::size_t>(row)] = value;
+                emit profileCurveChanged(edited, false);
+              });
+      connect(box, &QDoubleSpinBox::editingFinished, this, &TuftPanel::editingFinished);
+      curveTable_->setCellWidget(row, 1, box);
+    }
+  }
+  for (int row = 0; row < rows; ++row) {
+    QDoubleSpinBox* box = profileCurveValueBox(row);
+    const QSignalBlocker block(box);
+    box->setValue(values[static_cast<std::size_t>(row)]);
+  }
+}
+
+void TuftPanel::updateEnabled() {
+  for (QWidget* w : std::initializer_list<QWidget*>{name_, d_, p_, profile_, color_, shape_,
+                                                    flatness_, twist_, curlKind_})
+    w->setEnabled(editable_);
+  const auto profile = static_cast<ProfileShape>(profile_->currentData().toInt());
+  const bool curve = editable_ && profile == ProfileShape::Curve;
+  // p places the maximum of the smooth and linear profiles only.
+  p_->setEnabled(editable_ && !curve);
+  curveTable_->setEnabled(curve);
+  curveEditor_->setVisible(profile == ProfileShape::Curve);
+  const auto count = static_cast<std::size_t>(curveTable_->rowCount());
+  addCurveValue_->setEnabled(curve && count < kMaxProfileCurveValues);
+  removeCurveValue_->setEnabled(curve && count > kMinProfileCurveValues);
+  const auto shape = static_cast<CrossSectionShape>(shape_->currentData().toInt());
+  flatness_->setEnabled(editable_ && shape != CrossSectionShape::Round);
+  const auto kind = static_cast<CurlKind>(curlKind_->currentData().toInt());
+  for (QWidget* w : std::initializer_list<QWidget*>{curlAmplitude_, curlTurns_, curlStart_})
+    w->setEnabled(editable_ && kind != CurlKind::None);
 }
 
 void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
   const QSignalBlocker blockName(name_);
   const QSignalBlocker blockProfile(profile_);
-  for (QWidget* w : std::initializer_list<QWidget*>{name_, d_, p_, profile_, color_})
-    w->setEnabled(tuft && editable);
+  const QSignalBlocker blockShape(shape_);
+  const QSignalBlocker blockCurl(curlKind_);
+  const QSignalBlocker blockFlatness(flatness_);
+  const QSignalBlocker blockTwist(twist_);
+  const QSignalBlocker blockAmplitude(curlAmplitude_);
+  const QSignalBlocker blockTurns(curlTurns_);
+  const QSignalBlocker blockStart(curlStart_);
+  editable_ = tuft && editable;
   if (!tuft) {
     info_->setText(tr("No tuft selected. Click a tuft in the view or the list."));
     name_->clear();
+    showProfileCurve({});
+    updateEnabled();
     return;
   }
   QString text = tr("Tuft %1: %2 control points").arg(tuft->id).arg(tuft->points.size());
@@ -184,8 +375,20 @@ void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
   name_->setModified(false);
   d_->setValue(tuft->d);
   p_->setValue(tuft->p);
-  profile_->setCurrentIndex(tuft->profile == ProfileShape::Linear ? 1 : 0);
+  selectData(profile_, static_cast<int>(tuft->profile));
+  // Kept under the other profiles too (docs/styles.md); a tuft without one gets its
+  // starting curve when Curve is chosen.
+  showProfileCurve(tuft->profileCurve);
   color_->setColor(tuft->color);
+  const TuftStyle& style = tuft->style;
+  selectData(shape_, static_cast<int>(style.shape));
+  flatness_->setValue(style.flatness);
+  twist_->setValue(style.twist);
+  selectData(curlKind_, static_cast<int>(style.curl.kind));
+  curlAmplitude_->setValue(style.curl.amplitude);
+  curlTurns_->setValue(style.curl.turns);
+  curlStart_->setValue(style.curl.start);
+  updateEnabled();
 }
 
 FillPanel::FillPanel(QWidget* parent)

@@ -16,10 +16,12 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QSlider;
 class QSpinBox;
+class QTableWidget;
 
 namespace tuft::modeler {
 
@@ -87,7 +89,20 @@ private:
   ColorButton* color_;
 };
 
-//! The selected tuft: name, d, p, profile, colour.
+//! The profile curve a tuft starts with when the Curve profile is first chosen for it: its
+//! current profile (smooth or linear, at its p) sampled at kStartingProfileCurveValues
+//! evenly spaced values, so that switching changes the shape little.
+std::vector<double> startingProfileCurve(const tuft::Tuft& tuft);
+
+//! How many values startingProfileCurve gives.
+constexpr std::size_t kStartingProfileCurveValues = 5;
+
+//! The smallest profile curve value the editor offers: the format wants values above 0
+//! (a 0 inside the tuft would cut it in two, docs/styles.md).
+constexpr double kMinProfileCurveValue = 0.01;
+
+//! The selected tuft: name, d, p, profile and its curve, colour, and its style
+//! (cross-section, flatness, twist, curl; docs/styles.md).
 class TuftPanel : public QGroupBox {
   Q_OBJECT
 public:
@@ -99,23 +114,67 @@ public:
   QLineEdit* nameEdit() const { return name_; }
   QComboBox* profileBox() const { return profile_; }
   ColorButton* colorButton() const { return color_; }
+  //! The profile curve's values, one row each: column 0 the position s_i, column 1 a spin
+  //! box with the value.
+  QTableWidget* profileCurveTable() const { return curveTable_; }
+  //! The spin box of profile curve value `row` (null when there is no such row).
+  QDoubleSpinBox* profileCurveValueBox(int row) const;
+  QPushButton* addCurveValueButton() const { return addCurveValue_; }
+  QPushButton* removeCurveValueButton() const { return removeCurveValue_; }
+  QComboBox* shapeBox() const { return shape_; }
+  QDoubleSpinBox* flatnessBox() const { return flatness_; }
+  QDoubleSpinBox* twistBox() const { return twist_; }
+  QComboBox* curlKindBox() const { return curlKind_; }
+  QDoubleSpinBox* curlAmplitudeBox() const { return curlAmplitude_; }
+  QDoubleSpinBox* curlTurnsBox() const { return curlTurns_; }
+  QDoubleSpinBox* curlStartBox() const { return curlStart_; }
 
 signals:
   void nameEdited(const QString& name);
   void dChanged(int d);
   void pChanged(int p);
   void profileChanged(tuft::ProfileShape profile);
+  //! A value of the profile curve was edited, or one was added or removed (`resized`).
+  void profileCurveChanged(const std::vector<double>& values, bool resized);
   void colorChosen(const tuft::Color& color);
+  void shapeChanged(tuft::CrossSectionShape shape);
+  void flatnessChanged(double flatness);
+  void twistChanged(double degrees);
+  void curlKindChanged(tuft::CurlKind kind);
+  void curlAmplitudeChanged(double amplitude);
+  void curlTurnsChanged(double turns);
+  void curlStartChanged(double start);
   //! One edit ended (slider released, spin box left): the next change is a new undo step.
   void editingFinished();
 
 private:
+  //! Shows `values` in the curve table, rebuilding its rows only when their number changes
+  //! (so that the spin box being edited keeps the focus).
+  void showProfileCurve(const std::vector<double>& values);
+  //! Enables the controls that apply to the shown profile, shape and curl.
+  void updateEnabled();
+
   QLabel* info_;
   QLineEdit* name_;
   SliderSpin* d_;
   SliderSpin* p_;
   QComboBox* profile_;
+  QWidget* curveEditor_; // the table and its buttons, shown for the Curve profile
+  QTableWidget* curveTable_;
+  QPushButton* addCurveValue_;
+  QPushButton* removeCurveValue_;
   ColorButton* color_;
+  QComboBox* shape_;
+  QDoubleSpinBox* flatness_;
+  QDoubleSpinBox* twist_;
+  QComboBox* curlKind_;
+  QDoubleSpinBox* curlAmplitude_;
+  QDoubleSpinBox* curlTurns_;
+  QDoubleSpinBox* curlStart_;
+  //! The shown tuft's profile curve, exactly: the boxes round to their decimals, and an edit
+  //! of one value must not round the others.
+  std::vector<double> curve_;
+  bool editable_ = false;
 };
 
 //! The fill generator: start and end tuft, densities, random placement, bake.

@@ -74,6 +74,21 @@ tuft_add_cli_test(NAME cli.tiny.render.options DISPLAY
   ARGS render ${tiny} -o ${out}/tiny-options.png --size 90x60 --view top --no-head --style wireframe
   EXPECT_STDOUT "^wrote .*tiny-options\\.png \\(90x60, top\\)\n$"
   EXPECT_FILE ${out}/tiny-options.png)
+# The toon style (cel shading and outlines): accepted, listed in the help, and really another
+# picture: the toon back view of the small project does not pass for its shaded baseline.
+tuft_add_cli_test(NAME cli.tiny.render.toon DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-toon.png --size 90x60 --view back --style toon
+  EXPECT_STDOUT "^wrote .*tiny-toon\\.png \\(90x60, back\\)\n$"
+  EXPECT_FILE ${out}/tiny-toon.png)
+tuft_add_cli_test(NAME cli.tiny.render.toon-no-head DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-toon-hair.png --size 90x60 --no-head --style toon
+  EXPECT_STDOUT "^wrote .*tiny-toon-hair\\.png \\(90x60, three-quarter\\)\n$"
+  EXPECT_FILE ${out}/tiny-toon-hair.png)
+tuft_add_cli_test(NAME cli.render.help-lists-toon ARGS render --help
+  EXPECT_STDOUT "--style TEXT:{shaded,flat,wireframe,toon}=shaded\n +hair drawing style.*toon")
+tuft_add_cli_test(NAME cli.render.bad-style ARGS render ${tiny} -o ${out}/bad-style.png --style cel
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --style: cel not in {shaded,flat,wireframe,toon}"
+  NO_FILE ${out}/bad-style.png)
 
 # --- The command line itself ---------------------------------------------------------------
 tuft_add_cli_test(NAME cli.version ARGS --version EXPECT_STDOUT "^tuft ${PROJECT_VERSION}\n$")
@@ -166,6 +181,11 @@ if(EXISTS ${tiny_baseline})
     EXPECT_EXIT 3
     EXPECT_STDERR "^tuft: .*tiny-small\\.png and baseline .*tiny-back\\.png differ in size \\(picture 200x100, baseline 400x400\\)\n$"
     EXPECT_FILE ${out}/tiny-small.png)
+  tuft_add_cli_test(NAME cli.baseline.toon-is-not-shaded DISPLAY
+    ARGS render ${tiny} -o ${out}/tiny-back-toon.png --size 400x400 --view back --style toon --baseline ${tiny_baseline}
+    EXPECT_EXIT 3
+    EXPECT_STDERR "^tuft: .*tiny-back-toon\\.png differs from baseline .*tiny-back\\.png: error [0-9.e+]+ > threshold 0\\.15 \\(picture 400x400, baseline 400x400\\)\n$"
+    EXPECT_FILE ${out}/tiny-back-toon.png)
 endif()
 
 # --- Game formats, triangle budgets and the head (docs/interop.md) ---------------------------

@@ -17,7 +17,7 @@ set(TUFT_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz.run.<target> test whe
 # A set number of runs from a set random seed and a fresh corpus folder makes fuzz.run.<target>
 # the same test in every `make test`: it passes or fails on every machine alike. The preset
 # "fuzz" (`make fuzz`) sets it to 0 and fuzzes for TUFT_FUZZ_SECONDS, keeping what it learns.
-set(TUFT_FUZZ_RUNS 1500 CACHE STRING "Runs of each fuzz.run.<target> test (0: run for TUFT_FUZZ_SECONDS)")
+set(TUFT_FUZZ_RUNS 10000 CACHE STRING "Runs of each fuzz.run.<target> test (0: run for TUFT_FUZZ_SECONDS)")
 
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(hostile_projects ${TUFT_TEST_SOURCE_DIR}/hostile/projects)

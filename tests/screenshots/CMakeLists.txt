@@ -23,6 +23,15 @@ if(EXISTS ${samples}/anime-bob.tuft.json)
   endforeach()
 endif()
 
+# The cel-shaded look (--style toon): flat colour bands and dark outlines of a fixed width in
+# pixels around the hair and the head, as in the modeler's toon view.
+if(EXISTS ${samples}/anime-bob.tuft.json)
+  foreach(view three-quarter back)
+    tuft_add_screenshot_test(NAME anime-bob-toon-${view} PROJECT ${samples}/anime-bob.tuft.json
+      VIEW ${view} STYLE toon)
+  endforeach()
+endif()
+
 # A hairstyle made mostly by fills (around, crown and neck tufts generated from 6 tufts).
 if(EXISTS ${samples}/anime-fill.tuft.json)
   foreach(view back three-quarter)

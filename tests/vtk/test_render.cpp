@@ -259,7 +259,7 @@ TEST(RenderOptionsCheck, UnknownViewStyleOrSizeIsInvalidInput) {
   options.view = "sideways";
   EXPECT_THROW(tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), options), tuft::InvalidInput);
   options = {};
-  options.style = "toon";
+  options.style = "watercolour"; // not one of renderStyles()
   EXPECT_THROW(tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), options), tuft::InvalidInput);
   options = {};
   options.width = 0;

@@ -255,6 +255,18 @@ private:
     throw InvalidInput(path_ + ": " + reason);
   }
 
+  // vtkPLYReader reads the header and ASCII data a line at a time with fgets into a buffer
+  // of 4096 characters and splits it with C string functions: a longer line is read as
+  // two, and a NUL ends a line early, so that it finds fewer words than it indexes (a SEGV in
+  // its number parsing). Such lines are refused rather than read differently here.
+  void checkTextLine(const std::string& line, const char* part) const {
+    if (line.size() >= 4000)
+      fail("a PLY " + std::string(part) + " line is longer than 4000 characters");
+    for (char c : line)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+        fail("control character in the PLY " + std::string(part));
+  }
+
   std::size_t indexOf(const Element& e) const {
     return static_cast<std::size_t>(&e - elements_.data());
   }
@@ -284,6 +296,7 @@ private:
       const std::size_t end = data_.find('\n', lineStart);
       if (end == std::string::npos || lineNumber > 10000) fail("the PLY header has no end_header");
       std::string line = data_.substr(lineStart, end - lineStart);
+      checkTextLine(line, "header");
       lineStart = end + 1;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       std::istringstream words(line);
@@ -332,6 +345,14 @@ private:
       }
     }
     pos_ = lineStart;
+    if (ascii_) {
+      for (std::size_t start = pos_; start < data_.size();) {
+        std::size_t end = data_.find('\n', start);
+        if (end == std::string::npos) end = data_.size();
+        checkTextLine(data_.substr(start, end - start), "data");
+        start = end + 1;
+      }
+    }
     for (const Element& e : elements_) {
       if (e.name == "vertex") vertexCount_ = e.count;
       // Every instance takes at least a byte per property (binary) or two characters
@@ -352,7 +373,7 @@ private:
       const std::string token = data_.substr(start, pos_ - start);
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0')
+      if (end != token.c_str() + token.size())
         fail("PLY " + e.name + " " + std::to_string(i) + ": \"" + token + "\" is not a number");
       return v;
     }

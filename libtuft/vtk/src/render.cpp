@@ -3,6 +3,7 @@
 #include "tuft/error.h"
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/polydata.h"
+#include "tuft/vtk/toon.h"
 #include "tuft/vtk/writers.h"
 
 #include <vtkActor.h>
@@ -14,6 +15,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -79,8 +81,9 @@ void checkOptions(const RenderOptions& options) {
   }
   const std::vector<std::string> styles = renderStyles();
   if (std::find(styles.begin(), styles.end(), options.style) == styles.end()) {
-    throw InvalidInput("render style \"" + options.style +
-                       "\" is unknown; use shaded, flat or wireframe");
+    std::string names;
+    for (const std::string& s : styles) names += (names.empty() ? "" : ", ") + s;
+    throw InvalidInput("render style \"" + options.style + "\" is unknown; use one of " + names);
   }
   viewDirection(options.view);
 }
@@ -114,7 +117,7 @@ std::vector<std::string> renderViews() {
 }
 
 std::vector<std::string> renderStyles() {
-  return {"shaded", "flat", "wireframe"};
+  return {"shaded", "flat", "wireframe", "toon"};
 }
 
 namespace {
@@ -163,6 +166,8 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
   std::array<double, 6> bounds{inf, -inf, inf, -inf, inf, -inf};
 
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  const bool toon = options.style == "toon";
+  const ToonOptions toonOptions;
 
   if (options.showHead && !head.triangles.empty()) {
     // headToPolyData carries smooth point normals, so the scalp shades without facets.
@@ -177,12 +182,25 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
     actor->GetProperty()->SetDiffuse(0.9);
     actor->GetProperty()->SetSpecular(0.05);
     renderer->AddActor(actor);
+    if (toon) {
+      applyToonShading(actor, toonOptions);
+      renderer->AddActor(makeOutlineActor(headData, options.width, options.height, toonOptions));
+    }
     extendBounds(bounds, headData->GetBounds());
   }
 
   if (hair && hair->GetNumberOfCells() > 0) {
+    vtkSmartPointer<vtkPolyData> drawnHair = hair;
+    if (toon && !hair->GetPointData()->GetNormals()) {
+      // The outline is pushed out along point normals; unsplit ones keep the shell closed.
+      auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+      normals->SetInputData(hair);
+      normals->SplittingOff();
+      normals->Update();
+      drawnHair = normals->GetOutput();
+    }
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(hair);
+    mapper->SetInputData(drawnHair);
     vtkDataArray* colors = hair->GetPointData()->GetArray(arrays::kColors);
     if (colors && colors->GetDataType() == VTK_UNSIGNED_CHAR &&
         colors->GetNumberOfComponents() == 3) {
@@ -204,6 +222,10 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
     if (options.style == "flat") property->SetInterpolationToFlat();
     if (options.style == "wireframe") property->SetRepresentationToWireframe();
     renderer->AddActor(actor);
+    if (toon) {
+      applyToonShading(actor, toonOptions);
+      renderer->AddActor(makeOutlineActor(drawnHair, options.width, options.height, toonOptions));
+    }
     extendBounds(bounds, hair->GetBounds());
   }
 

@@ -38,7 +38,9 @@ struct RenderOptions {
 std::vector<std::string> renderViews();
 
 //! The hair drawing styles: "shaded" (smooth, from the sweep's normals), "flat" (one
-//! shade per triangle), "wireframe" (the triangle edges).
+//! shade per triangle), "wireframe" (the triangle edges), "toon" (hair and head in flat
+//! colour bands with dark outlines of a fixed width in pixels, the modeler's cel-shaded look:
+//! toon.h).
 std::vector<std::string> renderStyles();
 
 //! Whether an X display can be opened ($DISPLAY set and XOpenDisplay succeeding). When not,
@@ -48,9 +50,10 @@ bool displayAvailable(std::string* why = nullptr);
 //! Renders `head` (in a light skin colour, when options.showHead) and `hair` (may be null or
 //! empty) offscreen and returns the picture (RGB, unsigned char). The hair is one actor; its
 //! point array "Colors" (3 x unsigned char, see tuftColors) gives the per-tuft colours, else
-//! one default hair colour is used. Camera, lights and background are fixed for each view so
-//! that the same scene gives the same picture. Throws InvalidInput for unknown options or
-//! nothing to show, IoError when no display is available (see displayAvailable).
+//! one default hair colour is used. For the style "toon", hair without point normals gets
+//! them computed (the outline is pushed out along them). Camera, lights and background are
+//! fixed for each view so that the same scene gives the same picture. Throws InvalidInput for
+//! unknown options or nothing to show, IoError when no display is available (see displayAvailable).
 vtkSmartPointer<vtkImageData> renderScene(const tuft::HeadMesh& head, vtkPolyData* hair,
                                           const RenderOptions& options);
 

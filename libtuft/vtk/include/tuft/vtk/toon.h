@@ -1,14 +1,14 @@
 #pragma once
 //! \file toon.h
-//! The cel-shaded ("toon") look of the modeler's preview, as reusable VTK code: the lit colour
-//! of a surface is replaced by a few flat bands chosen by N.L, and a dark outline is drawn as a
-//! back-face shell pushed out along the normals by a constant width in screen space (the
-//! "inverted hull" technique of real-time anime rendering). Both are GLSL replacements on
-//! VTK's own polydata shaders, so they cost nothing per frame on the CPU and follow every
-//! camera move; the geometry is never copied or filtered.
+//! The cel-shaded ("toon") look of the modeler's preview and of `tuft render --style toon`:
+//! the lit colour of a surface is replaced by a few flat bands chosen by N.L, and a dark
+//! outline is drawn as a back-face shell pushed out along the normals by a constant width in screen
+//! space (the "inverted hull" technique of real-time anime rendering). Both are GLSL replacements
+//! on VTK's own polydata shaders, so they cost nothing per frame on the CPU and follow every camera
+//! move; the geometry is never copied or filtered.
 //!
-//! Depends on VTK's OpenGL2 rendering only (no Qt), so an offscreen renderer such as
-//! `tuft render --style toon` can use it as it is.
+//! Depends on VTK's OpenGL2 rendering only (no Qt): the modeler's view and the offscreen
+//! renderScene (style "toon", render.h) draw it the same way.
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>
@@ -16,7 +16,7 @@
 
 #include <array>
 
-namespace tuft::modeler {
+namespace tuft::vtk {
 
 //! How the toon look is drawn.
 struct ToonOptions {
@@ -54,4 +54,4 @@ vtkSmartPointer<vtkActor> makeOutlineActor(vtkPolyData* surface, int width, int 
 //! Keeps an outline's width constant in pixels when the picture's size changes.
 void setOutlineViewport(vtkActor* outline, int width, int height, const ToonOptions& options = {});
 
-} // namespace tuft::modeler
+} // namespace tuft::vtk

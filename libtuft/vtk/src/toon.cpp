@@ -1,4 +1,4 @@
-#include "toon.h"
+#include "tuft/vtk/toon.h"
 
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-namespace tuft::modeler {
+namespace tuft::vtk {
 
 namespace {
 
@@ -118,4 +118,4 @@ void setOutlineViewport(vtkActor* outline, int width, int height, const ToonOpti
   uniforms->SetUniform2f("toonOutlineScale", scale);
 }
 
-} // namespace tuft::modeler
+} // namespace tuft::vtk
