@@ -38,6 +38,7 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 
+#include <QProcess>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkCamera.h>
@@ -180,6 +181,12 @@ int treeChildren(QTreeWidget* tree, int kindFill, std::int32_t fillId) {
 class ModelerTest : public QObject {
   Q_OBJECT
 
+public:
+  //! The modeler that recoveryAfterKill kills (this program run with --recovery-victim): it
+  //! draws two tufts with autosave on, waits until the autosave timer has written them,
+  //! saves what it has to `expected`, prints "ready" and runs until it is killed.
+  int runRecoveryVictim(const QString& folder, const QString& expected);
+
 private:
   //! A shown main window on an empty project (the builtin head), front view.
   std::unique_ptr<MainWindow> makeWindow(const MainWindowOptions& options = quietOptions());
@@ -215,6 +222,7 @@ private slots:
   void importHeadFile();
   void exportEveryFormat();
   void recoveryAfterCrash();
+  void recoveryAfterKill();
   void styleFieldsThroughPanel();
   void styleSpinBoxDragIsOneUndoStep();
   void styleEditRegeneratesFill();
@@ -961,6 +969,65 @@ void ModelerTest::recoveryAfterCrash() {
   QVERIFY(!QFileInfo::exists(recoveryPath));
 }
 
+int ModelerTest::runRecoveryVictim(const QString& folder, const QString& expected) {
+  MainWindowOptions options = quietOptions(folder);
+  auto window = makeWindow(options);
+  if (drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {40, 0}}) == 0 ||
+      drawTuft(*window, {-0.4, -0.4, 0.8}, {{-20, -40}, {-40, 0}}) == 0)
+    return 3;
+  // No writeRecovery() here: the file has to come from the modeler's own timers.
+  const QString recovery = window->recovery()->path();
+  QElapsedTimer clock;
+  clock.start();
+  while (!QFileInfo::exists(recovery) && clock.elapsed() < 60000) QTest::qWait(50);
+  if (!QFileInfo::exists(recovery)) return 4;
+  try {
+    saveProject(window->document()->project(), expected.toStdString());
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 5;
+  }
+  std::printf("ready\n");
+  std::fflush(stdout);
+  return QApplication::exec();
+}
+
+void ModelerTest::recoveryAfterKill() {
+  // A real modeler process, killed (SIGKILL: no clean-up of any kind) after its autosave.
+  const QString folder = temp_.filePath("recovery-kill");
+  const QString expected = temp_.filePath("victim-expected.tuft.json");
+  QProcess victim;
+  victim.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  victim.start(QCoreApplication::applicationFilePath(), {"--recovery-victim", folder, expected});
+  QVERIFY(victim.waitForStarted());
+  QByteArray out;
+  QElapsedTimer clock;
+  clock.start();
+  while (!out.contains("ready") && victim.state() == QProcess::Running &&
+         clock.elapsed() < 120000) {
+    victim.waitForReadyRead(500);
+    out += victim.readAllStandardOutput();
+  }
+  QVERIFY2(out.contains("ready"), qPrintable("the victim did not get ready, exit code " +
+                                             QString::number(victim.exitCode())));
+  victim.kill();
+  QVERIFY(victim.waitForFinished());
+  QCOMPARE(victim.exitStatus(), QProcess::CrashExit);
+
+  // The next start finds the file of the dead modeler and recovers exactly its work.
+  const Project wanted = loadProject(expected.toStdString());
+  QCOMPARE(wanted.tufts.size(), std::size_t(2));
+  auto next = makeWindow(quietOptions(folder));
+  QCOMPARE(next->recovery()->orphans().size(), std::size_t(1));
+  next->offerRecovery();
+  const Project& got = next->document()->project();
+  QVERIFY(got.tufts == wanted.tufts);
+  QVERIFY(got.fills == wanted.fills);
+  QVERIFY(got.settings == wanted.settings);
+  QVERIFY(next->isWindowModified());
+  QVERIFY(next->recovery()->orphans().empty());
+}
+
 void ModelerTest::styleFieldsThroughPanel() {
   auto window = makeWindow();
   const std::int32_t id = drawTuft(*window, {0.3, -0.5, 0.8}, {{20, -40}, {50, 10}});
@@ -1339,6 +1406,8 @@ int main(int argc, char* argv[]) {
   QApplication::setApplicationName("tuft-modeler-tests");
   QTest::setMainSourcePath(__FILE__);
   ModelerTest test;
+  if (argc == 4 && QString(argv[1]) == "--recovery-victim")
+    return test.runRecoveryVictim(argv[2], argv[3]);
   return QTest::qExec(&test, argc, argv);
 }
 
