@@ -290,6 +290,8 @@ private:
   }
 
   void readHeader() {
+    if (data_.compare(0, 4, "ply\n") != 0 && data_.compare(0, 5, "ply\r\n") != 0)
+      fail("not a PLY file (bad header)");
     std::size_t lineStart = 0;
     int lineNumber = 0;
     for (;;) {
@@ -342,6 +344,11 @@ private:
         }
         words >> p.name;
         elements_.back().properties.push_back(p);
+      } else if (word != "comment" && word != "obj_info") {
+        // vtkPLYReader's header parser leaks what it read so far on a line it does not know,
+        // and reads the first word of an empty one (there is none).
+        fail(word.empty() ? "empty line in the PLY header"
+                          : "unknown PLY header line \"" + line.substr(0, 80) + "\"");
       }
     }
     pos_ = lineStart;
@@ -613,16 +620,25 @@ void checkVtpSizes(const std::string& path) {
     appendedBase64 =
         xmlAttribute(data.substr(appended, tagEnd - appended + 1), "encoding").value_or("raw") ==
         "base64";
-    binaryStart = data.find('_', tagEnd);
-    if (binaryStart != std::string::npos) ++binaryStart;
+    // As vtkXMLDataParser::FindAppendedDataPosition: the data start after the first character
+    // that is not white space after the tag, which should be '_' but is skipped whatever it is.
+    binaryStart = tagEnd + 1;
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    while (binaryStart < data.size() && space(data[binaryStart])) ++binaryStart;
+    ++binaryStart;
+    if (binaryStart > data.size()) binaryStart = std::string::npos;
   }
-  // Each start tag of `element`, with where its content begins.
+  // Each start tag of `element` (every start tag when it is empty), with where its content
+  // begins.
   const auto tags = [&](const std::string& element) {
     std::vector<std::pair<std::string, std::size_t>> found;
     const std::string open = "<" + element;
     for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
       const std::size_t next = at + open.size();
-      if (next < xml.size() && !std::isspace(static_cast<unsigned char>(xml[next])) &&
+      if (next >= xml.size()) break;
+      if (element.empty() && (xml[next] == '/' || xml[next] == '?' || xml[next] == '!'))
+        continue; // an end tag, a declaration or a comment
+      if (!element.empty() && !std::isspace(static_cast<unsigned char>(xml[next])) &&
           xml[next] != '>' && xml[next] != '/')
         continue; // another element whose name starts the same
       const std::size_t end = xml.find('>', at);
@@ -631,7 +647,10 @@ void checkVtpSizes(const std::string& path) {
     }
     return found;
   };
-  for (const auto& [tag, content] : tags("Piece")) {
+  // Every element, not only those named Piece and DataArray: the reader takes the first child
+  // of <Points> (and of <Polys>, ...) as the array whatever its name.
+  const std::vector<std::pair<std::string, std::size_t>> elements = tags("");
+  for (const auto& [tag, content] : elements) {
     (void)content;
     for (const char* count :
          {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) {
@@ -651,7 +670,7 @@ void checkVtpSizes(const std::string& path) {
   const std::size_t word =
       xmlAttribute(fileTag, "header_type").value_or("UInt32") == "UInt64" ? 8 : 4;
   const bool bigEndian = xmlAttribute(fileTag, "byte_order").value_or("") == "BigEndian";
-  for (const auto& [tag, content] : tags("DataArray")) {
+  for (const auto& [tag, content] : elements) {
     const std::string format = xmlAttribute(tag, "format").value_or("ascii");
     std::string header; // the first three words: blocks, block size, last block size
     if (format == "binary") {
@@ -762,9 +781,10 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
   {
     MessageCapture capture;
     if (format == "PLY") {
+      // Our check first: vtkPLYReader's own reading of the header is not safe on any bytes.
+      PlyCheck(path).run();
       if (!vtkPLYReader::CanReadFile(path.c_str()))
         throw InvalidInput(path + ": not a PLY file (bad header)");
-      PlyCheck(path).run();
     }
     if (format == "STL") checkStlSize(path);
     if (format == "OBJ") checkObj(path);
