@@ -9,10 +9,18 @@ out=$root/docs/images
 mkdir -p "$out"
 run=()
 [[ -n "${DISPLAY:-}" ]] || run=(xvfb-run -a -s "-screen 0 1280x1024x24")
-render() { "${run[@]}" "$tuft" render "$root/data/samples/$1.tuft.json" -o "$out/$2.png" --size 480x480 --view "$3"; }
+render() {
+  "${run[@]}" "$tuft" render "$root/data/samples/$1.tuft.json" -o "$out/$2.png" --size 480x480 \
+    --view "$3" "${@:4}"
+}
 render anime-bob anime-bob-three-quarter three-quarter
 render anime-bob anime-bob-back back
 render anime-fill anime-fill-three-quarter three-quarter
+render anime-bob anime-bob-toon three-quarter --style toon
+render styles-hairstyle styles-hairstyle three-quarter
+render styles-shapes styles-shapes back
+render styles-twists styles-twists back
+render styles-curls styles-curls right
 render fig9 fig9-back back
 render fig10-base fig10-base back
 for v in a b c d e f g h; do render fig11$v fig11$v back; done
