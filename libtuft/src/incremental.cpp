@@ -3,7 +3,11 @@
 #include "tuft/error.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -34,35 +38,80 @@ void checkRanges(const HairMesh& mesh) {
                        std::to_string(mesh.triangleCount()));
 }
 
-// Replaces v[first, first + oldCount) by source[0, newCount), moving the tail once.
-template <class T>
-void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
-                  const std::vector<T>& source) {
-  const std::size_t newCount = source.size();
-  // Growing past the capacity: an eighth more room than needed, so that the next edits that
-  // add vertices fit, instead of the vector's doubling (a hairstyle's arrays are large).
-  if (newCount > oldCount && v.size() + (newCount - oldCount) > v.capacity())
-    v.reserve(v.size() + (newCount - oldCount) + v.size() / 8);
-  const auto at = v.begin() + std::ptrdiff_t(first);
-  if (newCount > oldCount)
-    v.insert(at + std::ptrdiff_t(oldCount), newCount - oldCount, T{});
-  else
-    v.erase(at + std::ptrdiff_t(newCount), at + std::ptrdiff_t(oldCount));
-  std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
+// dst[i] = src[i] + shift for i < n, where the two ranges may overlap (a tail of one array
+// moving by a few elements): from the end when dst lies after src, from the start
+// otherwise, so that every element is read before it is overwritten. One pass instead of a
+// memmove followed by a second pass that adds the shift (both are bound by the memory
+// bandwidth over half of the hairstyle's triangles); four at a time where SSE2 is there (the
+// compiler's default optimisation level leaves the loop scalar).
+void moveAdding(const std::uint32_t* src, std::uint32_t* dst, std::size_t n, std::uint32_t shift) {
+  if (dst > src) {
+    std::size_t i = n;
+#if defined(__SSE2__)
+    const __m128i add = _mm_set1_epi32(static_cast<int>(shift));
+    for (; i >= 4; i -= 4) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i - 4));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i - 4), _mm_add_epi32(v, add));
+    }
+#endif
+    while (i > 0) {
+      --i;
+      dst[i] = src[i] + shift;
+    }
+  } else {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    const __m128i add = _mm_set1_epi32(static_cast<int>(shift));
+    for (; i + 4 <= n; i += 4) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), _mm_add_epi32(v, add));
+    }
+#endif
+    for (; i < n; ++i) dst[i] = src[i] + shift;
+  }
 }
 
-// v[i] += shift for i < n, four at a time where SSE2 is there (the compiler's default
-// optimisation level leaves the loop scalar; it runs over every triangle after the edit).
-void addToAll(std::uint32_t* v, std::size_t n, std::uint32_t shift) {
-  std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i add = _mm_set1_epi32(static_cast<int>(shift));
-  for (; i + 4 <= n; i += 4) {
-    auto* p = reinterpret_cast<__m128i*>(v + i);
-    _mm_storeu_si128(p, _mm_add_epi32(_mm_loadu_si128(p), add));
+// Moves the n elements at src to dst (the ranges may overlap), adding `shift` to each where
+// T is a vertex index.
+template <class T> void moveTail(const T* src, T* dst, std::size_t n, T shift) {
+  if constexpr (std::is_same_v<T, std::uint32_t>) {
+    if (shift != 0) {
+      moveAdding(src, dst, n, shift);
+      return;
+    }
   }
-#endif
-  for (; i < n; ++i) v[i] += shift;
+  (void)shift;
+  if (n > 0 && dst != src)
+    std::memmove(static_cast<void*>(dst), static_cast<const void*>(src), n * sizeof(T));
+}
+
+// Replaces v[first, first + oldCount) by source[0, newCount): the tail after the old range
+// moves once, straight to its new place (adding `shift` to each element on the way, for the
+// triangles' vertex indices), and the new elements are copied in. The vector grows or
+// shrinks at its end by the difference only, so nothing is value-initialised but the few
+// elements at the end that the moved tail then covers.
+template <class T>
+void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
+                  const std::vector<T>& source, T shift = T{}) {
+  static_assert(std::is_trivially_copyable_v<T>, "the tail is moved with memmove");
+  const std::size_t newCount = source.size();
+  const std::size_t tailBegin = first + oldCount;
+  const std::size_t tail = v.size() - tailBegin;
+  if (newCount > oldCount) {
+    const std::size_t grow = newCount - oldCount;
+    // Growing past the capacity: an eighth more room than needed, so that the next edits that
+    // add vertices fit, instead of the vector's doubling (a hairstyle's arrays are large).
+    if (v.size() + grow > v.capacity()) v.reserve(v.size() + grow + v.size() / 8);
+    v.resize(v.size() + grow);
+    moveTail(v.data() + tailBegin, v.data() + tailBegin + grow, tail, shift);
+  } else if (newCount < oldCount) {
+    const std::size_t shrink = oldCount - newCount;
+    moveTail(v.data() + tailBegin, v.data() + tailBegin - shrink, tail, shift);
+    v.resize(v.size() - shrink);
+  } else {
+    moveTail(v.data() + tailBegin, v.data() + tailBegin, tail, shift);
+  }
+  std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
 }
 
 // Copies source over v[first, first + source.size()).
@@ -112,15 +161,14 @@ ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec
     replaceRange(mesh.radius, firstVertex, range.vertexCount, scratch.radius);
     replaceRange(mesh.arcFraction, firstVertex, range.vertexCount, scratch.arcFraction);
     replaceRange(mesh.vertexTuft, firstVertex, range.vertexCount, scratch.vertexTuft);
-    replaceRange(mesh.triangles, 3 * std::size_t(firstTriangle),
-                 3 * std::size_t(range.triangleCount), scratch.triangles);
-    replaceRange(mesh.triangleTuft, firstTriangle, range.triangleCount, scratch.triangleTuft);
     // The later tufts moved by the difference in vertices (unsigned arithmetic wraps, so
-    // adding the difference works for a tuft that shrank as well).
+    // adding the difference works for a tuft that shrank as well); their triangles' indices
+    // are shifted as they move.
     const std::uint32_t vertexShift = vertices - range.vertexCount;
     const std::uint32_t triangleShift = triangles - range.triangleCount;
-    const std::size_t later = 3 * (std::size_t(firstTriangle) + triangles);
-    addToAll(mesh.triangles.data() + later, mesh.triangles.size() - later, vertexShift);
+    replaceRange(mesh.triangles, 3 * std::size_t(firstTriangle),
+                 3 * std::size_t(range.triangleCount), scratch.triangles, vertexShift);
+    replaceRange(mesh.triangleTuft, firstTriangle, range.triangleCount, scratch.triangleTuft);
     for (std::size_t i = index + 1; i < mesh.tufts.size(); ++i) {
       mesh.tufts[i].firstVertex += vertexShift;
       mesh.tufts[i].firstTriangle += triangleShift;

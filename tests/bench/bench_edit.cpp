@@ -10,8 +10,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <glm/geometric.hpp>
-
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellPicker.h>
@@ -21,61 +19,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
 
-#include <cmath>
-#include <memory>
-
 namespace tuft::bench {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-Vec3 direction(double thetaDegrees, double phiDegrees) {
-  const double theta = thetaDegrees * kPi / 180, phi = phiDegrees * kPi / 180;
-  return {std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi)};
-}
-
-// --- a full-head fill -----------------------------------------------------------------------
-
-// One tuft at the back of the head, filled once around the whole head (start = end) with
-// crown and neck columns: the project of the "full-head fill" figures.
-struct FillCase {
-  std::unique_ptr<HeadSurface> surface;
-  Project project;
-};
-
-const FillCase& fullHeadFill() {
-  static const FillCase c = [] {
-    FillCase f;
-    const HeadMesh& head = benchHead();
-    f.surface = std::make_unique<HeadSurface>(head);
-    const Vec3 h = head.center;
-    Tuft base;
-    base.id = 1;
-    base.name = "back";
-    const double theta = 90, phi = 20; // the back of the head (+Y), a little above H
-    const auto hit = f.surface->scalpPoint(direction(theta, phi));
-    const double r = hit ? glm::length(hit->point - h) : 9.0;
-    base.points = {h + r * direction(theta, phi), h + (r + 1.0) * direction(theta, phi - 18),
-                   h + (r + 1.3) * direction(theta + 3, phi - 36),
-                   h + (r + 1.5) * direction(theta + 6, phi - 54)};
-    base.points.push_back(base.points.back() + Vec3(0, 2.0, -1.5)); // the flick
-    base.d = 50;
-    base.p = 40;
-    Fill fill;
-    fill.id = 1;
-    fill.start = fill.end = 1;
-    fill.mW = 100;
-    fill.mU = 90;
-    fill.mD = 90;
-    f.project.name = "full-head fill";
-    f.project.tufts = {base};
-    f.project.fills = {fill};
-    // k (eq. 3) chosen so that the fill makes about a thousand tufts on the mannequin.
-    f.project.settings.k = 2.05;
-    return f;
-  }();
-  return c;
-}
 
 void fillCounters(benchmark::State& state, const FillResult& r) {
   state.counters["around"] = double(r.around.size());

@@ -42,6 +42,10 @@ double unitHash(std::size_t i, std::uint32_t c) {
   return x / 4294967296.0;
 }
 
+Vec3 directionDegrees(double thetaDegrees, double phiDegrees) {
+  return direction(thetaDegrees * kDegree, phiDegrees * kDegree);
+}
+
 HeadMesh icosphere(int subdivisions, double radius) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> unit = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
@@ -174,6 +178,41 @@ void adviseHugePages(void* data, std::size_t bytes) {
 #else
   (void)data, (void)bytes;
 #endif
+}
+
+const FillCase& fullHeadFill() {
+  static const FillCase c = [] {
+    FillCase f;
+    const HeadMesh& head = benchHead();
+    f.surface = std::make_unique<HeadSurface>(head);
+    const Vec3 h = head.center;
+    Tuft base;
+    base.id = 1;
+    base.name = "back";
+    const double theta = 90, phi = 20; // the back of the head (+Y), a little above H
+    const auto hit = f.surface->scalpPoint(directionDegrees(theta, phi));
+    const double r = hit ? glm::length(hit->point - h) : 9.0;
+    base.points = {h + r * directionDegrees(theta, phi),
+                   h + (r + 1.0) * directionDegrees(theta, phi - 18),
+                   h + (r + 1.3) * directionDegrees(theta + 3, phi - 36),
+                   h + (r + 1.5) * directionDegrees(theta + 6, phi - 54)};
+    base.points.push_back(base.points.back() + Vec3(0, 2.0, -1.5)); // the flick
+    base.d = 50;
+    base.p = 40;
+    Fill fill;
+    fill.id = 1;
+    fill.start = fill.end = 1;
+    fill.mW = 100;
+    fill.mU = 90;
+    fill.mD = 90;
+    f.project.name = "full-head fill";
+    f.project.tufts = {base};
+    f.project.fills = {fill};
+    // k (eq. 3) chosen so that the fill makes about a thousand tufts on the mannequin.
+    f.project.settings.k = 2.05;
+    return f;
+  }();
+  return c;
 }
 
 std::size_t heapBytes() {

@@ -4,12 +4,14 @@
 //! a counter of the bytes the program holds on the heap (for peak-memory figures).
 
 #include "tuft/head.h"
+#include "tuft/project.h"
 #include "tuft/sweep.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,16 @@ SweepOptions sweepOptions(int threads = 1);
 //! The builtin head "mannequin" when it can be loaded; otherwise a 9 cm icosphere of 20480
 //! triangles, so that the benchmarks still run. `source` receives which one it is.
 const HeadMesh& benchHead(std::string* source = nullptr);
+
+//! One tuft at the back of the builtin head, filled once around the whole head (start = end)
+//! with crown and neck columns (m_W = 100, m_U = m_D = 90, k = 2.05): about a thousand tufts
+//! on the mannequin, the project of the "full-head fill" figures and of the render
+//! benchmarks. `surface` is the head the fill is generated on.
+struct FillCase {
+  std::unique_ptr<HeadSurface> surface;
+  Project project;
+};
+const FillCase& fullHeadFill();
 
 //! `head` with every triangle split into four (midpoints of the edges, not moved): four times
 //! the triangles on the same surface.

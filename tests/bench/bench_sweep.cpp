@@ -12,8 +12,6 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
-#include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -21,11 +19,11 @@
 #include <vtkSplineFilter.h>
 #include <vtkTriangleFilter.h>
 #include <vtkTubeFilter.h>
-#include <vtkTypeInt32Array.h>
 
 #include <cstring>
 #include <map>
 #include <memory>
+#include <utility>
 
 namespace tuft::bench {
 namespace {
@@ -109,79 +107,63 @@ void HairToPolyData(benchmark::State& state) {
   meshCounters(state, mesh);
 }
 
-// What the conversion costs without fresh VTK arrays each time (hairToPolyData allocates new
-// ones, and page faults are most of its time): the mesh's arrays wrapped by VTK arrays
-// without a copy (SetArray with save = 1, the HairMesh keeping ownership), or copied into the
-// arrays of a vtkPolyData kept from the previous frame. Neither is part of the bridge; they
-// show what it could cost.
-template <class Array, class T>
-vtkSmartPointer<Array> wrap(const char* name, int components, const std::vector<T>& v,
-                            std::size_t tuples) {
-  auto array = vtkSmartPointer<Array>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  using Value = typename Array::ValueType;
-  array->SetArray(reinterpret_cast<Value*>(const_cast<T*>(v.data())),
-                  vtkIdType(tuples) * components, 1);
-  return array;
-}
-
-vtkSmartPointer<vtkPolyData> wrapMesh(const HairMesh& m, const std::vector<std::int32_t>& offsets) {
-  const std::size_t n = m.vertexCount(), t = m.triangleCount();
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(wrap<vtkFloatArray>("Points", 3, m.positions, n));
-  polyData->SetPoints(points);
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->SetData(wrap<vtkTypeInt32Array>("Offsets", 1, offsets, t + 1),
-                 wrap<vtkTypeInt32Array>("Connectivity", 1, m.triangles, 3 * t));
-  polyData->SetPolys(polys);
-  vtkPointData* pd = polyData->GetPointData();
-  pd->SetNormals(wrap<vtkFloatArray>("Normals", 3, m.normals, n));
-  pd->SetTCoords(wrap<vtkFloatArray>("TCoords", 2, m.texCoords, n));
-  pd->AddArray(wrap<vtkFloatArray>("Radius", 1, m.radius, n));
-  pd->AddArray(wrap<vtkFloatArray>("ArcFraction", 1, m.arcFraction, n));
-  pd->AddArray(wrap<vtkIntArray>("TuftId", 1, m.vertexTuft, n));
-  polyData->GetCellData()->AddArray(wrap<vtkIntArray>("TuftId", 1, m.triangleTuft, t));
-  return polyData;
-}
-
-std::vector<std::int32_t> triangleOffsets(std::size_t triangles) {
-  std::vector<std::int32_t> offsets(triangles + 1);
-  for (std::size_t i = 0; i <= triangles; ++i) offsets[i] = std::int32_t(3 * i);
-  return offsets;
-}
-
-void PolyData_Wrap(benchmark::State& state) {
-  const HairMesh& mesh = sweptHairstyle(std::size_t(state.range(0)));
-  const std::vector<std::int32_t> offsets = triangleOffsets(mesh.triangleCount());
+// Sweep into a new HairMesh and hand it over to the vtkPolyData without a copy
+// (hairToPolyData(HairMesh&&)): a new output every time, like VTK's pipeline makes.
+void Sweep_HandOverToPolyData(benchmark::State& state) {
+  const auto& tufts = hairstyle(std::size_t(state.range(0)));
+  const SweepOptions options = sweepOptions(int(state.range(1)));
   for (auto _ : state) {
-    vtkSmartPointer<vtkPolyData> polyData = wrapMesh(mesh, offsets);
+    HairMesh mesh = sweepHairstyle(tufts, kHeadCenter, kBurying, options);
+    vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(std::move(mesh), "bench");
     benchmark::DoNotOptimize(polyData.Get());
+  }
+  meshCounters(state, sweptHairstyle(std::size_t(state.range(0))));
+}
+
+// Sweep into a reused HairMesh and write it into the arrays of the vtkPolyData of the
+// previous frame (updateHairPolyData): the modeler's loop, nothing allocated.
+void Sweep_UpdatePolyData(benchmark::State& state) {
+  const auto& tufts = hairstyle(std::size_t(state.range(0)));
+  const SweepOptions options = sweepOptions(int(state.range(1)));
+  HairMesh mesh;
+  sweepHairstyle(tufts, kHeadCenter, kBurying, options, mesh);
+  const vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(mesh, "bench");
+  bool reused = true;
+  for (auto _ : state) {
+    sweepHairstyle(tufts, kHeadCenter, kBurying, options, mesh);
+    reused = tuft::vtk::updateHairPolyData(mesh, "bench", *polyData) && reused;
+    benchmark::ClobberMemory();
+  }
+  if (!reused) state.SkipWithError("updateHairPolyData made new arrays");
+  meshCounters(state, mesh);
+}
+
+// The conversions alone. Handing over needs a mesh of its own each time: the copy is made
+// with the timers stopped (and leaves its pages warm, as a sweep would).
+void HairToPolyData_HandOver(benchmark::State& state) {
+  const HairMesh& mesh = sweptHairstyle(std::size_t(state.range(0)));
+  for (auto _ : state) {
+    state.PauseTiming();
+    HairMesh copy = mesh;
+    state.ResumeTiming();
+    vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(std::move(copy), "bench");
+    benchmark::DoNotOptimize(polyData.Get());
+    state.PauseTiming();
+    polyData = nullptr; // frees the arrays, outside the timing like the copy
+    state.ResumeTiming();
   }
   meshCounters(state, mesh);
 }
 
-// Copies every array into a polydata made once (same sizes: VTK keeps its allocations).
-void PolyData_CopyIntoReused(benchmark::State& state) {
+void UpdateHairPolyData(benchmark::State& state) {
   const HairMesh& mesh = sweptHairstyle(std::size_t(state.range(0)));
   const vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(mesh, "bench");
-  const auto copy = [](vtkDataArray* array, const auto& v) {
-    std::memcpy(array->GetVoidPointer(0), v.data(), v.size() * sizeof(v[0]));
-    array->Modified();
-  };
-  vtkPointData* pd = polyData->GetPointData();
+  bool reused = true;
   for (auto _ : state) {
-    copy(polyData->GetPoints()->GetData(), mesh.positions);
-    copy(polyData->GetPolys()->GetConnectivityArray(), mesh.triangles);
-    copy(pd->GetNormals(), mesh.normals);
-    copy(pd->GetTCoords(), mesh.texCoords);
-    copy(pd->GetArray("Radius"), mesh.radius);
-    copy(pd->GetArray("ArcFraction"), mesh.arcFraction);
-    copy(pd->GetArray("TuftId"), mesh.vertexTuft);
-    copy(polyData->GetCellData()->GetArray("TuftId"), mesh.triangleTuft);
+    reused = tuft::vtk::updateHairPolyData(mesh, "bench", *polyData) && reused;
     benchmark::ClobberMemory();
   }
+  if (!reused) state.SkipWithError("updateHairPolyData made new arrays");
   meshCounters(state, mesh);
 }
 
@@ -325,6 +307,34 @@ void Memcpy_Fresh(benchmark::State& state) {
   meshCounters(state, m);
 }
 
+// Memcpy_Fresh with every buffer value-initialised (zero-filled) before the copy, as
+// std::vector::resize does to the arrays of a new HairMesh: what the zero-fill costs.
+void Memcpy_FreshZeroed(benchmark::State& state) {
+  const HairMesh& m = sweptHairstyle(std::size_t(state.range(0)));
+  const std::pair<const void*, std::size_t> arrays[] = {
+      {m.positions.data(), m.positions.size() * sizeof(glm::vec3)},
+      {m.normals.data(), m.normals.size() * sizeof(glm::vec3)},
+      {m.texCoords.data(), m.texCoords.size() * sizeof(glm::vec2)},
+      {m.radius.data(), m.radius.size() * sizeof(float)},
+      {m.arcFraction.data(), m.arcFraction.size() * sizeof(float)},
+      {m.vertexTuft.data(), m.vertexTuft.size() * sizeof(std::int32_t)},
+      {m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t)},
+      {m.triangleTuft.data(), m.triangleTuft.size() * sizeof(std::int32_t)}};
+  for (auto _ : state) {
+    std::unique_ptr<char[]> copies[8];
+    for (int i = 0; i < 8; ++i) {
+      copies[i].reset(new char[arrays[i].second]);
+      adviseHugePages(copies[i].get(), arrays[i].second);
+      std::memset(copies[i].get(), 0, arrays[i].second); // what resize does first
+      benchmark::ClobberMemory();
+      std::memcpy(copies[i].get(), arrays[i].first, arrays[i].second);
+      benchmark::DoNotOptimize(copies[i].get());
+    }
+    benchmark::ClobberMemory();
+  }
+  meshCounters(state, m);
+}
+
 // --- memory -------------------------------------------------------------------------------
 
 // Peak heap bytes while sweeping into a new mesh, against the output's own bytes.
@@ -354,13 +364,16 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(Sweep_Reuse)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(common);
 BENCHMARK(Sweep_Fresh)->Apply(sizes)->Args({1000, 2})->Args({10000, 2})->Apply(common);
 BENCHMARK(Sweep_ToPolyData)->Apply(sizes)->Apply(common);
+BENCHMARK(Sweep_HandOverToPolyData)->Apply(sizes)->Apply(common);
+BENCHMARK(Sweep_UpdatePolyData)->Apply(sizes)->Apply(common);
 BENCHMARK(HairToPolyData)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
-BENCHMARK(PolyData_Wrap)->Arg(1000)->Arg(10000)->Apply(common);
-BENCHMARK(PolyData_CopyIntoReused)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(HairToPolyData_HandOver)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(UpdateHairPolyData)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(VtkPipeline_Strips)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(VtkPipeline_Triangles)->Arg(1000)->Apply(common);
 BENCHMARK(Memcpy_Warm)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(Memcpy_Fresh)->Arg(100)->Arg(1000)->Arg(10000)->Apply(common);
+BENCHMARK(Memcpy_FreshZeroed)->Arg(1000)->Arg(10000)->Apply(common);
 BENCHMARK(Sweep_PeakMemory)->Args({10000, 1})->Args({10000, 2})->Iterations(1)->Apply(common);
 
 } // namespace tuft::bench

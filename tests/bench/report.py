@@ -4,10 +4,13 @@ of docs/performance.md: medians of the repetitions, the fastest repetition besid
 ratios, and each target of issue 6 with whether it was met.
 
 Usage: report.py results.json [results.md]
+render.json (tuft_bench_render) and modeler.json (modeler_timing.py) beside results.json are
+read too when they are there.
 """
 import json
 import os
 import platform
+import statistics
 import sys
 
 
@@ -91,7 +94,7 @@ def verdict(ok):
     return "-" if ok is None else ("met" if ok else "**missed**")
 
 
-def build(context, stats):
+def build(context, stats, render=None, modeler=None):
     r = Report(stats)
     r.add("Machine: %s, %s logical CPUs (nproc), %s; load average at the start %s."
           % (cpu_model(), context.get("num_cpus"), platform.platform(),
@@ -126,14 +129,41 @@ def build(context, stats):
               "strips), 1000 tufts: %s ms, %s times sweep + hairToPolyData."
               % (r.cell("VtkPipeline_Triangles/1000"),
                  fmt_ratio(r.ratio("VtkPipeline_Triangles/1000", "Sweep_ToPolyData/1000/1"))))
-    rows = [(n, "PolyData_Wrap/%d" % n, "PolyData_CopyIntoReused/%d" % n) for n in (1000, 10000)]
-    if any(r.has(w) for _, w, _ in rows):
+    if r.has("Memcpy_FreshZeroed/1000"):
         r.add("")
-        r.add("What the conversion to vtkPolyData could cost (not the bridge; see below), "
-              "wrapping the HairMesh's memory in VTK arrays, or copying into the arrays of a "
-              "vtkPolyData kept from the previous frame: " +
-              "; ".join("%d tufts: wrapping %s ms, copying %s ms" % (n, r.cell(w), r.cell(c))
-                        for n, w, c in rows if r.has(w)) + ".")
+        r.add("memcpy into fresh buffers that are zero-filled first (what std::vector::resize does "
+              "to a new HairMesh's arrays): " +
+              "; ".join("%d tufts: %s ms, %s times the memcpy into fresh buffers; the fresh "
+                        "sweep is %s times it" % (
+                            n, r.cell("Memcpy_FreshZeroed/%d" % n),
+                            fmt_ratio(r.ratio("Memcpy_FreshZeroed/%d" % n, "Memcpy_Fresh/%d" % n)),
+                            fmt_ratio(r.ratio("Sweep_Fresh/%d/1" % n, "Memcpy_FreshZeroed/%d" % n)))
+                        for n in (1000, 10000) if r.has("Memcpy_FreshZeroed/%d" % n)) + ".")
+    r.add("")
+
+    r.add("### Into the vtkPolyData: the three ways of the bridge (one thread)")
+    r.add("")
+    r.add("Copying into new VTK arrays (`hairToPolyData(const HairMesh&)`, after a sweep into "
+          "reused buffers), handing a new mesh's buffers over (`hairToPolyData(HairMesh&&)`, "
+          "after a sweep into a new mesh) and writing into the arrays of the previous frame's "
+          "polydata (`updateHairPolyData`, after a sweep into reused buffers). Each includes the "
+          "validation of the mesh.")
+    r.add("")
+    r.add("| tufts | sweep + copy | sweep + hand-over | sweep + update | copy alone "
+          "| hand-over alone | update alone | VTK spline+tube+append | **VTK / copy** "
+          "| **VTK / hand-over** | **VTK / update** |")
+    r.add("|" + "---|" * 11)
+    for n in (100, 1000, 10000):
+        copy, hand, upd = ("Sweep_ToPolyData/%d/1" % n, "Sweep_HandOverToPolyData/%d/1" % n,
+                           "Sweep_UpdatePolyData/%d/1" % n)
+        vtk = "VtkPipeline_Strips/%d" % n
+        if not r.has(copy):
+            continue
+        r.add("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            n, r.cell(copy), r.cell(hand), r.cell(upd), r.cell("HairToPolyData/%d" % n),
+            r.cell("HairToPolyData_HandOver/%d" % n), r.cell("UpdateHairPolyData/%d" % n),
+            r.cell(vtk), fmt_ratio(r.ratio(vtk, copy)), fmt_ratio(r.ratio(vtk, hand)),
+            fmt_ratio(r.ratio(vtk, upd))))
     r.add("")
 
     r.add("### Threads")
@@ -200,6 +230,50 @@ def build(context, stats):
                                      r.counter(name, "peak_over_output")))
     r.add("")
 
+    if render or modeler:
+        r.add("### The modeler's scene under Mesa llvmpipe (Xvfb)")
+        r.add("")
+    if modeler:
+        r.add("Start-up of the real `tuft-modeler` (`--quit-after-first-frame --timing "
+              "--no-recovery`), %d runs each after one untimed run; load average %s at the start, "
+              "%s at the end. *First frame*: the modeler's own figure, from the start of `main` "
+              "to the end of the first frame with the head or hair in it; *process*: exec to exit "
+              "(loading the libraries and quitting included), wall clock; *CPU*: the process's "
+              "user + system time, all its threads. Medians (fastest in brackets)." % (
+                  modeler["repeats"], ", ".join("%.2f" % x for x in modeler["load_avg_start"]),
+                  ", ".join("%.2f" % x for x in modeler["load_avg_end"])))
+        r.add("")
+        r.add("| project | first frame | process | CPU |")
+        r.add("|---|---|---|---|")
+        for case in modeler["cases"]:
+            r.add("| %s | %s (%s) | %s (%s) | %s |" % (
+                case["name"], fmt(statistics.median(case["first_frame_ms"])),
+                fmt(min(case["first_frame_ms"])), fmt(statistics.median(case["process_ms"])),
+                fmt(min(case["process_ms"])), fmt(statistics.median(case["cpu_ms"]))))
+        r.add("")
+    if render:
+        r.add("`tuft_bench_render`: the head and the full-head fill (%.0f triangles in all) in a "
+              "%s offscreen window, no multisampling; the hair as one merged actor coloured per "
+              "vertex (the modeler's way) or one actor per tuft. *First frame*: a new window's "
+              "first Render (context, shaders, buffers, drawing), waited for; *frame*: each "
+              "later Render, the camera turned by 2 degrees." % (
+                  render.counter("Render_Frame/0", "triangles") or 0, "1024 x 768"))
+        r.add("")
+        r.add("| case | merged hair (1 actor) | one actor per tuft | per tuft / merged |")
+        r.add("|---|---|---|---|")
+        for label, name in (("first frame", "Render_FirstFrame"), ("frame", "Render_Frame")):
+            a, b = name + "/0", name + "/1"
+            r.add("| %s | %s | %s | %s |" % (label, render.cell(a), render.cell(b),
+                                             fmt_ratio(render.ratio(b, a))))
+        if render.has("Render_Frame/1"):
+            r.add("")
+            r.add("Actors in the per-tuft scene: %.0f (the head included); share of the view "
+                  "covered: %.2f (merged), %.2f (per tuft)." % (
+                      render.counter("Render_Frame/1", "actors"),
+                      render.counter("Render_Frame/0", "covered") or 0,
+                      render.counter("Render_Frame/1", "covered") or 0))
+        r.add("")
+
     r.add("### Targets (issue 6)")
     r.add("")
     r.add("| target | measured (wall-clock medians) | | from CPU times instead |")
@@ -220,6 +294,14 @@ def build(context, stats):
     target("sweep + merge >= 10x faster than VTK (1000 tufts, to vtkPolyData)",
            fmt_ratio(v) + "x", None if v is None else v >= 10,
            cpu_ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1"))
+    v = r.ratio("VtkPipeline_Strips/1000", "Sweep_HandOverToPolyData/1000/1")
+    target("the same, the new mesh handed over (hairToPolyData(HairMesh&&))", fmt_ratio(v) + "x",
+           None if v is None else v >= 10,
+           cpu_ratio("VtkPipeline_Strips/1000", "Sweep_HandOverToPolyData/1000/1"))
+    v = r.ratio("VtkPipeline_Strips/1000", "Sweep_UpdatePolyData/1000/1")
+    target("the same, into the previous frame's arrays (updateHairPolyData)", fmt_ratio(v) + "x",
+           None if v is None else v >= 10,
+           cpu_ratio("VtkPipeline_Strips/1000", "Sweep_UpdatePolyData/1000/1"))
     v = r.ratio("VtkPipeline_Strips/1000", "Sweep_Reuse/1000/1")
     target("the same, sweep + merge into the HairMesh only", fmt_ratio(v) + "x",
            None if v is None else v >= 10, cpu_ratio("VtkPipeline_Strips/1000", "Sweep_Reuse/1000/1"))
@@ -254,6 +336,12 @@ def build(context, stats):
     if r.has(name):
         v = r.counter(name, "peak_over_output")
         target("peak memory, 10000 tufts <= 1.5x the output", "%.3fx" % v, v <= 1.5)
+    for case in (modeler or {}).get("cases", []):
+        first = statistics.median(case["first_frame_ms"])
+        target("modeler start to first frame <= 1.5 s (%s)" % case["name"], fmt(first) + " ms",
+               first <= 1500, "process %s ms, CPU %s ms" % (
+                   fmt(statistics.median(case["process_ms"])),
+                   fmt(statistics.median(case["cpu_ms"]))))
     return "\n".join(r.lines) + "\n"
 
 
@@ -261,7 +349,14 @@ def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     context, stats = load(sys.argv[1])
-    text = build(context, stats)
+    folder = os.path.dirname(os.path.abspath(sys.argv[1]))
+    render = modeler = None
+    if os.path.exists(os.path.join(folder, "render.json")):
+        render = Report(load(os.path.join(folder, "render.json"))[1])
+    if os.path.exists(os.path.join(folder, "modeler.json")):
+        with open(os.path.join(folder, "modeler.json")) as f:
+            modeler = json.load(f)
+    text = build(context, stats, render, modeler)
     if len(sys.argv) > 2:
         with open(sys.argv[2], "w") as f:
             f.write(text)

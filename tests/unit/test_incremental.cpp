@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 
 using namespace tuft;
 
@@ -144,5 +145,26 @@ TEST(Resweep, RejectsRangesWithGaps) {
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(),
                  "resweepTuft: tufts[2] (id 3) does not start where the tuft before it ends");
+  }
+}
+
+TEST(Resweep, RepeatedGrowingAndShrinkingEditsMatchAFullSweepEveryTime) {
+  // Twelve tufts, edited one after the other between two shapes of different sizes: the
+  // tails after the edited tuft move both ways, by different amounts, past the arrays'
+  // capacity and back, and the later triangles' indices shift as they move.
+  std::vector<TuftGeometry> tufts;
+  for (int i = 0; i < 12; ++i) tufts.push_back(lockAt(i + 1, 4.0 * i));
+  const SweepOptions options;
+  HairMesh mesh = sweepHairstyle(tufts, kH, 1.0, options), scratch;
+  const std::size_t edits[] = {5, 0, 11, 5, 3, 7, 0, 11, 6};
+  for (std::size_t step = 0; step < std::size(edits); ++step) {
+    const std::size_t i = edits[step];
+    const bool curled = tufts[i].controlPoints.size() == 5;
+    tufts[i] = curled ? lockAt(int(i) + 1, 4.0 * double(i)) : curlAt(int(i) + 1, 4.0 * double(i));
+    ASSERT_EQ(resweepTuft(tufts[i], i, kH, 1.0, options, mesh, scratch), ResweepChange::Resized)
+        << "step " << step;
+    const HairMesh expected = sweepHairstyle(tufts, kH, 1.0, options);
+    expectSameMesh(mesh, expected);
+    if (::testing::Test::HasFailure()) FAIL() << "after step " << step << " (tuft " << i << ")";
   }
 }

@@ -13,9 +13,24 @@
 #include <vtkStringArray.h>
 #include <vtkTypeInt32Array.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <typeinfo>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace tuft::vtk {
 
@@ -34,14 +49,263 @@ void requireSize(std::size_t actual, std::size_t expected, const char* what,
   }
 }
 
+// Whether any of the n floats is an infinity or a NaN (all exponent bits set), four at a
+// time where SSE2 is there; no early exit, so that the loop stays a plain pass over memory.
+bool anyNotFinite(const float* v, std::size_t n) {
+  constexpr std::uint32_t kExponent = 0x7f800000u;
+  std::size_t i = 0;
+  std::uint32_t found = 0;
+#if defined(__SSE2__)
+  const __m128i exponent = _mm_set1_epi32(static_cast<int>(kExponent));
+  __m128i any = _mm_setzero_si128();
+  for (; i + 4 <= n; i += 4) {
+    const __m128i bits = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i));
+    any = _mm_or_si128(any, _mm_cmpeq_epi32(_mm_and_si128(bits, exponent), exponent));
+  }
+  found = static_cast<std::uint32_t>(_mm_movemask_epi8(any));
+#endif
+  for (; i < n; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, v + i, sizeof bits);
+    found |= (bits & kExponent) == kExponent;
+  }
+  return found != 0;
+}
+
+// Whether any of the n indices is limit or more (limit < 2^31, checked before), four at a
+// time where SSE2 is there (which compares signed only: both sides are offset by 2^31).
+bool anyAtLeast(const std::uint32_t* v, std::size_t n, std::size_t limit) {
+  if (n == 0) return false;
+  if (limit == 0) return true;
+  const auto last = static_cast<std::uint32_t>(limit - 1);
+  std::size_t i = 0;
+  std::uint32_t found = 0;
+#if defined(__SSE2__)
+  const __m128i flip = _mm_set1_epi32(static_cast<int>(0x80000000u));
+  const __m128i bound = _mm_xor_si128(_mm_set1_epi32(static_cast<int>(last)), flip);
+  __m128i any = _mm_setzero_si128();
+  for (; i + 4 <= n; i += 4) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i));
+    any = _mm_or_si128(any, _mm_cmpgt_epi32(_mm_xor_si128(x, flip), bound));
+  }
+  found = static_cast<std::uint32_t>(_mm_movemask_epi8(any));
+#endif
+  for (; i < n; ++i) found |= v[i] > last;
+  return found != 0;
+}
+
+std::string meshSource(const std::string& projectName) {
+  return projectName.empty() ? "hair mesh" : projectName + ": hair mesh";
+}
+
+// The arrays of one converted hairstyle, before they are put together.
+struct HairArrays {
+  vtkSmartPointer<vtkFloatArray> positions, normals, texCoords, radius, arcFraction;
+  vtkSmartPointer<vtkIntArray> vertexTuft, triangleTuft;
+  vtkSmartPointer<vtkTypeInt32Array> offsets, connectivity;
+};
+
+// Cell offsets 0, 3, 6, ..., 3 * triangles: every cell a triangle.
+void writeOffsets(vtkTypeInt32Array& offsets, std::size_t triangles) {
+  offsets.SetNumberOfValues(static_cast<vtkIdType>(triangles + 1));
+  std::int32_t* offset = offsets.GetPointer(0);
+  for (std::size_t i = 0; i <= triangles; ++i) offset[i] = static_cast<std::int32_t>(3 * i);
+  offsets.Modified();
+}
+
+// Puts the arrays together in the one layout every conversion has: the same arrays in the
+// same order, whichever way they were made.
+void assemble(const HairArrays& a, const std::string& projectName, vtkPolyData& polyData) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(a.positions);
+  polyData.SetPoints(points);
+  // Offsets and indices as they are: no per-cell insertion.
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(a.offsets, a.connectivity);
+  polyData.SetPolys(polys);
+
+  vtkPointData* pointData = polyData.GetPointData();
+  pointData->SetNormals(a.normals);
+  pointData->SetTCoords(a.texCoords);
+  pointData->AddArray(a.radius);
+  pointData->AddArray(a.arcFraction);
+  pointData->AddArray(a.vertexTuft);
+  polyData.GetCellData()->AddArray(a.triangleTuft);
+
+  auto version = vtkSmartPointer<vtkIntArray>::New();
+  version->SetName(arrays::kFormatVersion);
+  version->InsertNextValue(kProjectFormatVersion);
+  auto name = vtkSmartPointer<vtkStringArray>::New();
+  name->SetName(arrays::kProjectName);
+  name->InsertNextValue(projectName);
+  polyData.GetFieldData()->AddArray(version);
+  polyData.GetFieldData()->AddArray(name);
+}
+
+// Asks the kernel to back the 2 MiB-aligned inside of a new, untouched buffer of 4 MiB or
+// more with huge pages (Linux; the sweep does the same for its new arrays).
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t kHugePageBytes = std::size_t(4) << 20;
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (bytes < kHugePageBytes) return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data, (void)bytes;
+#endif
+}
+
+void releaseHandedOver(void* data);
+
+// Makes `array` use `count` values at `buffer`, which the registry below owns: VTK never
+// frees it itself (save = 1, set first) but calls releaseHandedOver when it lets go of it.
 template <typename Array>
-vtkSmartPointer<Array> makeArray(const char* name, int components, std::size_t tuples,
-                                 const void* data, std::size_t bytes) {
+void wrapBuffer(Array& array, typename Array::ValueType* buffer, vtkIdType count) {
+  array.SetArray(buffer, count, 1);
+  array.SetArrayFreeFunction(releaseHandedOver);
+}
+
+// The owners of the buffers that hairToPolyData(HairMesh&&) hands to VTK arrays, and of
+// those the other conversions allocate for them. VTK calls an array's free function with
+// nothing but the data pointer, so whatever owns the buffer (the mesh's vector, or a new[]
+// array) is kept here under that pointer until VTK lets go of it.
+class HandedOverBuffers {
+public:
+  template <class T> void* keep(std::vector<T>&& values) {
+    // Moving a vector keeps its buffer: the pointer VTK gets is the mesh's own.
+    auto owner = std::make_shared<std::vector<T>>(std::move(values));
+    void* data = owner->data();
+    keep(data, std::move(owner));
+    return data;
+  }
+  //! A new buffer of `count` values, not initialised (every value is written next), with
+  //! huge pages advised when it is large.
+  template <class V> V* allocate(std::size_t count) {
+    // The deleter frees the buffer should the owner itself fail to allocate.
+    V* data = new V[count];
+    std::shared_ptr<void> owner(data, [](void* p) { delete[] static_cast<V*>(p); });
+    adviseHugePages(data, count * sizeof(V));
+    keep(data, std::move(owner));
+    return data;
+  }
+  void release(void* data) {
+    std::shared_ptr<void> owner;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = owners_.find(data);
+      if (it == owners_.end()) return;
+      owner = std::move(it->second);
+      owners_.erase(it);
+    }
+    // The vector is freed here, outside the lock.
+  }
+
+private:
+  void keep(const void* data, std::shared_ptr<void> owner) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    owners_.emplace(data, std::move(owner));
+  }
+
+  std::mutex mutex_;
+  std::unordered_map<const void*, std::shared_ptr<void>> owners_;
+};
+
+// Never destroyed: a VTK array may be released during static destruction, after any static
+// object of this file would be gone.
+HandedOverBuffers& handedOverBuffers() {
+  static auto* buffers = new HandedOverBuffers;
+  return *buffers;
+}
+
+void releaseHandedOver(void* data) {
+  handedOverBuffers().release(data);
+}
+
+// A VTK array that takes over `values` (left empty) without copying; it frees them with
+// releaseHandedOver when it is deleted or reallocates.
+template <typename Array, typename T>
+vtkSmartPointer<Array> handOver(const char* name, int components, std::vector<T>& values) {
+  using Value = typename Array::ValueType;
+  static_assert(sizeof(T) % sizeof(Value) == 0, "a mesh element must be whole VTK values");
   auto array = vtkSmartPointer<Array>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
-  if (bytes > 0) std::memcpy(array->GetVoidPointer(0), data, bytes);
+  if (values.empty()) {
+    std::vector<T>().swap(values);
+    array->SetNumberOfTuples(0);
+    return array;
+  }
+  const auto count = static_cast<vtkIdType>(values.size() * (sizeof(T) / sizeof(Value)));
+  wrapBuffer(*array, static_cast<Value*>(handedOverBuffers().keep(std::move(values))), count);
+  return array;
+}
+
+// A VTK array of `tuples` x `components` values copied from `data`, in a buffer of the
+// registry's (huge pages advised when large: faulting in a new array's 4 KiB pages one at a
+// time costs more than copying into it).
+template <typename Array>
+vtkSmartPointer<Array> copiedArray(const char* name, int components, std::size_t tuples,
+                                   const void* data) {
+  using Value = typename Array::ValueType;
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  const std::size_t count = tuples * std::size_t(components);
+  if (count == 0) {
+    array->SetNumberOfTuples(0);
+    return array;
+  }
+  Value* buffer = handedOverBuffers().allocate<Value>(count);
+  std::memcpy(buffer, data, count * sizeof(Value));
+  wrapBuffer(*array, buffer, static_cast<vtkIdType>(count));
+  return array;
+}
+
+// New cell offsets 0, 3, 6, ..., 3 * triangles, in a buffer of the registry's.
+vtkSmartPointer<vtkTypeInt32Array> newOffsets(std::size_t triangles) {
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  std::int32_t* offset = handedOverBuffers().allocate<std::int32_t>(triangles + 1);
+  for (std::size_t i = 0; i <= triangles; ++i) offset[i] = static_cast<std::int32_t>(3 * i);
+  wrapBuffer(*offsets, offset, static_cast<vtkIdType>(triangles + 1));
+  return offsets;
+}
+
+// What updateHairPolyData has reused so far.
+struct Reuse {
+  bool all = true;                            //!< no array had to be made anew
+  std::vector<const vtkAbstractArray*> taken; //!< arrays already written (one array may sit
+                                              //!< under two names in a hand-made polydata)
+};
+
+// `previous` when it is an Array (exactly) of `components` x `tuples` not taken yet, else
+// null (and `reuse.all` false).
+template <typename Array>
+Array* reusable(vtkAbstractArray* previous, int components, std::size_t tuples, Reuse& reuse) {
+  if (previous && typeid(*previous) == typeid(Array) &&
+      previous->GetNumberOfComponents() == components &&
+      previous->GetNumberOfTuples() == static_cast<vtkIdType>(tuples) &&
+      std::find(reuse.taken.begin(), reuse.taken.end(), previous) == reuse.taken.end()) {
+    reuse.taken.push_back(previous);
+    return static_cast<Array*>(previous);
+  }
+  reuse.all = false;
+  return nullptr;
+}
+
+// copiedArray's array, written into `previous` when it is reusable.
+template <typename Array>
+vtkSmartPointer<Array> reuseOrCopy(vtkAbstractArray* previous, const char* name, int components,
+                                   std::size_t tuples, const void* data, Reuse& reuse) {
+  Array* array = reusable<Array>(previous, components, tuples, reuse);
+  if (!array) return copiedArray<Array>(name, components, tuples, data);
+  array->SetName(name);
+  const std::size_t count = tuples * std::size_t(components);
+  if (count > 0)
+    std::memcpy(array->GetVoidPointer(0), data, count * sizeof(typename Array::ValueType));
+  array->DataChanged();
+  array->Modified();
   return array;
 }
 
@@ -66,16 +330,23 @@ void validateHairMesh(const HairMesh& mesh, const std::string& source) {
                        std::to_string(mesh.triangleCount()) +
                        " triangles exceed the 32-bit index range");
   }
-  for (std::size_t i = 0; i < vertices; ++i) {
-    const glm::vec3& p = mesh.positions[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      throw InvalidInput(source + ": position " + std::to_string(i) + " is not finite");
+  // A quick pass first over the positions and the indices (they are checked on every
+  // conversion, so this pass is part of every frame's cost); the first offender is looked for
+  // only when there is one.
+  if (anyNotFinite(reinterpret_cast<const float*>(mesh.positions.data()), 3 * vertices)) {
+    for (std::size_t i = 0; i < vertices; ++i) {
+      const glm::vec3& p = mesh.positions[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw InvalidInput(source + ": position " + std::to_string(i) + " is not finite");
+      }
     }
   }
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    if (mesh.triangles[i] >= vertices) {
-      throw InvalidInput(source + ": triangle " + std::to_string(i / 3) + " uses vertex " +
-                         std::to_string(mesh.triangles[i]) + " of " + std::to_string(vertices));
+  if (anyAtLeast(mesh.triangles.data(), mesh.triangles.size(), vertices)) {
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      if (mesh.triangles[i] >= vertices) {
+        throw InvalidInput(source + ": triangle " + std::to_string(i / 3) + " uses vertex " +
+                           std::to_string(mesh.triangles[i]) + " of " + std::to_string(vertices));
+      }
     }
   }
   for (std::size_t i = 0; i < mesh.tufts.size(); ++i) {
@@ -89,54 +360,90 @@ void validateHairMesh(const HairMesh& mesh, const std::string& source) {
 }
 
 vtkSmartPointer<vtkPolyData> hairToPolyData(const HairMesh& mesh, const std::string& projectName) {
-  validateHairMesh(mesh, projectName.empty() ? "hair mesh" : projectName + ": hair mesh");
+  validateHairMesh(mesh, meshSource(projectName));
   const std::size_t vertices = mesh.vertexCount();
   const std::size_t triangles = mesh.triangleCount();
-
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-
-  auto positions = makeArray<vtkFloatArray>("Points", 3, vertices, mesh.positions.data(),
-                                            vertices * sizeof(glm::vec3));
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(positions);
-  polyData->SetPoints(points);
-
-  // Offsets 0, 3, 6, ... and the indices as they are: one memcpy, no per-cell insertion.
-  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(triangles + 1));
-  std::int32_t* offset = offsets->GetPointer(0);
-  for (std::size_t i = 0; i <= triangles; ++i) offset[i] = static_cast<std::int32_t>(3 * i);
+  HairArrays a;
+  a.positions = copiedArray<vtkFloatArray>("Points", 3, vertices, mesh.positions.data());
+  a.offsets = newOffsets(triangles);
   // Indices were checked to be below 2^31, so the unsigned bits read the same as signed.
-  auto connectivity =
-      makeArray<vtkTypeInt32Array>("Connectivity", 1, mesh.triangles.size(), mesh.triangles.data(),
-                                   mesh.triangles.size() * sizeof(std::uint32_t));
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->SetData(offsets, connectivity);
-  polyData->SetPolys(polys);
-
-  vtkPointData* pointData = polyData->GetPointData();
-  pointData->SetNormals(makeArray<vtkFloatArray>(arrays::kNormals, 3, vertices, mesh.normals.data(),
-                                                 vertices * sizeof(glm::vec3)));
-  pointData->SetTCoords(makeArray<vtkFloatArray>(
-      arrays::kTCoords, 2, vertices, mesh.texCoords.data(), vertices * sizeof(glm::vec2)));
-  pointData->AddArray(makeArray<vtkFloatArray>(arrays::kRadius, 1, vertices, mesh.radius.data(),
-                                               vertices * sizeof(float)));
-  pointData->AddArray(makeArray<vtkFloatArray>(arrays::kArcFraction, 1, vertices,
-                                               mesh.arcFraction.data(), vertices * sizeof(float)));
-  pointData->AddArray(makeArray<vtkIntArray>(arrays::kTuftId, 1, vertices, mesh.vertexTuft.data(),
-                                             vertices * sizeof(std::int32_t)));
-  polyData->GetCellData()->AddArray(makeArray<vtkIntArray>(
-      arrays::kTuftId, 1, triangles, mesh.triangleTuft.data(), triangles * sizeof(std::int32_t)));
-
-  auto version = vtkSmartPointer<vtkIntArray>::New();
-  version->SetName(arrays::kFormatVersion);
-  version->InsertNextValue(kProjectFormatVersion);
-  auto name = vtkSmartPointer<vtkStringArray>::New();
-  name->SetName(arrays::kProjectName);
-  name->InsertNextValue(projectName);
-  polyData->GetFieldData()->AddArray(version);
-  polyData->GetFieldData()->AddArray(name);
+  a.connectivity = copiedArray<vtkTypeInt32Array>("Connectivity", 1, mesh.triangles.size(),
+                                                  mesh.triangles.data());
+  a.normals = copiedArray<vtkFloatArray>(arrays::kNormals, 3, vertices, mesh.normals.data());
+  a.texCoords = copiedArray<vtkFloatArray>(arrays::kTCoords, 2, vertices, mesh.texCoords.data());
+  a.radius = copiedArray<vtkFloatArray>(arrays::kRadius, 1, vertices, mesh.radius.data());
+  a.arcFraction =
+      copiedArray<vtkFloatArray>(arrays::kArcFraction, 1, vertices, mesh.arcFraction.data());
+  a.vertexTuft = copiedArray<vtkIntArray>(arrays::kTuftId, 1, vertices, mesh.vertexTuft.data());
+  a.triangleTuft =
+      copiedArray<vtkIntArray>(arrays::kTuftId, 1, triangles, mesh.triangleTuft.data());
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  assemble(a, projectName, *polyData);
   return polyData;
+}
+
+vtkSmartPointer<vtkPolyData> hairToPolyData(HairMesh&& mesh, const std::string& projectName) {
+  validateHairMesh(mesh, meshSource(projectName));
+  const std::size_t triangles = mesh.triangleCount();
+  HairArrays a;
+  a.positions = handOver<vtkFloatArray>("Points", 3, mesh.positions);
+  a.offsets = newOffsets(triangles);
+  a.connectivity = handOver<vtkTypeInt32Array>("Connectivity", 1, mesh.triangles);
+  a.normals = handOver<vtkFloatArray>(arrays::kNormals, 3, mesh.normals);
+  a.texCoords = handOver<vtkFloatArray>(arrays::kTCoords, 2, mesh.texCoords);
+  a.radius = handOver<vtkFloatArray>(arrays::kRadius, 1, mesh.radius);
+  a.arcFraction = handOver<vtkFloatArray>(arrays::kArcFraction, 1, mesh.arcFraction);
+  a.vertexTuft = handOver<vtkIntArray>(arrays::kTuftId, 1, mesh.vertexTuft);
+  a.triangleTuft = handOver<vtkIntArray>(arrays::kTuftId, 1, mesh.triangleTuft);
+  mesh.tufts.clear();
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  assemble(a, projectName, *polyData);
+  return polyData;
+}
+
+bool updateHairPolyData(const HairMesh& mesh, const std::string& projectName,
+                        vtkPolyData& polyData) {
+  validateHairMesh(mesh, meshSource(projectName));
+  const std::size_t vertices = mesh.vertexCount();
+  const std::size_t triangles = mesh.triangleCount();
+  // The arrays there are now, held while the polydata is emptied below.
+  vtkDataArray* points = polyData.GetPoints() ? polyData.GetPoints()->GetData() : nullptr;
+  vtkCellArray* polys = polyData.GetPolys();
+  const bool polys32 = polys && !polys->IsStorage64Bit();
+  vtkPointData* pointData = polyData.GetPointData();
+  vtkCellData* cellData = polyData.GetCellData();
+  Reuse reuse;
+  HairArrays a;
+  a.positions =
+      reuseOrCopy<vtkFloatArray>(points, "Points", 3, vertices, mesh.positions.data(), reuse);
+  a.offsets = reusable<vtkTypeInt32Array>(polys32 ? polys->GetOffsetsArray32() : nullptr, 1,
+                                          triangles + 1, reuse);
+  if (a.offsets) {
+    writeOffsets(*a.offsets, triangles);
+  } else {
+    a.offsets = newOffsets(triangles);
+  }
+  a.connectivity = reuseOrCopy<vtkTypeInt32Array>(
+      polys32 ? polys->GetConnectivityArray32() : nullptr, "Connectivity", 1, mesh.triangles.size(),
+      mesh.triangles.data(), reuse);
+  a.normals = reuseOrCopy<vtkFloatArray>(pointData->GetArray(arrays::kNormals), arrays::kNormals, 3,
+                                         vertices, mesh.normals.data(), reuse);
+  a.texCoords = reuseOrCopy<vtkFloatArray>(pointData->GetArray(arrays::kTCoords), arrays::kTCoords,
+                                           2, vertices, mesh.texCoords.data(), reuse);
+  a.radius = reuseOrCopy<vtkFloatArray>(pointData->GetArray(arrays::kRadius), arrays::kRadius, 1,
+                                        vertices, mesh.radius.data(), reuse);
+  a.arcFraction =
+      reuseOrCopy<vtkFloatArray>(pointData->GetArray(arrays::kArcFraction), arrays::kArcFraction, 1,
+                                 vertices, mesh.arcFraction.data(), reuse);
+  a.vertexTuft = reuseOrCopy<vtkIntArray>(pointData->GetArray(arrays::kTuftId), arrays::kTuftId, 1,
+                                          vertices, mesh.vertexTuft.data(), reuse);
+  a.triangleTuft = reuseOrCopy<vtkIntArray>(cellData->GetArray(arrays::kTuftId), arrays::kTuftId, 1,
+                                            triangles, mesh.triangleTuft.data(), reuse);
+  // Empty it (points, cells, every attribute array, field data), then lay it out again, so
+  // that it holds exactly what hairToPolyData makes.
+  polyData.Initialize();
+  assemble(a, projectName, polyData);
+  return reuse.all;
 }
 
 vtkSmartPointer<vtkUnsignedCharArray> tuftColors(const HairMesh& mesh) {

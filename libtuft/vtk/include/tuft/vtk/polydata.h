@@ -2,7 +2,9 @@
 //! \file polydata.h
 //! The swept hair as one vtkPolyData, the way F3D adds a mesh: validate the plain arrays
 //! first, then convert. Triangles go into a 32-bit vtkCellArray in one SetData call (no
-//! per-cell insertion), so a hairstyle of a million triangles converts in a few copies.
+//! per-cell insertion), so a hairstyle of a million triangles converts in a few copies; or in
+//! none, when the mesh is handed over (the HairMesh&& overload) or the arrays of an earlier
+//! conversion are reused (updateHairPolyData).
 
 #include "tuft/mesh.h"
 
@@ -38,6 +40,24 @@ void validateHairMesh(const tuft::HairMesh& mesh, const std::string& source = "h
 //! and ProjectName. Validates first (validateHairMesh).
 vtkSmartPointer<vtkPolyData> hairToPolyData(const tuft::HairMesh& mesh,
                                             const std::string& projectName);
+
+//! The same vtkPolyData as hairToPolyData(const HairMesh&, ...), array for array and bit for
+//! bit, without copying: the mesh's eight arrays are handed to the VTK arrays, which free
+//! them when VTK releases them (or reallocates them: a VTK array that grows copies itself
+//! first). Only the cell offsets (0, 3, 6, ...) are a new array. Validates first and throws
+//! like the other overload, leaving `mesh` as it was; otherwise `mesh` is left empty (every
+//! array, the tuft ranges too: call tuftColors before, if its colours are wanted).
+vtkSmartPointer<vtkPolyData> hairToPolyData(tuft::HairMesh&& mesh, const std::string& projectName);
+
+//! Makes `polyData` what hairToPolyData(mesh, projectName) would make, array for array and
+//! bit for bit, but into the arrays `polyData` already has where they have the right type,
+//! components and size (as after an earlier call for a mesh of the same vertex and triangle
+//! counts: then nothing is allocated and the arrays keep their addresses); other arrays are
+//! made anew. Arrays that hairToPolyData does not make (tuftColors' "Colors", say) are
+//! removed. Validates first and throws like hairToPolyData, leaving `polyData` as it was.
+//! Returns true when every one of the mesh's arrays went into an existing VTK array.
+bool updateHairPolyData(const tuft::HairMesh& mesh, const std::string& projectName,
+                        vtkPolyData& polyData);
 
 //! Per-vertex RGB colours taken from each tuft's colour (mesh.tufts), named "Colors".
 //! Vertices outside every tuft range get the default tuft colour.
