@@ -687,6 +687,7 @@ void MainWindow::editSelectedFill() {
   edited.random = values.random;
   edited.seed = values.seed;
   edited.resample = values.resample;
+  edited.followScalp = values.followScalp;
   if (edited == *it) return;
   *it = edited;
   applyChange(tr("Change fill"), project, QString("fill:%1:%2").arg(id).arg(editSession_));

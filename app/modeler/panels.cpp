@@ -396,6 +396,7 @@ FillPanel::FillPanel(QWidget* parent)
       mW_(new SliderSpin), mU_(new SliderSpin), mD_(new SliderSpin),
       random_(new QCheckBox(tr("Random placement"))), seed_(new QSpinBox),
       resample_(new QCheckBox(tr("Resample to one point count"))),
+      followScalp_(new QCheckBox(tr("Crown and neck tufts follow the scalp"))),
       create_(new QPushButton(tr("New fill"))), delete_(new QPushButton(tr("Delete"))),
       bake_(new QPushButton(tr("Bake"))) {
   info_->setWordWrap(true);
@@ -405,6 +406,9 @@ FillPanel::FillPanel(QWidget* parent)
   mD_->setToolTip(tr("m_D: density towards the neck"));
   resample_->setToolTip(tr("Resample both tufts to the same number of points by arc length "
                            "when their point counts differ"));
+  followScalp_->setToolTip(tr("Crown and neck tufts keep each point's height above the scalp "
+                              "instead of being rotated rigidly about H (which can carry them "
+                              "into a narrow nape)"));
   create_->setToolTip(tr("Make a new fill between the chosen tufts"));
   bake_->setToolTip(tr("Turn this fill's tufts into ordinary, editable tufts"));
   mW_->setValue(50);
@@ -424,6 +428,7 @@ FillPanel::FillPanel(QWidget* parent)
   randomRow->addWidget(seed_, 1);
   form->addRow(randomRow);
   form->addRow(resample_);
+  form->addRow(followScalp_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(create_);
   buttons->addWidget(delete_);
@@ -438,6 +443,7 @@ FillPanel::FillPanel(QWidget* parent)
   connect(end_, qOverload<int>(&QComboBox::activated), this, &FillPanel::edited);
   connect(random_, &QCheckBox::toggled, this, &FillPanel::edited);
   connect(resample_, &QCheckBox::toggled, this, &FillPanel::edited);
+  connect(followScalp_, &QCheckBox::toggled, this, &FillPanel::edited);
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &FillPanel::edited);
   connect(seed_, &QSpinBox::editingFinished, this, &FillPanel::editingFinished);
   connect(create_, &QPushButton::clicked, this, &FillPanel::createRequested);
@@ -494,10 +500,12 @@ void FillPanel::setFill(const Fill* fill, const QString& summary) {
   const QSignalBlocker blockRandom(random_);
   const QSignalBlocker blockSeed(seed_);
   const QSignalBlocker blockResample(resample_);
+  const QSignalBlocker blockFollowScalp(followScalp_);
   random_->setChecked(fill->random);
   seed_->setValue(
       static_cast<int>(std::min<std::uint32_t>(fill->seed, std::numeric_limits<int>::max())));
   resample_->setChecked(fill->resample);
+  followScalp_->setChecked(fill->followScalp);
 }
 
 Fill FillPanel::values() const {
@@ -510,6 +518,7 @@ Fill FillPanel::values() const {
   fill.random = random_->isChecked();
   fill.seed = static_cast<std::uint32_t>(seed_->value());
   fill.resample = resample_->isChecked();
+  fill.followScalp = followScalp_->isChecked();
   return fill;
 }
 

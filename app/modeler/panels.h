@@ -199,6 +199,7 @@ public:
   QCheckBox* randomBox() const { return random_; }
   QSpinBox* seedBox() const { return seed_; }
   QCheckBox* resampleBox() const { return resample_; }
+  QCheckBox* followScalpBox() const { return followScalp_; }
   QPushButton* createButton() const { return create_; }
   QPushButton* deleteButton() const { return delete_; }
   QPushButton* bakeButton() const { return bake_; }
@@ -223,6 +224,7 @@ private:
   QCheckBox* random_;
   QSpinBox* seed_;
   QCheckBox* resample_;
+  QCheckBox* followScalp_;
   QPushButton* create_;
   QPushButton* delete_;
   QPushButton* bake_;

@@ -149,6 +149,28 @@ struct Parent {
   double weight = 0;            //!< its eq. 4 weight: 0 for T_A, l/(N+1) for W_l, 1 for T_B
 };
 
+// Moves the points of `moved` along its own control polygon so that their arc lengths are
+// those of the matching points of `shape`'s polygon (extending the last segment when `moved`
+// is the shorter): a stroke that followed the scalp keeps the length of the tuft it came from.
+void keepPolygonLength(const Vec3* shape, std::vector<Vec3>& moved) {
+  const std::size_t n = moved.size();
+  if (n < 2) return;
+  std::vector<double> target(n, 0.0), along(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) {
+    target[i] = target[i - 1] + glm::length(shape[i] - shape[i - 1]);
+    along[i] = along[i - 1] + glm::length(moved[i] - moved[i - 1]);
+  }
+  const std::vector<Vec3> polygon = moved;
+  std::size_t k = 0; // segment [k, k + 1] of `polygon`
+  for (std::size_t i = 1; i < n; ++i) {
+    while (k + 2 < n && along[k + 1] < target[i]) ++k;
+    const double span = along[k + 1] - along[k];
+    if (!(span > 0.0)) continue;
+    const double t = (target[i] - along[k]) / span; // > 1 past the end: extended
+    moved[i] = polygon[k] + (polygon[k + 1] - polygon[k]) * t;
+  }
+}
+
 enum class Kind : std::uint8_t { Around, Crown, Neck };
 
 //! Where one generated tuft goes, decided before any geometry is built (so that the count
@@ -496,7 +518,37 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     for (std::size_t i = 0; i < m.count; ++i) tuft.points[i] = r * (m.points[i] - h);
     Vec3 shift = h;
     if (const auto hit = head.scalpPoint(tuft.points[0])) shift = hit->point - tuft.points[0];
-    for (Vec3& v : tuft.points) v += shift;
+    if (fill.followScalp) {
+      // Each point keeps the parent point's height above the scalp, measured along the rays
+      // from H: on a head that is not round (a nape narrower than the back of the head) the
+      // rigid rotation would carry the stroke into it. A point whose ray misses the head on
+      // either side stays where the rigid rotation put it.
+      for (std::size_t i = 0; i < m.count; ++i) {
+        const Vec3 from = m.points[i] - h;
+        const auto before = head.scalpPoint(from);
+        const auto after = head.scalpPoint(tuft.points[i]);
+        if (before && after) {
+          const double height = glm::length(from) - glm::length(before->point - h);
+          tuft.points[i] = after->point + glm::normalize(tuft.points[i]) * height;
+        } else {
+          tuft.points[i] += shift;
+        }
+      }
+      keepPolygonLength(m.points, tuft.points);
+      // Spacing the points out again can leave one of them just under a curved scalp: it goes
+      // back to its height above it.
+      for (std::size_t i = 1; i < m.count; ++i) {
+        const Vec3 to = tuft.points[i] - h;
+        const auto under = head.scalpPoint(to);
+        const auto before = head.scalpPoint(m.points[i] - h);
+        if (under && before && glm::length(to) < glm::length(under->point - h)) {
+          const double height = glm::length(m.points[i] - h) - glm::length(before->point - h);
+          tuft.points[i] = under->point + glm::normalize(to) * std::max(height, 0.0);
+        }
+      }
+    } else {
+      for (Vec3& v : tuft.points) v += shift;
+    }
     (crown ? result.crown : result.neck).push_back(std::move(tuft));
   }
   return result;

@@ -740,7 +740,8 @@ private:
   Fill readFill(const Json& value, const std::string& path) const {
     object(value, path);
     keys(value, path,
-         {"id", "name", "start", "end", "mW", "mU", "mD", "random", "seed", "resample"});
+         {"id", "name", "start", "end", "mW", "mU", "mD", "random", "seed", "resample",
+          "followScalp"});
     Fill fill;
     const auto id = [&](const char* key) {
       return static_cast<std::int32_t>(
@@ -763,6 +764,8 @@ private:
       fill.seed = static_cast<std::uint32_t>(integer(*seed, member(path, "seed"), kSeedRange));
     if (const Json* resample = find(value, "resample"))
       fill.resample = boolean(*resample, member(path, "resample"));
+    if (const Json* follow = find(value, "followScalp"))
+      fill.followScalp = boolean(*follow, member(path, "followScalp"));
     return fill;
   }
 
@@ -830,7 +833,8 @@ bool Tuft::operator==(const Tuft& o) const {
 
 bool Fill::operator==(const Fill& o) const {
   return id == o.id && name == o.name && start == o.start && end == o.end && mW == o.mW &&
-         mU == o.mU && mD == o.mD && random == o.random && seed == o.seed && resample == o.resample;
+         mU == o.mU && mD == o.mD && random == o.random && seed == o.seed && resample == o.resample &&
+         followScalp == o.followScalp;
 }
 
 bool Project::operator==(const Project& o) const {
@@ -994,6 +998,7 @@ std::string serializeProject(const Project& project) {
     fill["random"] = f.random;
     fill["seed"] = f.seed;
     fill["resample"] = f.resample;
+    if (f.followScalp) fill["followScalp"] = true;
     fills.push_back(std::move(fill));
   }
   root["fills"] = std::move(fills);

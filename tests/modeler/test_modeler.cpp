@@ -560,6 +560,28 @@ void ModelerTest::fillMadeThroughPanelsAppears() {
   window->tuftPanel()->dControl()->slider()->setValue(70);
   QCOMPARE(document->lastTiming().swept, static_cast<int>(1 + now));
   QCOMPARE(document->lastTiming().reused, 1);
+
+  // Crown tufts that follow the scalp: the fill's flag, its tufts as the generator makes them,
+  // one undo step.
+  window->tools()->select({Selection::Kind::Fill, fill.id});
+  panel->mUControl()->spinBox()->setValue(90);
+  emit panel->mUControl()->spinBox()->editingFinished(); // as when the box is left
+  const Project rigid = document->project();
+  panel->followScalpBox()->setChecked(true);
+  QVERIFY(document->project().fills.front().followScalp);
+  const Fill following = document->project().fills.front();
+  const FillResult expectedFollowing =
+      generateFill(following, *document->project().findTuft(a), *document->project().findTuft(b),
+                   *document->head().surface, document->project().settings);
+  QVERIFY(!expectedFollowing.crown.empty());
+  std::size_t crownShown = 0;
+  for (const Tuft& t : document->hairstyle().tufts)
+    for (const Tuft& c : expectedFollowing.crown)
+      if (t.name == c.name && t.points == c.points) ++crownShown;
+  QCOMPARE(crownShown, expectedFollowing.crown.size());
+  document->undoStack()->undo();
+  QVERIFY(document->project() == rigid);
+  QVERIFY(!panel->followScalpBox()->isChecked());
 }
 
 void ModelerTest::fillBetweenDifferentCountsIsRefused() {

@@ -175,6 +175,7 @@ Project richProject() {
   fill.random = true;
   fill.seed = 4294967295u;
   fill.resample = true;
+  fill.followScalp = true;
   Fill around;
   around.id = 9;
   around.start = 2;
@@ -324,6 +325,7 @@ TEST(ProjectRoundTrip, FillDefaults) {
   EXPECT_FALSE(fill.random);
   EXPECT_EQ(fill.seed, 1u);
   EXPECT_FALSE(fill.resample);
+  EXPECT_FALSE(fill.followScalp);
 }
 
 TEST(ProjectRoundTrip, ColorIsCaseInsensitiveOnReadAndLowerCaseOnWrite) {
@@ -410,6 +412,7 @@ TEST(ProjectEquality, EveryFieldCounts) {
       [](Project& p) { p.fills[0].random = false; },
       [](Project& p) { p.fills[0].seed = 3; },
       [](Project& p) { p.fills[0].resample = false; },
+      [](Project& p) { p.fills[0].followScalp = false; },
       [](Project& p) { std::swap(p.fills[0], p.fills[1]); },
   };
   EXPECT_TRUE(base == richProject());
@@ -791,6 +794,10 @@ TEST(ProjectNumbers, Booleans) {
   json = validJson();
   json["fills"][0]["resample"] = 1;
   EXPECT_EQ(parseError(json), message("fills[0].resample", "expected true or false, got 1"));
+  json = validJson();
+  json["fills"][0]["followScalp"] = "no";
+  EXPECT_EQ(parseError(json),
+            message("fills[0].followScalp", "expected true or false, got \"no\""));
 }
 
 // ---------------------------------------------------------------------------------------------

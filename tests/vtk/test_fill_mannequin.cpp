@@ -99,3 +99,54 @@ TEST(FillOnMannequin, BakedSampleDrawsTheSameTufts) {
   EXPECT_EQ(tuft::expandHairstyle(baked, mannequin()).tufts,
             tuft::expandHairstyle(project, mannequin()).tufts);
 }
+
+namespace {
+
+// Control points of the generated crown and neck tufts that lie inside the head: nearer to H
+// than the scalp along their ray from H.
+std::size_t pointsInsideTheHead(const tuft::Hairstyle& style, std::size_t& counted) {
+  const tuft::Vec3 h = mannequin().center();
+  const double tolerance = 1e-9 * glm::length(h) + 1e-9;
+  std::size_t inside = 0;
+  counted = 0;
+  for (const tuft::Tuft& t : style.tufts) {
+    if (!t.fill ||
+        (t.name.find(" D") == std::string::npos && t.name.find(" U") == std::string::npos))
+      continue;
+    for (const tuft::Vec3& p : t.points) {
+      ++counted;
+      const auto hit = mannequin().scalpPoint(p - h);
+      if (hit && glm::length(p - h) < glm::length(hit->point - h) - tolerance) ++inside;
+    }
+  }
+  return inside;
+}
+
+} // namespace
+
+TEST(FillOnMannequin, FollowScalpKeepsCrownAndNeckTuftsOutOfTheHead) {
+  // Fig. 11 (f): 36 neck tufts. The paper's rigid rotation about H carries the lower ones into
+  // the nape, which is narrower than the back of the head.
+  tuft::Project project = sample("fig11f");
+  std::size_t counted = 0;
+  const tuft::Hairstyle rigid = tuft::expandHairstyle(project, mannequin());
+  const std::size_t rigidInside = pointsInsideTheHead(rigid, counted);
+  EXPECT_GT(rigidInside, 0u);
+  ASSERT_GT(counted, 100u);
+
+  project.fills[0].followScalp = true;
+  const tuft::Hairstyle following = tuft::expandHairstyle(project, mannequin());
+  EXPECT_EQ(pointsInsideTheHead(following, counted), 0u);
+  // The same tufts, rooted at the same points: only the points after the root move.
+  ASSERT_EQ(following.tufts.size(), rigid.tufts.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < rigid.tufts.size(); ++i) {
+    EXPECT_EQ(following.tufts[i].name, rigid.tufts[i].name);
+    EXPECT_LT(glm::length(following.tufts[i].points[0] - rigid.tufts[i].points[0]), 1e-9);
+    if (following.tufts[i].points != rigid.tufts[i].points) ++moved;
+  }
+  EXPECT_EQ(moved, std::size_t(following.fills[0].neck + following.fills[0].crown));
+  std::printf("fig11f: %zu of %zu crown and neck control points inside the head when rotated "
+              "rigidly, none with followScalp\n",
+              rigidInside, counted);
+}

@@ -68,6 +68,8 @@ struct Fill {
   bool random = false;        //!< random jitter of the roots (4.3)
   std::uint32_t seed = 1;     //!< seed of the jitter
   bool resample = false;      //!< resample T_A and T_B to one point count when they differ
+  bool followScalp = false;   //!< crown and neck tufts keep each point's height above the scalp
+                              //!< (instead of the paper's rigid rotation about H)
   bool operator==(const Fill& o) const;
 };
 

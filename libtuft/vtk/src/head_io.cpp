@@ -218,6 +218,9 @@ public:
           const double n = scalar(p.countType, e, i);
           if (!(n >= 0) || n != std::floor(n))
             fail("PLY " + e.name + " " + std::to_string(i) + " has a bad list length");
+          // Every item takes a byte at least: a longer list cannot be in the file (and the
+          // count could be any float).
+          if (n > static_cast<double>(data_.size() - pos_)) truncated(e, i);
           const bool indices =
               e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
           for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
@@ -698,6 +701,14 @@ void checkVtpSizes(const std::string& path) {
     if (words[0] > data.size() / word)
       fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
            " blocks, more than the file can hold");
+    // vtkXMLDataParser::ReadCompressedData takes the size of the data to be (blocks - 1) *
+    // block size + last block size: with no blocks and a partial last block that wraps to
+    // almost 2^64 and it reads block 0, which does not exist; a block size of 0 divides by 0.
+    if (words[0] == 0 && words[2] != 0)
+      fail("the compressed data array \"" + name + "\" claims a last block of " +
+           std::to_string(words[2]) + " bytes but no blocks");
+    if (words[0] != 0 && words[1] == 0)
+      fail("the compressed data array \"" + name + "\" claims blocks of 0 bytes");
     constexpr std::uint64_t kMaxBlockBytes = std::uint64_t(1) << 30;
     if (words[1] > kMaxBlockBytes || words[2] > kMaxBlockBytes)
       fail("the compressed data array \"" + name + "\" claims blocks of " +
