@@ -3,6 +3,7 @@
 #include "bezier.h"
 #include "styled_sweep.h"
 #include "tuft/error.h"
+#include "tuft/memory.h"
 
 #include <glm/geometric.hpp>
 
@@ -17,7 +18,6 @@
 #include <emmintrin.h>
 #endif
 #if defined(__linux__)
-#include <sys/mman.h>
 #endif
 
 namespace tuft {
@@ -489,23 +489,6 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     tri[2] = tipApex;
   }
   fillInt32(out.triangleTuft, plan.triangleCount, tuft.id);
-}
-
-// Arrays at least this large are advised huge pages when they are allocated.
-constexpr std::size_t kHugePageBytes = std::size_t(4) << 20;
-
-// Asks the kernel to back the 2 MiB-aligned inside of a new, not yet touched allocation with
-// huge pages. A fresh array is value-initialised by resize, and on a virtual machine faulting
-// its pages in 4 KiB at a time costs more than writing them (docs/performance.md).
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data, (void)bytes;
-#endif
 }
 
 // Resizes an array whose every element is about to be overwritten. Growing past the capacity

@@ -11,7 +11,6 @@
 #include <malloc.h>
 #include <map>
 #include <new>
-#include <sys/mman.h>
 #include <utility>
 
 namespace tuft::bench {
@@ -166,18 +165,6 @@ HeadMesh splitTriangles(const HeadMesh& head) {
     out.triangles.push_back({ab, bc, ca});
   }
   return out;
-}
-
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  if (bytes < 2 * huge) return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data, (void)bytes;
-#endif
 }
 
 const FillCase& fullHeadFill() {

@@ -58,9 +58,6 @@ const FillCase& fullHeadFill();
 //! the triangles on the same surface.
 HeadMesh splitTriangles(const HeadMesh& head);
 
-//! madvise(MADV_HUGEPAGE) for the 2 MiB-aligned inside of [data, data + bytes) when it is at
-//! least 4 MiB, as the sweep does for its fresh arrays (Linux; nothing elsewhere).
-void adviseHugePages(void* data, std::size_t bytes);
 
 //! Bytes currently allocated through operator new, and the most since the last
 //! resetHeapPeak(). Counted by the replaced global operator new/delete of the benchmark

@@ -2,6 +2,7 @@
 // (issue 6): same centre lines, same radii, same number of samples, same sides.
 #include "bench_fixtures.h"
 
+#include "tuft/memory.h"
 #include "tuft/stroke.h"
 #include "tuft/sweep.h"
 #include "tuft/vtk/polydata.h"

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -508,8 +509,11 @@ void checkObj(const std::string& path) {
         const std::string& text = parts[part];
         if (text.empty()) continue; // the vt of v//vn
         char* end = nullptr;
+        errno = 0;
         const long long index = std::strtoll(text.c_str(), &end, 10);
-        if (*end != '\0' || index == 0 || !(std::isdigit(static_cast<unsigned char>(text.back()))))
+        // Out of range, strtoll gives its limits: refused (and -LLONG_MIN is not a number).
+        if (*end != '\0' || index == 0 || errno == ERANGE ||
+            !(std::isdigit(static_cast<unsigned char>(text.back()))))
           fail(n, "bad index \"" + corner + "\"");
         const bool inRange = index > 0 ? static_cast<std::size_t>(index) <= total[part]
                                        : static_cast<std::size_t>(-index) <= sofar[part];

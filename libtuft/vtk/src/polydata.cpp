@@ -1,6 +1,7 @@
 #include "tuft/vtk/polydata.h"
 
 #include "tuft/error.h"
+#include "tuft/memory.h"
 #include "tuft/project.h"
 
 #include <vtkCellArray.h>
@@ -29,7 +30,6 @@
 #include <emmintrin.h>
 #endif
 #if defined(__linux__)
-#include <sys/mman.h>
 #endif
 
 namespace tuft::vtk {
@@ -140,21 +140,6 @@ void assemble(const HairArrays& a, const std::string& projectName, vtkPolyData& 
   name->InsertNextValue(projectName);
   polyData.GetFieldData()->AddArray(version);
   polyData.GetFieldData()->AddArray(name);
-}
-
-// Asks the kernel to back the 2 MiB-aligned inside of a new, untouched buffer of 4 MiB or
-// more with huge pages (Linux; the sweep does the same for its new arrays).
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t kHugePageBytes = std::size_t(4) << 20;
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  if (bytes < kHugePageBytes) return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data, (void)bytes;
-#endif
 }
 
 void releaseHandedOver(void* data);
