@@ -298,6 +298,7 @@ private:
       fail("not a PLY file (bad header)");
     std::size_t lineStart = 0;
     int lineNumber = 0;
+    bool sawFormat = false;
     for (;;) {
       const std::size_t end = data_.find('\n', lineStart);
       if (end == std::string::npos || lineNumber > 10000) fail("the PLY header has no end_header");
@@ -315,6 +316,9 @@ private:
       }
       if (word == "end_header") break;
       if (word == "format") {
+        // Readers differ on which of two format lines counts: refused.
+        if (sawFormat) fail("the PLY header has more than one format line");
+        sawFormat = true;
         std::string format;
         words >> format;
         if (format == "ascii")
