@@ -40,10 +40,11 @@ namespace {
 // libFuzzer stops an input that takes more than its memory limit; the replay does the same
 // with a cap on its address space, so that an input asking for gigabytes fails at once
 // (std::bad_alloc, an abort) instead of taking the machine's memory.
-constexpr rlim_t kAddressSpaceCap = rlim_t(4) << 30;
-
+// Under AddressSanitizer, whose shadow memory does not fit under such a cap, the sanitizer's
+// own allocation limit does it (max_allocation_size_mb in sanitize.cmake).
 void capAddressSpace() {
 #ifndef TUFT_REPLAY_UNDER_ASAN
+  constexpr rlim_t kAddressSpaceCap = rlim_t(4) << 30;
   rlimit limit{};
   if (::getrlimit(RLIMIT_AS, &limit) != 0) return;
   if (limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur <= kAddressSpaceCap) return;

@@ -4,11 +4,16 @@
 
 #include "shapes.h"
 
-// OpenMesh's vector copies trip GCC 12's -Wmaybe-uninitialized inside its own headers.
+// OpenMesh's vector copies trip GCC 12's -Wmaybe-uninitialized inside its own headers (a
+// warning clang does not have).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
