@@ -159,10 +159,10 @@ private:
     // The sampling settings allow up to 2^12 pieces per starting interval: bounded here so
     // that the samples, and the mesh made of them, stay within kMaxHairTriangles.
     if (out_.size() >= maxSamples_)
-      throw InvalidInput("the sampling settings (settings.sides, settings.sampling) would make "
-                         "more than " +
-                         std::to_string(kMaxHairTriangles) + " triangles, at most " +
-                         std::to_string(kMaxHairTriangles) + " are allowed");
+      throw LimitExceeded("the sampling settings (settings.sides, settings.sampling) would make "
+                          "more than " +
+                          std::to_string(kMaxHairTriangles) + " triangles, at most " +
+                          std::to_string(kMaxHairTriangles) + " are allowed");
     last_ = n;
     StrokeSample sample;
     sample.t = n.t;
@@ -296,6 +296,8 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   try {
     sampleInto(stroke, tuft.profile, tuft.profileCurve, tuft.maxDiameter, tuft.peak, options,
                plan.samples);
+  } catch (const LimitExceeded& e) {
+    throw LimitExceeded(who + ": " + e.what());
   } catch (const InvalidInput& e) {
     throw InvalidInput(who + ": " + e.what());
   }
@@ -310,8 +312,8 @@ void planTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   const std::uint64_t rings = s.size() - 2;
   const std::uint64_t sides = static_cast<std::uint64_t>(options.sides);
   if (2 * rings * sides > kMaxHairTriangles)
-    throw InvalidInput(who + ": " + std::to_string(2 * rings * sides) + " triangles, at most " +
-                       std::to_string(kMaxHairTriangles) + " are allowed");
+    throw LimitExceeded(who + ": " + std::to_string(2 * rings * sides) + " triangles, at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed");
   plan.vertexCount = static_cast<std::uint32_t>(rings * sides + 2);
   plan.triangleCount = static_cast<std::uint32_t>(2 * rings * sides);
 }
@@ -631,9 +633,9 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   // Checked before any memory is taken for the mesh (about 40 bytes per triangle).
   if (triangles > kMaxHairTriangles) {
     out.clear();
-    throw InvalidInput("the hairstyle would have " + std::to_string(triangles) +
-                       " triangles (settings.sides, settings.sampling), at most " +
-                       std::to_string(kMaxHairTriangles) + " are allowed");
+    throw LimitExceeded("the hairstyle would have " + std::to_string(triangles) +
+                        " triangles (settings.sides, settings.sampling), at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed");
   }
   resizeForOverwrite(out, vertices, triangles);
   const RingTables tables(options.sides);

@@ -330,7 +330,7 @@ TEST(Sweep, OneTuftBeyondTheTriangleLimitIsRefused) {
   try {
     sweepTuft(helixTuft(4), kH, 1.0, extremeSampling(0.001), m);
     FAIL();
-  } catch (const InvalidInput& e) {
+  } catch (const LimitExceeded& e) { // an InvalidInput the budget can tell apart
     EXPECT_STREQ(e.what(),
                  "tuft 4: the sampling settings (settings.sides, settings.sampling) would make "
                  "more than 50000000 triangles, at most 50000000 are allowed");
@@ -352,7 +352,7 @@ TEST(Sweep, AHairstyleBeyondTheTriangleLimitIsRefusedBeforeItsMesh) {
   try {
     sweepHairstyle({helixTuft(1), helixTuft(2), helixTuft(3)}, kH, 1.0, o, m);
     FAIL();
-  } catch (const InvalidInput& e) {
+  } catch (const LimitExceeded& e) { // an InvalidInput the budget can tell apart
     EXPECT_EQ(std::string(e.what()),
               "the hairstyle would have " + std::to_string(3 * each) +
                   " triangles (settings.sides, settings.sampling), at most 50000000 are allowed");

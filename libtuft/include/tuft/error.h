@@ -21,6 +21,13 @@ public:
   using Error::Error;
 };
 
+//! The input asks for more than a documented limit allows (kMaxHairTriangles, say): an
+//! InvalidInput that a caller choosing among settings can tell from a broken input.
+class LimitExceeded : public InvalidInput {
+public:
+  using InvalidInput::InvalidInput;
+};
+
 //! Reading or writing a file failed for a reason outside the input's content.
 class IoError : public Error {
 public:

@@ -32,8 +32,14 @@ public:
   RingCounter(const std::vector<TuftGeometry>& tufts, const Vec3& headCenter, double f)
       : tufts_(tufts), headCenter_(headCenter), f_(f) {}
 
+  // Settings beyond the sweep's triangle limit count as more rings than any budget allows,
+  // so that the search passes over them instead of failing.
   std::size_t rings(const SweepOptions& options) {
-    return triangles(options, kCountingSides) / (2 * std::size_t(kCountingSides));
+    try {
+      return triangles(options, kCountingSides) / (2 * std::size_t(kCountingSides));
+    } catch (const LimitExceeded&) {
+      return std::numeric_limits<std::size_t>::max() / (2 * std::size_t(kMaxSides));
+    }
   }
 
   // The triangles of the real sweep with `sides`.
@@ -286,10 +292,9 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
     if (choice.sweep.sides == minSides) break;
     --choice.sweep.sides;
   }
-  throw InvalidInput("a budget of " + std::to_string(limit) +
-                     " triangles cannot be met: the sweep with " +
-                     std::to_string(choice.sweep.sides) + " sides makes " +
-                     std::to_string(choice.triangles));
+  throw InvalidInput(
+      "a budget of " + std::to_string(limit) + " triangles cannot be met: the sweep with " +
+      std::to_string(choice.sweep.sides) + " sides makes " + std::to_string(choice.triangles));
 }
 
 std::string describeSweep(const SweepOptions& o) {

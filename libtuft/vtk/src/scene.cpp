@@ -15,6 +15,8 @@ namespace {
 template <class Work> void namingTheFile(const std::string& path, Work work) {
   try {
     work();
+  } catch (const LimitExceeded& e) {
+    throw LimitExceeded(path + ": " + e.what());
   } catch (const InvalidInput& e) {
     throw InvalidInput(path + ": " + e.what());
   }
