@@ -833,8 +833,8 @@ bool Tuft::operator==(const Tuft& o) const {
 
 bool Fill::operator==(const Fill& o) const {
   return id == o.id && name == o.name && start == o.start && end == o.end && mW == o.mW &&
-         mU == o.mU && mD == o.mD && random == o.random && seed == o.seed && resample == o.resample &&
-         followScalp == o.followScalp;
+         mU == o.mU && mD == o.mD && random == o.random && seed == o.seed &&
+         resample == o.resample && followScalp == o.followScalp;
 }
 
 bool Project::operator==(const Project& o) const {

@@ -58,7 +58,6 @@ const FillCase& fullHeadFill();
 //! the triangles on the same surface.
 HeadMesh splitTriangles(const HeadMesh& head);
 
-
 //! Bytes currently allocated through operator new, and the most since the last
 //! resetHeapPeak(). Counted by the replaced global operator new/delete of the benchmark
 //! program (VTK's own arrays use malloc and are not counted).

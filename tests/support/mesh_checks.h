@@ -22,7 +22,7 @@
 namespace tuft::test {
 
 struct TopologyReport {
-  bool built = false;          //!< OpenMesh accepted every face (no complex edge or vertex)
+  bool built = false; //!< OpenMesh accepted every face (no complex edge or vertex)
   std::size_t boundaryEdges = 0;
   std::size_t nonManifoldVertices = 0;
   std::size_t faces = 0, vertices = 0, edges = 0;
@@ -47,8 +47,8 @@ inline TopologyReport checkTopology(const HairMesh& m, std::uint32_t firstVertex
     const std::uint32_t* v = &m.triangles[3 * std::size_t(t)];
     for (int k = 0; k < 3; ++k)
       if (v[k] < firstVertex || v[k] >= firstVertex + vertexCount) return r.built = false, r;
-    const Mesh::FaceHandle f = mesh.add_face(handles[v[0] - firstVertex], handles[v[1] - firstVertex],
-                                             handles[v[2] - firstVertex]);
+    const Mesh::FaceHandle f = mesh.add_face(
+        handles[v[0] - firstVertex], handles[v[1] - firstVertex], handles[v[2] - firstVertex]);
     if (!f.is_valid()) r.built = false; // OpenMesh refuses faces that would be non-manifold
   }
   for (auto e : mesh.edges())
@@ -82,11 +82,16 @@ inline bool allFinite(const HairMesh& m) {
   auto finite3 = [](const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };
-  for (const auto& p : m.positions) if (!finite3(p)) return false;
-  for (const auto& n : m.normals) if (!finite3(n)) return false;
-  for (const auto& t : m.texCoords) if (!std::isfinite(t.x) || !std::isfinite(t.y)) return false;
-  for (float r : m.radius) if (!std::isfinite(r)) return false;
-  for (float s : m.arcFraction) if (!std::isfinite(s)) return false;
+  for (const auto& p : m.positions)
+    if (!finite3(p)) return false;
+  for (const auto& n : m.normals)
+    if (!finite3(n)) return false;
+  for (const auto& t : m.texCoords)
+    if (!std::isfinite(t.x) || !std::isfinite(t.y)) return false;
+  for (float r : m.radius)
+    if (!std::isfinite(r)) return false;
+  for (float s : m.arcFraction)
+    if (!std::isfinite(s)) return false;
   return true;
 }
 

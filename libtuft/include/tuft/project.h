@@ -25,17 +25,18 @@ struct HeadReference {
   std::string path;                  //!< head file relative to the project file's folder
   std::string up = "+z";             //!< the file's up axis (import orientation)
   std::string front = "-y";          //!< the direction the file's face looks
-  std::array<double, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; //!< row-major 4x4 applied after orientation
-  std::optional<Vec3> center;        //!< H; unset = the head's own (builtin) or fitted (imported)
+  std::array<double, 16> transform{
+      1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; //!< row-major 4x4 applied after orientation
+  std::optional<Vec3> center; //!< H; unset = the head's own (builtin) or fitted (imported)
   bool operator==(const HeadReference& o) const;
 };
 
 //! Project-wide settings.
 struct ProjectSettings {
-  double f = 1.0;                   //!< burying distance of P_0 (world units)
-  double diameterScale = 0.05;      //!< world diameter D = d * diameterScale
-  std::optional<double> k;          //!< eq. 3 constant; unset = 1 / (D of a d = 50 tuft)
-  SweepOptions sweep;               //!< sides and sampling (threads are not saved)
+  double f = 1.0;              //!< burying distance of P_0 (world units)
+  double diameterScale = 0.05; //!< world diameter D = d * diameterScale
+  std::optional<double> k;     //!< eq. 3 constant; unset = 1 / (D of a d = 50 tuft)
+  SweepOptions sweep;          //!< sides and sampling (threads are not saved)
   //! The eq. 3 constant in force.
   double effectiveK() const { return k ? *k : 1.0 / (50.0 * diameterScale); }
   bool operator==(const ProjectSettings& o) const;
@@ -58,18 +59,18 @@ struct Tuft {
 
 //! A live generator between two tufts (paper section 4).
 struct Fill {
-  std::int32_t id = 0;        //!< unique among fills, >= 1
-  std::string name;           //!< free text
-  std::int32_t start = 0;     //!< id of T_A
-  std::int32_t end = 0;       //!< id of T_B (== start: once around the head)
-  int mW = 50;                //!< density around the head, 1..100
-  int mU = 1;                 //!< density towards the crown, 1..100
-  int mD = 1;                 //!< density towards the neck, 1..100
-  bool random = false;        //!< random jitter of the roots (4.3)
-  std::uint32_t seed = 1;     //!< seed of the jitter
-  bool resample = false;      //!< resample T_A and T_B to one point count when they differ
-  bool followScalp = false;   //!< crown and neck tufts keep each point's height above the scalp
-                              //!< (instead of the paper's rigid rotation about H)
+  std::int32_t id = 0;      //!< unique among fills, >= 1
+  std::string name;         //!< free text
+  std::int32_t start = 0;   //!< id of T_A
+  std::int32_t end = 0;     //!< id of T_B (== start: once around the head)
+  int mW = 50;              //!< density around the head, 1..100
+  int mU = 1;               //!< density towards the crown, 1..100
+  int mD = 1;               //!< density towards the neck, 1..100
+  bool random = false;      //!< random jitter of the roots (4.3)
+  std::uint32_t seed = 1;   //!< seed of the jitter
+  bool resample = false;    //!< resample T_A and T_B to one point count when they differ
+  bool followScalp = false; //!< crown and neck tufts keep each point's height above the scalp
+                            //!< (instead of the paper's rigid rotation about H)
   bool operator==(const Fill& o) const;
 };
 
@@ -117,7 +118,7 @@ void validateProject(const Project& project, const std::string& source = "projec
 TuftGeometry tuftGeometry(const Tuft& tuft, const ProjectSettings& settings);
 
 //! Limits, enforced with a clear error.
-constexpr std::size_t kMaxControlPoints = 1000;  //!< per tuft
-constexpr std::size_t kMaxTufts = 100000;        //!< per project (user and generated)
+constexpr std::size_t kMaxControlPoints = 1000; //!< per tuft
+constexpr std::size_t kMaxTufts = 100000;       //!< per project (user and generated)
 
 } // namespace tuft
