@@ -8,6 +8,8 @@
 // Every control point is placed by where it sits seen from H (azimuth and elevation, degrees)
 // and how far above the scalp (found by a ray from H), so the strokes follow the real head.
 
+#include "sample_building.h"
+
 #include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
@@ -22,46 +24,9 @@
 namespace {
 
 using tuft::Vec3;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-Vec3 direction(double azimuthDeg, double elevationDeg) {
-  const double a = azimuthDeg * kDeg, e = elevationDeg * kDeg;
-  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
-}
-
-// A control point `lift` centimetres above the scalp in the direction (azimuth, elevation).
-class Scalp {
-public:
-  explicit Scalp(const tuft::HeadSurface& head) : head_(head) {}
-  Vec3 at(double azimuthDeg, double elevationDeg, double lift) const {
-    const Vec3 d = direction(azimuthDeg, elevationDeg);
-    const auto hit = head_.scalpPoint(d);
-    if (!hit)
-      throw tuft::Error("no scalp at azimuth " + std::to_string(azimuthDeg) + ", elevation " +
-                        std::to_string(elevationDeg));
-    return hit->point + lift * d;
-  }
-
-private:
-  const tuft::HeadSurface& head_;
-};
-
-tuft::Color color(unsigned rgb) {
-  return {std::uint8_t(rgb >> 16), std::uint8_t(rgb >> 8), std::uint8_t(rgb)};
-}
-
-tuft::Tuft& addTuft(tuft::Project& project, const std::string& name, std::vector<Vec3> points,
-                    int d, int p, unsigned rgb) {
-  tuft::Tuft t;
-  t.id = project.nextTuftId();
-  t.name = name;
-  t.points = std::move(points);
-  t.d = d;
-  t.p = p;
-  t.color = color(rgb);
-  project.tufts.push_back(std::move(t));
-  return project.tufts.back();
-}
+using tuft::tools::addTuft;
+using tuft::tools::newProject;
+using tuft::tools::Placer;
 
 tuft::Fill& addFill(tuft::Project& project, const std::string& name, std::int32_t start,
                     std::int32_t end, int mW, int mU, int mD) {
@@ -77,28 +42,21 @@ tuft::Fill& addFill(tuft::Project& project, const std::string& name, std::int32_
   return project.fills.back();
 }
 
-tuft::Project newProject(const std::string& name) {
-  tuft::Project project;
-  project.name = name;
-  project.head.builtin = "mannequin";
-  return project;
-}
-
 // A lock lying on the back of the head: from its root at elevation 25 degrees down over the
 // occiput to the nape, a little above the scalp all the way, so that the rotations of 4.2 keep
 // it on the head.
-std::vector<Vec3> backLock(const Scalp& scalp, double azimuth) {
-  return {scalp.at(azimuth, 25, 0), scalp.at(azimuth, 8, 0.9), scalp.at(azimuth, -12, 1.3),
-          scalp.at(azimuth, -30, 1.4)};
+std::vector<Vec3> backLock(const Placer& at, double azimuth) {
+  return {at.onScalp(azimuth, 25, 0), at.onScalp(azimuth, 8, 0.9), at.onScalp(azimuth, -12, 1.3),
+          at.onScalp(azimuth, -30, 1.4)};
 }
 
 // Fig. 10: two base tufts on the back of the head, the first wider than the second. They are
 // 110 degrees apart (about 18 cm along the scalp) so that, with the default k, Fig. 11's
 // densities give visibly different counts: N = 2 at mW = 33, 3 at 42, 6 at 80.
-tuft::Project fig10(const Scalp& scalp) {
+tuft::Project fig10(const Placer& at) {
   tuft::Project project = newProject("Fig. 10: two base tufts");
-  addTuft(project, "T_A", backLock(scalp, 35), 70, 35, 0x3f5aa8);
-  addTuft(project, "T_B", backLock(scalp, 145), 35, 35, 0x8a4fb0);
+  addTuft(project, "T_A", backLock(at, 35), 70, 35, 0x3f5aa8);
+  addTuft(project, "T_B", backLock(at, 145), 35, 35, 0x8a4fb0);
   return project;
 }
 
@@ -108,8 +66,8 @@ struct Variant {
   bool random;
 };
 
-tuft::Project fig11(const Scalp& scalp, const Variant& v) {
-  tuft::Project project = fig10(scalp);
+tuft::Project fig11(const Placer& at, const Variant& v) {
+  tuft::Project project = fig10(at);
   char name[96];
   std::snprintf(name, sizeof name, "Fig. 11: (mW, mU, mD) = (%d, %d, %d)%s", v.mW, v.mU, v.mD,
                 v.random ? ", random" : "");
@@ -122,20 +80,20 @@ tuft::Project fig11(const Scalp& scalp, const Variant& v) {
 
 // A full anime hairstyle from six user tufts and three fills: the back and sides all from two
 // side locks (with crown and neck columns), the fringe from two bangs, and an ahoge on top.
-tuft::Project animeFill(const Scalp& scalp) {
+tuft::Project animeFill(const Placer& at) {
   tuft::Project project = newProject("Anime hairstyle from fills");
   // Side locks in front of the ears, down to the jaw: the fill runs from the left one
   // counter-clockwise seen from above (behind the head) to the right one.
   const std::int32_t left =
       addTuft(project, "left side lock",
-              {scalp.at(-25, 20, 0), scalp.at(-22, 2, 1.0), scalp.at(-20, -20, 1.4),
-               scalp.at(-18, -38, 1.6), scalp.at(-16, -52, 1.8)},
+              {at.onScalp(-25, 20, 0), at.onScalp(-22, 2, 1.0), at.onScalp(-20, -20, 1.4),
+               at.onScalp(-18, -38, 1.6), at.onScalp(-16, -52, 1.8)},
               70, 30, 0x4b3a7a)
           .id;
   const std::int32_t right =
       addTuft(project, "right side lock",
-              {scalp.at(-155, 20, 0), scalp.at(-158, 2, 1.0), scalp.at(-160, -20, 1.4),
-               scalp.at(-162, -38, 1.6), scalp.at(-164, -52, 1.8)},
+              {at.onScalp(-155, 20, 0), at.onScalp(-158, 2, 1.0), at.onScalp(-160, -20, 1.4),
+               at.onScalp(-162, -38, 1.6), at.onScalp(-164, -52, 1.8)},
               70, 30, 0x5d4a94)
           .id;
   tuft::Fill& sides = addFill(project, "sides and back", left, right, 100, 90, 1);
@@ -144,13 +102,13 @@ tuft::Project animeFill(const Scalp& scalp) {
 
   // Bangs: over the forehead, ending above the eyes; the fill spreads them across the front.
   const std::int32_t bangRight = addTuft(project, "fringe right",
-                                         {scalp.at(-138, 62, 0), scalp.at(-136, 45, 0.9),
-                                          scalp.at(-134, 28, 1.3), scalp.at(-132, 14, 1.4)},
+                                         {at.onScalp(-138, 62, 0), at.onScalp(-136, 45, 0.9),
+                                          at.onScalp(-134, 28, 1.3), at.onScalp(-132, 14, 1.4)},
                                          55, 30, 0x5d4a94)
                                      .id;
   const std::int32_t bangLeft = addTuft(project, "fringe left",
-                                        {scalp.at(-42, 62, 0), scalp.at(-44, 45, 0.9),
-                                         scalp.at(-46, 28, 1.3), scalp.at(-48, 14, 1.4)},
+                                        {at.onScalp(-42, 62, 0), at.onScalp(-44, 45, 0.9),
+                                         at.onScalp(-46, 28, 1.3), at.onScalp(-48, 14, 1.4)},
                                         55, 30, 0x4b3a7a)
                                     .id;
   tuft::Fill& fringe = addFill(project, "fringe", bangRight, bangLeft, 100, 70, 1);
@@ -160,15 +118,16 @@ tuft::Project animeFill(const Scalp& scalp) {
   // Crown cover: one lock from the top of the head down the back, filled once around so
   // that the whorl at the crown is covered whatever the other fills leave.
   const std::int32_t crown =
-      addTuft(project, "crown", {scalp.at(90, 84, 0), scalp.at(90, 64, 0.8), scalp.at(90, 44, 1.2)},
-              80, 30, 0x4b3a7a)
+      addTuft(project, "crown",
+              {at.onScalp(90, 84, 0), at.onScalp(90, 64, 0.8), at.onScalp(90, 44, 1.2)}, 80, 30,
+              0x4b3a7a)
           .id;
   addFill(project, "crown whorl", crown, crown, 60, 1, 1);
 
   // Ahoge: the antenna lock standing up and curling forwards.
   addTuft(project, "ahoge",
-          {scalp.at(-70, 80, 0), scalp.at(-80, 84, 2.5), scalp.at(-92, 78, 4.5),
-           scalp.at(-100, 68, 4.8)},
+          {at.onScalp(-70, 80, 0), at.onScalp(-80, 84, 2.5), at.onScalp(-92, 78, 4.5),
+           at.onScalp(-100, 68, 4.8)},
           22, 25, 0x5d4a94);
   return project;
 }
@@ -183,17 +142,17 @@ int main(int argc, char** argv) {
   try {
     const tuft::HeadMesh head = tuft::vtk::loadBuiltinHead("mannequin");
     const tuft::HeadSurface surface(head);
-    const Scalp scalp(surface);
+    const Placer at(surface);
     const std::string dir = argv[1];
     std::vector<std::pair<std::string, tuft::Project>> projects;
-    projects.emplace_back("fig10-base.tuft.json", fig10(scalp));
+    projects.emplace_back("fig10-base.tuft.json", fig10(at));
     const Variant variants[] = {{"fig11a", 33, 1, 1, false},   {"fig11b", 80, 1, 1, false},
                                 {"fig11c", 42, 46, 1, false},  {"fig11d", 42, 90, 1, false},
                                 {"fig11e", 42, 1, 70, false},  {"fig11f", 42, 1, 100, false},
                                 {"fig11g", 42, 90, 98, false}, {"fig11h", 42, 90, 98, true}};
     for (const Variant& v : variants)
-      projects.emplace_back(std::string(v.file) + ".tuft.json", fig11(scalp, v));
-    projects.emplace_back("anime-fill.tuft.json", animeFill(scalp));
+      projects.emplace_back(std::string(v.file) + ".tuft.json", fig11(at, v));
+    projects.emplace_back("anime-fill.tuft.json", animeFill(at));
     for (const auto& [file, project] : projects) {
       tuft::saveProject(project, dir + "/" + file);
       std::printf("%s/%s: %zu tufts, %zu fills\n", dir.c_str(), file.c_str(), project.tufts.size(),

@@ -5,6 +5,8 @@
 // path its control points take around the head, so the strokes follow the real scalp: each
 // point is placed at a height above the head surface found by a ray from H.
 
+#include "sample_building.h"
+
 #include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
@@ -18,70 +20,17 @@
 namespace {
 
 using tuft::Vec3;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-Vec3 direction(double azimuthDeg, double elevationDeg) {
-  const double a = azimuthDeg * kDeg, e = elevationDeg * kDeg;
-  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
-}
-
-class Placer {
-public:
-  explicit Placer(const tuft::HeadSurface& head) : head_(head) {}
-
-  // The point `lift` above the scalp in the direction (azimuth, elevation) from H.
-  Vec3 onScalp(double azimuthDeg, double elevationDeg, double lift) const {
-    const Vec3 d = direction(azimuthDeg, elevationDeg);
-    const auto hit = head_.scalpPoint(d);
-    if (!hit) throw tuft::Error("no scalp in direction " + std::to_string(azimuthDeg));
-    return hit->point + lift * d;
-  }
-
-  // A point of hair hanging straight down at height z, on the azimuth's side, `lift` outside
-  // the widest part of the head above z (so it clears ears and jaw).
-  Vec3 hanging(double azimuthDeg, double z, double lift) const {
-    const Vec3 d{std::cos(azimuthDeg * kDeg), std::sin(azimuthDeg * kDeg), 0.0};
-    double widest = 0.0;
-    const Vec3& h = head_.center();
-    for (double zz = z; zz <= h.z; zz += 0.5)
-      if (const auto hit = head_.lastHit({h.x, h.y, zz}, d))
-        widest = std::max(widest, hit->distance);
-    return Vec3{h.x, h.y, z} + (widest + lift) * d;
-  }
-
-private:
-  const tuft::HeadSurface& head_;
-};
-
-tuft::Color color(unsigned rgb) {
-  return {std::uint8_t(rgb >> 16), std::uint8_t(rgb >> 8), std::uint8_t(rgb)};
-}
-
-tuft::Tuft tuftOf(tuft::Project& project, const std::string& name, std::vector<Vec3> points,
-                  int d, int p, unsigned rgb) {
-  tuft::Tuft t;
-  t.id = project.nextTuftId();
-  t.name = name;
-  t.points = std::move(points);
-  t.d = d;
-  t.p = p;
-  t.color = color(rgb);
-  project.tufts.push_back(t);
-  return t;
-}
-
-tuft::Project newProject(const std::string& name) {
-  tuft::Project project;
-  project.name = name;
-  project.head.builtin = "mannequin";
-  return project;
-}
+using tuft::tools::newProject;
+using tuft::tools::Placer;
 
 // Fig. 9: three strokes, each shown with two (d, p) settings, around the back of the head.
 tuft::Project fig9(const Placer& at) {
   tuft::Project project = newProject("Fig. 9: three strokes, two (d, p) each");
-  struct Setting { int d, p; };
-  const Setting settings[3][2] = {{{25, 50}, {50, 25}}, {{50, 40}, {75, 75}}, {{50, 65}, {100, 15}}};
+  struct Setting {
+    int d, p;
+  };
+  const Setting settings[3][2] = {
+      {{25, 50}, {50, 25}}, {{50, 40}, {75, 75}}, {{50, 65}, {100, 15}}};
   const double azimuths[3][2] = {{25, 52}, {79, 106}, {133, 160}};
   for (int stroke = 0; stroke < 3; ++stroke)
     for (int k = 0; k < 2; ++k) {
@@ -97,9 +46,13 @@ tuft::Project fig9(const Placer& at) {
         points = {at.onScalp(a, 50, 0), at.onScalp(a, 25, 1.2), at.hanging(a, -3, 1.6),
                   at.hanging(a, -8, 2.6), at.hanging(a + 4, -7, 4.6)};
       const Setting s = settings[stroke][k];
-      tuftOf(project, "stroke " + std::to_string(stroke + 1) + " (" + std::to_string(s.d) + ", " +
-                          std::to_string(s.p) + ")",
-             points, s.d, s.p, stroke == 0 ? 0x6a4aa0 : stroke == 1 ? 0x3f6fb0 : 0xb05a3c);
+      tuft::tools::addTuft(project,
+                           "stroke " + std::to_string(stroke + 1) + " (" + std::to_string(s.d) +
+                               ", " + std::to_string(s.p) + ")",
+                           points, s.d, s.p,
+                           stroke == 0   ? 0x6a4aa0
+                           : stroke == 1 ? 0x3f6fb0
+                                         : 0xb05a3c);
     }
   return project;
 }
@@ -116,10 +69,10 @@ tuft::Project animeBob(const Placer& at) {
   for (int i = 0; i < 7; ++i) {
     const double a = fringe[i], out = (a + 90) * 0.25; // outer tufts fan outwards
     const double end = -1.0 - 0.6 * std::abs(a + 90) / 12.0;
-    tuftOf(project, "fringe " + std::to_string(i + 1),
-           {at.onScalp(a, 62, 0), at.onScalp(a + out * 0.3, 42, 0.9),
-            at.onScalp(a + out * 0.7, 22, 1.3), at.onScalp(a + out, 8 + end, 1.4)},
-           i == 0 ? 45 : 50, 30, i % 2 ? light : base);
+    tuft::tools::addTuft(project, "fringe " + std::to_string(i + 1),
+                         {at.onScalp(a, 62, 0), at.onScalp(a + out * 0.3, 42, 0.9),
+                          at.onScalp(a + out * 0.7, 22, 1.3), at.onScalp(a + out, 8 + end, 1.4)},
+                         i == 0 ? 45 : 50, 30, i % 2 ? light : base);
   }
 
   // Side locks framing the face, down to the chin, in front of and over the ears.
@@ -128,52 +81,54 @@ tuft::Project animeBob(const Placer& at) {
     for (int i = 0; i < 3; ++i) {
       const double a = mirror ? -180 - sides[i] : sides[i];
       const double length = -9.5 - 1.2 * i;
-      tuftOf(project, std::string(mirror ? "right" : "left") + " side " + std::to_string(i + 1),
-             {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
-              at.hanging(a, length * 0.6, 1.5), at.hanging(a + (mirror ? -5 : 5), length, 1.2)},
-             65, 35, i == 1 ? light : base);
+      tuft::tools::addTuft(
+          project, std::string(mirror ? "right" : "left") + " side " + std::to_string(i + 1),
+          {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
+           at.hanging(a, length * 0.6, 1.5), at.hanging(a + (mirror ? -5 : 5), length, 1.2)},
+          65, 35, i == 1 ? light : base);
     }
 
   // Back: a curtain from the crown to the nape, slightly flared at the bottom.
   for (int i = 0; i < 9; ++i) {
     const double a = 15 + 150.0 * i / 8.0;
     const double flare = (a - 90) * 0.08;
-    tuftOf(project, "back " + std::to_string(i + 1),
-           {at.onScalp(a, 58, 0), at.onScalp(a, 30, 1.2), at.onScalp(a, 0, 1.6),
-            at.hanging(a + flare, -8, 1.8), at.hanging(a + 2 * flare, -12.5, 2.4)},
-           80, 30, i % 2 ? dark : base);
+    tuft::tools::addTuft(project, "back " + std::to_string(i + 1),
+                         {at.onScalp(a, 58, 0), at.onScalp(a, 30, 1.2), at.onScalp(a, 0, 1.6),
+                          at.hanging(a + flare, -8, 1.8), at.hanging(a + 2 * flare, -12.5, 2.4)},
+                         80, 30, i % 2 ? dark : base);
   }
   // Under the back curtain, between its tufts, so that no scalp shows through at the nape.
   for (int i = 0; i < 8; ++i) {
     const double a = 15 + 150.0 * (i + 0.5) / 8.0;
-    tuftOf(project, "under " + std::to_string(i + 1),
-           {at.onScalp(a, 40, 0), at.onScalp(a, 15, 0.8), at.hanging(a, -6, 0.9),
-            at.hanging(a, -11, 1.2)},
-           70, 30, dark);
+    tuft::tools::addTuft(project, "under " + std::to_string(i + 1),
+                         {at.onScalp(a, 40, 0), at.onScalp(a, 15, 0.8), at.hanging(a, -6, 0.9),
+                          at.hanging(a, -11, 1.2)},
+                         70, 30, dark);
   }
 
   // Crown: from the front of the crown over the top and down the back, close to the scalp.
   for (int i = 0; i < 5; ++i) {
     const double a = 50 + 20.0 * i;
-    tuftOf(project, "crown " + std::to_string(i + 1),
-           {at.onScalp(a - 180, 70, 0), at.onScalp(a, 84, 0.5), at.onScalp(a, 60, 0.9),
-            at.onScalp(a, 30, 1.1)},
-           80, 35, i % 2 ? base : light);
+    tuft::tools::addTuft(project, "crown " + std::to_string(i + 1),
+                         {at.onScalp(a - 180, 70, 0), at.onScalp(a, 84, 0.5),
+                          at.onScalp(a, 60, 0.9), at.onScalp(a, 30, 1.1)},
+                         80, 35, i % 2 ? base : light);
   }
 
   // Temples: the sides of the crown, above the side locks.
   const double temples[4] = {-15, 10, -165, 170};
   for (int i = 0; i < 4; ++i)
-    tuftOf(project, "temple " + std::to_string(i + 1),
-           {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0), at.onScalp(temples[i], 62, 0.8),
-            at.onScalp(temples[i], 40, 1.3), at.onScalp(temples[i], 20, 1.5)},
-           80, 35, i % 2 ? base : light);
+    tuft::tools::addTuft(project, "temple " + std::to_string(i + 1),
+                         {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0),
+                          at.onScalp(temples[i], 62, 0.8), at.onScalp(temples[i], 40, 1.3),
+                          at.onScalp(temples[i], 20, 1.5)},
+                         80, 35, i % 2 ? base : light);
 
   // Ahoge: the single antenna lock standing up from the crown and curling forwards.
-  tuftOf(project, "ahoge",
-         {at.onScalp(-60, 80, 0), at.onScalp(-70, 84, 2.5), at.onScalp(-85, 78, 4.5),
-          at.onScalp(-95, 68, 4.8)},
-         22, 25, light);
+  tuft::tools::addTuft(project, "ahoge",
+                       {at.onScalp(-60, 80, 0), at.onScalp(-70, 84, 2.5), at.onScalp(-85, 78, 4.5),
+                        at.onScalp(-95, 68, 4.8)},
+                       22, 25, light);
   return project;
 }
 
@@ -189,8 +144,8 @@ int main(int argc, char** argv) {
     const tuft::HeadSurface surface(head);
     const Placer placer(surface);
     const std::string dir = argv[1];
-    for (const auto& [file, project] :
-         {std::pair{"fig9.tuft.json", fig9(placer)}, std::pair{"anime-bob.tuft.json", animeBob(placer)}}) {
+    for (const auto& [file, project] : {std::pair{"fig9.tuft.json", fig9(placer)},
+                                        std::pair{"anime-bob.tuft.json", animeBob(placer)}}) {
       tuft::validateProject(project, file);
       tuft::saveProject(project, dir + "/" + file);
       std::printf("%s/%s: %zu tufts\n", dir.c_str(), file, project.tufts.size());

@@ -9,6 +9,8 @@
 // path its control points take around the head, as in tuft-make-samples, so the strokes follow
 // the real scalp.
 
+#include "sample_building.h"
+
 #include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
@@ -27,64 +29,10 @@ namespace {
 using tuft::CrossSectionShape;
 using tuft::CurlKind;
 using tuft::Vec3;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-Vec3 direction(double azimuthDeg, double elevationDeg) {
-  const double a = azimuthDeg * kDeg, e = elevationDeg * kDeg;
-  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
-}
-
-class Placer {
-public:
-  explicit Placer(const tuft::HeadSurface& head) : head_(head) {}
-
-  // The point `lift` above the scalp in the direction (azimuth, elevation) from H.
-  Vec3 onScalp(double azimuthDeg, double elevationDeg, double lift) const {
-    const Vec3 d = direction(azimuthDeg, elevationDeg);
-    const auto hit = head_.scalpPoint(d);
-    if (!hit) throw tuft::Error("no scalp in direction " + std::to_string(azimuthDeg));
-    return hit->point + lift * d;
-  }
-
-  // A point of hair hanging straight down at height z, on the azimuth's side, `lift` outside
-  // the widest part of the head above z (so it clears ears and jaw).
-  Vec3 hanging(double azimuthDeg, double z, double lift) const {
-    const Vec3 d{std::cos(azimuthDeg * kDeg), std::sin(azimuthDeg * kDeg), 0.0};
-    double widest = 0.0;
-    const Vec3& h = head_.center();
-    for (double zz = z; zz <= h.z; zz += 0.5)
-      if (const auto hit = head_.lastHit({h.x, h.y, zz}, d))
-        widest = std::max(widest, hit->distance);
-    return Vec3{h.x, h.y, z} + (widest + lift) * d;
-  }
-
-private:
-  const tuft::HeadSurface& head_;
-};
-
-tuft::Color color(unsigned rgb) {
-  return {std::uint8_t(rgb >> 16), std::uint8_t(rgb >> 8), std::uint8_t(rgb)};
-}
-
-tuft::Project newProject(const std::string& name) {
-  tuft::Project project;
-  project.name = name;
-  project.head.builtin = "mannequin";
-  return project;
-}
-
-tuft::Tuft& tuftOf(tuft::Project& project, const std::string& name, std::vector<Vec3> points, int d,
-                   int p, unsigned rgb) {
-  tuft::Tuft t;
-  t.id = project.nextTuftId();
-  t.name = name;
-  t.points = std::move(points);
-  t.d = d;
-  t.p = p;
-  t.color = color(rgb);
-  project.tufts.push_back(std::move(t));
-  return project.tufts.back();
-}
+using tuft::tools::addTuft;
+using tuft::tools::kDeg;
+using tuft::tools::newProject;
+using tuft::tools::Placer;
 
 // One lock of the samplers: from high on the back of the head, over the scalp, then hanging
 // straight down behind the neck, like the first stroke of Fig. 9.
@@ -129,9 +77,9 @@ tuft::Project shapesSampler(const Placer& at) {
       const double azimuth = 90.0 + std::asin(3.2 * (i - 2) / across) / kDeg;
       const Vec3 root = at.onScalp(azimuth, elevations[row], 0);
       const Vec3 bend = at.onScalp(azimuth, elevations[row] - 6, 1.0);
-      tuft::Tuft& t = tuftOf(project, s.name,
-                             {root, bend, bend + 3.0 * towardsCamera, bend + 8.0 * towardsCamera},
-                             56, 45, row == 0 ? 0x5a6fb8 : 0x4a8fb0);
+      tuft::Tuft& t = addTuft(project, s.name,
+                              {root, bend, bend + 3.0 * towardsCamera, bend + 8.0 * towardsCamera},
+                              56, 45, row == 0 ? 0x5a6fb8 : 0x4a8fb0);
       t.style.shape = s.shape;
       t.style.flatness = s.flatness;
       t.style.twist = s.twist;
@@ -162,8 +110,8 @@ tuft::Project twistSampler(const Placer& at) {
   // Seen from behind, azimuth grows from left to right (the left ear is on the left).
   for (int i = 0; i < count; ++i) {
     const Setting& s = settings[i];
-    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 62, 35,
-                           s.twist == 0.0 ? 0x5a6fb8 : 0xb8663f);
+    tuft::Tuft& t = addTuft(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 62, 35,
+                            s.twist == 0.0 ? 0x5a6fb8 : 0xb8663f);
     t.style.shape = s.shape;
     t.style.flatness = s.flatness;
     t.style.twist = s.twist;
@@ -197,8 +145,8 @@ tuft::Project curlsSampler(const Placer& at) {
   const int count = int(std::size(settings));
   for (int i = 0; i < count; ++i) {
     const Setting& s = settings[i];
-    tuft::Tuft& t = tuftOf(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 44, 35,
-                           i < 5 ? 0x6a4aa0 : 0x3f8f6f);
+    tuft::Tuft& t = addTuft(project, s.name, samplerStroke(at, samplerAzimuth(i, count)), 44, 35,
+                            i < 5 ? 0x6a4aa0 : 0x3f8f6f);
     t.style.curl = s.curl;
     t.style.shape = s.shape;
     t.style.flatness = s.flatness;
@@ -222,10 +170,10 @@ tuft::Project styledHairstyle(const Placer& at) {
   for (int i = 0; i < 7; ++i) {
     const double a = fringe[i], out = (a + 90) * 0.25;
     const double end = -1.0 - 0.6 * std::abs(a + 90) / 13.0;
-    tuft::Tuft& t = tuftOf(project, "fringe " + std::to_string(i + 1),
-                           {at.onScalp(a, 62, 0), at.onScalp(a + out * 0.3, 42, 0.9),
-                            at.onScalp(a + out * 0.7, 22, 1.3), at.onScalp(a + out, 8 + end, 1.4)},
-                           i == 0 ? 48 : 52, 30, i % 2 ? light : base);
+    tuft::Tuft& t = addTuft(project, "fringe " + std::to_string(i + 1),
+                            {at.onScalp(a, 62, 0), at.onScalp(a + out * 0.3, 42, 0.9),
+                             at.onScalp(a + out * 0.7, 22, 1.3), at.onScalp(a + out, 8 + end, 1.4)},
+                            i == 0 ? 48 : 52, 30, i % 2 ? light : base);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.75;
     t.style.twist = (a + 90) * 0.8;
@@ -234,10 +182,10 @@ tuft::Project styledHairstyle(const Placer& at) {
   // Side locks framing the face: twisted ribbons down to the chin.
   for (int mirror = 0; mirror < 2; ++mirror) {
     const double a = mirror ? -180 + 30 : -30;
-    tuft::Tuft& t = tuftOf(project, std::string(mirror ? "right" : "left") + " side lock",
-                           {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
-                            at.hanging(a, -6, 1.5), at.hanging(a + (mirror ? -6 : 6), -11, 1.3)},
-                           60, 35, light);
+    tuft::Tuft& t = addTuft(project, std::string(mirror ? "right" : "left") + " side lock",
+                            {at.onScalp(a, 52, 0), at.onScalp(a, 30, 1.1), at.hanging(a, -1, 1.4),
+                             at.hanging(a, -6, 1.5), at.hanging(a + (mirror ? -6 : 6), -11, 1.3)},
+                            60, 35, light);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.8;
     t.style.twist = mirror ? -200 : 200;
@@ -247,31 +195,31 @@ tuft::Project styledHairstyle(const Placer& at) {
   for (int i = 0; i < 9; ++i) {
     const double a = 15 + 150.0 * i / 8.0;
     const double flare = (a - 90) * 0.08;
-    tuft::Tuft& t = tuftOf(project, "back " + std::to_string(i + 1),
-                           {at.onScalp(a, 58, 0), at.onScalp(a, 30, 1.2), at.onScalp(a, 0, 1.6),
-                            at.hanging(a + flare, -8, 1.8), at.hanging(a + 2 * flare, -12, 2.2)},
-                           82, 30, i % 2 ? dark : base);
+    tuft::Tuft& t = addTuft(project, "back " + std::to_string(i + 1),
+                            {at.onScalp(a, 58, 0), at.onScalp(a, 30, 1.2), at.onScalp(a, 0, 1.6),
+                             at.hanging(a + flare, -8, 1.8), at.hanging(a + 2 * flare, -12, 2.2)},
+                            82, 30, i % 2 ? dark : base);
     t.style.shape = CrossSectionShape::Crescent;
     t.style.flatness = 0.35;
   }
   // Crown: wide flat tufts over the top.
   for (int i = 0; i < 5; ++i) {
     const double a = 50 + 20.0 * i;
-    tuft::Tuft& t = tuftOf(project, "crown " + std::to_string(i + 1),
-                           {at.onScalp(a - 180, 70, 0), at.onScalp(a, 84, 0.5),
-                            at.onScalp(a, 60, 0.9), at.onScalp(a, 30, 1.1)},
-                           85, 35, i % 2 ? base : light);
+    tuft::Tuft& t = addTuft(project, "crown " + std::to_string(i + 1),
+                            {at.onScalp(a - 180, 70, 0), at.onScalp(a, 84, 0.5),
+                             at.onScalp(a, 60, 0.9), at.onScalp(a, 30, 1.1)},
+                            85, 35, i % 2 ? base : light);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.5;
   }
   // Temples, between the crown and the side locks.
   const double temples[4] = {-15, 10, -165, 170};
   for (int i = 0; i < 4; ++i) {
-    tuft::Tuft& t =
-        tuftOf(project, "temple " + std::to_string(i + 1),
-               {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0), at.onScalp(temples[i], 62, 0.8),
-                at.onScalp(temples[i], 40, 1.3), at.onScalp(temples[i], 20, 1.5)},
-               80, 35, i % 2 ? base : light);
+    tuft::Tuft& t = addTuft(project, "temple " + std::to_string(i + 1),
+                            {at.onScalp(temples[i] + (i < 2 ? -20 : 20), 78, 0),
+                             at.onScalp(temples[i], 62, 0.8), at.onScalp(temples[i], 40, 1.3),
+                             at.onScalp(temples[i], 20, 1.5)},
+                            80, 35, i % 2 ? base : light);
     t.style.shape = CrossSectionShape::Ellipse;
     t.style.flatness = 0.5;
   }
@@ -280,20 +228,20 @@ tuft::Project styledHairstyle(const Placer& at) {
   // end and closes quickly.
   for (int mirror = 0; mirror < 2; ++mirror) {
     const double a = mirror ? 180 - 35 : 35;
-    tuft::Tuft& t = tuftOf(project, std::string(mirror ? "right" : "left") + " drill",
-                           {at.onScalp(a, 40, 0), at.onScalp(a, 18, 1.5), at.hanging(a, -6, 2.5),
-                            at.hanging(a, -14, 3.0), at.hanging(a, -22, 3.0)},
-                           60, 50, light);
+    tuft::Tuft& t = addTuft(project, std::string(mirror ? "right" : "left") + " drill",
+                            {at.onScalp(a, 40, 0), at.onScalp(a, 18, 1.5), at.hanging(a, -6, 2.5),
+                             at.hanging(a, -14, 3.0), at.hanging(a, -22, 3.0)},
+                            60, 50, light);
     t.style.curl = {CurlKind::Spiral, 0.9, mirror ? -3.0 : 3.0, 0.3};
     t.profile = tuft::ProfileShape::Curve;
     t.profileCurve = {0.45, 0.8, 0.95, 1.0, 1.0, 0.9, 0.6};
   }
 
   // Ahoge: the antenna lock, a thin twisted ribbon standing up from the crown.
-  tuft::Tuft& ahoge = tuftOf(project, "ahoge",
-                             {at.onScalp(-60, 80, 0), at.onScalp(-70, 84, 2.5),
-                              at.onScalp(-85, 78, 4.5), at.onScalp(-95, 68, 4.8)},
-                             26, 25, light);
+  tuft::Tuft& ahoge = addTuft(project, "ahoge",
+                              {at.onScalp(-60, 80, 0), at.onScalp(-70, 84, 2.5),
+                               at.onScalp(-85, 78, 4.5), at.onScalp(-95, 68, 4.8)},
+                              26, 25, light);
   ahoge.style.shape = CrossSectionShape::Ellipse;
   ahoge.style.flatness = 0.8;
   ahoge.style.twist = 120;
