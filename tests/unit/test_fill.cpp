@@ -10,6 +10,7 @@
 #include "tuft/sweep.h"
 
 #include "mesh_checks.h"
+#include "messages.h"
 #include "shapes.h"
 
 #include <glm/geometric.hpp>
@@ -30,19 +31,11 @@ using tuft::ProjectSettings;
 using tuft::Tuft;
 using tuft::Vec3;
 
+using tuft::test::invalidInputMessage;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The message of the InvalidInput that `f` throws ("" when it throws nothing).
-template <class F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
 
 Vec3 dir(double theta, double phi) {
   return {std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi)};

@@ -1,6 +1,7 @@
 #include "tuft/error.h"
 #include "tuft/head.h"
 
+#include "messages.h"
 #include "shapes.h"
 
 #include <glm/geometric.hpp>
@@ -17,17 +18,9 @@ using tuft::HeadSurface;
 using tuft::InvalidInput;
 using tuft::Vec3;
 
-namespace {
+using tuft::test::invalidInputMessage;
 
-// The message of the InvalidInput that `f` throws ("" when it throws nothing).
-template <class F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 // Six times the signed volume: positive for a closed, outward-oriented mesh.
 double signedVolume6(const HeadMesh& mesh) {

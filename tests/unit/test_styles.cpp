@@ -12,6 +12,7 @@
 #include "tuft/sweep.h"
 
 #include "mesh_checks.h"
+#include "messages.h"
 #include "self_intersection.h"
 #include "shapes.h"
 
@@ -25,18 +26,11 @@
 
 using namespace tuft;
 
+using tuft::test::invalidInputMessage;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-template <class F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 } // namespace
 
@@ -417,7 +411,7 @@ TEST(Style, CheckGivesItsMessages) {
     change(style);
     return invalidInputMessage([&] { checkStyle(style, "tuft 4"); });
   };
-  EXPECT_EQ(check([](TuftStyle&) {}), "no error");
+  EXPECT_EQ(check([](TuftStyle&) {}), "");
   EXPECT_EQ(check([](TuftStyle& s) { s.flatness = 1.5; }), "tuft 4: flatness 1.5 is outside 0..1");
   EXPECT_EQ(check([](TuftStyle& s) { s.flatness = -0.25; }),
             "tuft 4: flatness -0.25 is outside 0..1");
@@ -437,7 +431,7 @@ TEST(Style, CheckGivesItsMessages) {
             "tuft 4: not a known cross-section shape");
   EXPECT_EQ(check([](TuftStyle& s) { s.curl.kind = static_cast<CurlKind>(9); }),
             "tuft 4: not a known curl kind");
-  EXPECT_EQ(check([](TuftStyle& s) { s.twist = -3600; }), "no error");
+  EXPECT_EQ(check([](TuftStyle& s) { s.twist = -3600; }), "");
 }
 
 TEST(Style, InterpolationLikeEquationFour) {
@@ -1070,7 +1064,7 @@ TEST(StyledSweep, BadStylesAreRefusedWithTheirMessages) {
     change(t);
     HairMesh m;
     const std::string message = invalidInputMessage([&] { sweepTuft(t, kH, 1.0, {}, m); });
-    if (message != "no error") {
+    if (!message.empty()) {
       EXPECT_TRUE(m.positions.empty()); // nothing appended
     }
     return message;
@@ -1090,7 +1084,7 @@ TEST(StyledSweep, BadStylesAreRefusedWithTheirMessages) {
               t.profileCurve = {0.5, 0.0};
             }),
             "tuft 5: a profile curve value is outside (0, 1]");
-  EXPECT_EQ(sweepError([](TuftGeometry& t) { t.profileCurve = {0.5, 0.0}; }), "no error");
+  EXPECT_EQ(sweepError([](TuftGeometry& t) { t.profileCurve = {0.5, 0.0}; }), "");
 }
 
 // --- through the project and the generator ------------------------------------------------

@@ -2,6 +2,7 @@
 #include "tuft/head.h"
 #include "tuft/vtk/head_io.h"
 
+#include "messages.h"
 #include "shapes.h"
 
 // OpenMesh's vector copies trip GCC 12's -Wmaybe-uninitialized inside its own headers (a
@@ -40,17 +41,9 @@ using tuft::HeadMesh;
 using tuft::InvalidInput;
 using tuft::Vec3;
 
-namespace {
+using tuft::test::invalidInputMessage;
 
-// The message of the InvalidInput that `f` throws ("" when it throws nothing).
-template <class F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -1,5 +1,6 @@
 #include "hair_samples.h"
 
+#include "messages.h"
 #include "tuft/error.h"
 #include "tuft/project.h"
 #include "tuft/vtk/polydata.h"
@@ -24,20 +25,8 @@ using tuft::InvalidInput;
 using tuft::test::twoTufts;
 namespace names = tuft::vtk::arrays;
 
-namespace {
+using tuft::test::invalidInputMessage;
 
-// The message of the InvalidInput that `f` throws; fails the test when it throws none.
-template <typename F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InvalidInput thrown";
-  return "";
-}
-
-} // namespace
 
 TEST(HairToPolyData, PointsAndTrianglesAreCopiedExactly) {
   const HairMesh mesh = twoTufts();

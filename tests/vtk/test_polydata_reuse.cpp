@@ -3,6 +3,7 @@
 // (updateHairPolyData). Both must give what the copying hairToPolyData gives, bit for bit.
 #include "hair_samples.h"
 
+#include "messages.h"
 #include "tuft/error.h"
 #include "tuft/project.h"
 #include "tuft/sweep.h"
@@ -28,6 +29,8 @@
 using tuft::HairMesh;
 using tuft::InvalidInput;
 using tuft::test::twoTufts;
+
+using tuft::test::invalidInputMessage;
 
 namespace {
 
@@ -138,16 +141,6 @@ std::vector<const void*> arrayPointers(vtkPolyData* pd) {
 std::vector<const void*> meshPointers(const HairMesh& m) {
   return {m.positions.data(),   m.normals.data(),    m.texCoords.data(), m.radius.data(),
           m.arcFraction.data(), m.vertexTuft.data(), m.triangles.data(), m.triangleTuft.data()};
-}
-
-template <typename F> std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InvalidInput thrown";
-  return "";
 }
 
 } // namespace

@@ -1,0 +1,21 @@
+#pragma once
+// The message of an expected error, for tests that check messages word for word.
+
+#include "tuft/error.h"
+
+#include <string>
+
+namespace tuft::test {
+
+//! The message of the InvalidInput that `f` throws; "" when it throws none (so that comparing
+//! it with the expected message fails).
+template <class F> std::string invalidInputMessage(F&& f) {
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace tuft::test
