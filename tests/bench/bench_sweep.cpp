@@ -283,8 +283,10 @@ void Memcpy_Warm(benchmark::State& state) {
 
 // The output's eight arrays copied into freshly allocated buffers of the same sizes, freed
 // after: the same allocation pattern as a sweep into a new HairMesh (huge pages advised for
-// the large ones, as the sweep does), with nothing computed.
-void Memcpy_Fresh(benchmark::State& state) {
+// the large ones, as the sweep does), with nothing computed. With `zeroed`, every buffer is
+// value-initialised (zero-filled) before the copy, as std::vector::resize does to the arrays
+// of a new HairMesh: the difference is what the zero-fill costs.
+void copyIntoFreshBuffers(benchmark::State& state, bool zeroed) {
   const HairMesh& m = sweptHairstyle(std::size_t(state.range(0)));
   const std::pair<const void*, std::size_t> arrays[] = {
       {m.positions.data(), m.positions.size() * sizeof(glm::vec3)},
@@ -300,6 +302,10 @@ void Memcpy_Fresh(benchmark::State& state) {
     for (int i = 0; i < 8; ++i) {
       copies[i].reset(new char[arrays[i].second]);        // not zero-filled
       adviseHugePages(copies[i].get(), arrays[i].second); // as the sweep does
+      if (zeroed) {
+        std::memset(copies[i].get(), 0, arrays[i].second); // what resize does first
+        benchmark::ClobberMemory();
+      }
       std::memcpy(copies[i].get(), arrays[i].first, arrays[i].second);
       benchmark::DoNotOptimize(copies[i].get());
     }
@@ -308,32 +314,11 @@ void Memcpy_Fresh(benchmark::State& state) {
   meshCounters(state, m);
 }
 
-// Memcpy_Fresh with every buffer value-initialised (zero-filled) before the copy, as
-// std::vector::resize does to the arrays of a new HairMesh: what the zero-fill costs.
+void Memcpy_Fresh(benchmark::State& state) {
+  copyIntoFreshBuffers(state, false);
+}
 void Memcpy_FreshZeroed(benchmark::State& state) {
-  const HairMesh& m = sweptHairstyle(std::size_t(state.range(0)));
-  const std::pair<const void*, std::size_t> arrays[] = {
-      {m.positions.data(), m.positions.size() * sizeof(glm::vec3)},
-      {m.normals.data(), m.normals.size() * sizeof(glm::vec3)},
-      {m.texCoords.data(), m.texCoords.size() * sizeof(glm::vec2)},
-      {m.radius.data(), m.radius.size() * sizeof(float)},
-      {m.arcFraction.data(), m.arcFraction.size() * sizeof(float)},
-      {m.vertexTuft.data(), m.vertexTuft.size() * sizeof(std::int32_t)},
-      {m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t)},
-      {m.triangleTuft.data(), m.triangleTuft.size() * sizeof(std::int32_t)}};
-  for (auto _ : state) {
-    std::unique_ptr<char[]> copies[8];
-    for (int i = 0; i < 8; ++i) {
-      copies[i].reset(new char[arrays[i].second]);
-      adviseHugePages(copies[i].get(), arrays[i].second);
-      std::memset(copies[i].get(), 0, arrays[i].second); // what resize does first
-      benchmark::ClobberMemory();
-      std::memcpy(copies[i].get(), arrays[i].first, arrays[i].second);
-      benchmark::DoNotOptimize(copies[i].get());
-    }
-    benchmark::ClobberMemory();
-  }
-  meshCounters(state, m);
+  copyIntoFreshBuffers(state, true);
 }
 
 // --- memory -------------------------------------------------------------------------------
