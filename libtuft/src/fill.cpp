@@ -147,6 +147,8 @@ struct Parent {
   Color color;                  //!< colour the children keep
   TuftStyle style;              //!< style the children keep (docs/styles.md)
   double weight = 0;            //!< its eq. 4 weight: 0 for T_A, l/(N+1) for W_l, 1 for T_B
+  std::vector<double> heights;  //!< followScalp: each point's height above the scalp along
+                                //!< its ray from H (NaN where the ray misses the head)
 };
 
 // Moves the points of `moved` along its own control polygon so that their arc lengths are
@@ -428,6 +430,17 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     parents.push_back(m);
   }
   if (!sameTuft) parents.push_back(userParent(end));
+  if (fill.followScalp) {
+    for (Parent& m : parents) {
+      m.heights.resize(m.count);
+      for (std::size_t i = 0; i < m.count; ++i) {
+        const Vec3 from = m.points[i] - h;
+        const auto scalp = head.scalpPoint(from);
+        m.heights[i] = scalp ? glm::length(from) - glm::length(scalp->point - h)
+                             : std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
 
   // Every placement (and its jitter draws, two per tuft in this order: W, then U and D per
   // parent) before any geometry, so that the limit is checked before the work is done.
@@ -524,15 +537,11 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
       // rigid rotation would carry the stroke into it. A point whose ray misses the head on
       // either side stays where the rigid rotation put it.
       for (std::size_t i = 0; i < m.count; ++i) {
-        const Vec3 from = m.points[i] - h;
-        const auto before = head.scalpPoint(from);
         const auto after = head.scalpPoint(tuft.points[i]);
-        if (before && after) {
-          const double height = glm::length(from) - glm::length(before->point - h);
-          tuft.points[i] = after->point + glm::normalize(tuft.points[i]) * height;
-        } else {
+        if (after && !std::isnan(m.heights[i]))
+          tuft.points[i] = after->point + glm::normalize(tuft.points[i]) * m.heights[i];
+        else
           tuft.points[i] += shift;
-        }
       }
       keepPolygonLength(m.points, tuft.points);
       // Spacing the points out again can leave one of them just under a curved scalp: it goes
@@ -540,11 +549,8 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
       for (std::size_t i = 1; i < m.count; ++i) {
         const Vec3 to = tuft.points[i] - h;
         const auto under = head.scalpPoint(to);
-        const auto before = head.scalpPoint(m.points[i] - h);
-        if (under && before && glm::length(to) < glm::length(under->point - h)) {
-          const double height = glm::length(m.points[i] - h) - glm::length(before->point - h);
-          tuft.points[i] = under->point + glm::normalize(to) * std::max(height, 0.0);
-        }
+        if (under && !std::isnan(m.heights[i]) && glm::length(to) < glm::length(under->point - h))
+          tuft.points[i] = under->point + glm::normalize(to) * std::max(m.heights[i], 0.0);
       }
     } else {
       for (Vec3& v : tuft.points) v += shift;
