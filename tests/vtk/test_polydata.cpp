@@ -27,7 +27,6 @@ namespace names = tuft::vtk::arrays;
 
 using tuft::test::invalidInputMessage;
 
-
 TEST(HairToPolyData, PointsAndTrianglesAreCopiedExactly) {
   const HairMesh mesh = twoTufts();
   vtkSmartPointer<vtkPolyData> pd = tuft::vtk::hairToPolyData(mesh, "bob");
