@@ -31,6 +31,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -683,9 +684,13 @@ void checkVtpSizes(const std::string& path) {
   const bool bigEndian = xmlAttribute(fileTag, "byte_order").value_or("") == "BigEndian";
   for (const auto& [tag, content] : elements) {
     const std::string format = xmlAttribute(tag, "format").value_or("ascii");
-    std::string header; // the first three words: blocks, block size, last block size
+    // The header's first `bytes` bytes: blocks, block size, last block size, then the
+    // compressed size of each block.
+    std::function<std::string(std::size_t)> headerBytes;
     if (format == "binary") {
-      header = decodeBase64(xml, content, 3 * word);
+      headerBytes = [&, from = content](std::size_t bytes) {
+        return decodeBase64(xml, from, bytes);
+      };
     } else if (format == "appended" && binaryStart != std::string::npos) {
       const std::optional<std::string> offsetText = xmlAttribute(tag, "offset");
       if (!offsetText) continue;
@@ -695,16 +700,22 @@ void checkVtpSizes(const std::string& path) {
           offset >= static_cast<double>(data.size() - binaryStart))
         continue; // the reader says it
       const std::size_t at = binaryStart + static_cast<std::size_t>(offset);
-      header = appendedBase64 ? decodeBase64(data, at, 3 * word) : data.substr(at, 3 * word);
+      headerBytes = [&, at](std::size_t bytes) {
+        return appendedBase64 ? decodeBase64(data, at, bytes) : data.substr(at, bytes);
+      };
+    } else {
+      continue;
     }
+    const auto wordAt = [&](const std::string& header, std::size_t w) {
+      std::uint64_t value = 0;
+      for (std::size_t b = 0; b < word; ++b)
+        value = value << 8 |
+                static_cast<unsigned char>(header[w * word + (bigEndian ? b : word - 1 - b)]);
+      return value;
+    };
+    const std::string header = headerBytes(3 * word);
     if (header.size() < 3 * word) continue; // too short: the reader's own error
-    std::uint64_t words[3] = {0, 0, 0};
-    for (std::size_t w = 0; w < 3; ++w)
-      for (std::size_t b = 0; b < word; ++b) {
-        const auto byte =
-            static_cast<unsigned char>(header[w * word + (bigEndian ? b : word - 1 - b)]);
-        words[w] = words[w] << 8 | byte;
-      }
+    const std::uint64_t words[3] = {wordAt(header, 0), wordAt(header, 1), wordAt(header, 2)};
     const std::string name = xmlAttribute(tag, "Name").value_or("?");
     if (words[0] > data.size() / word)
       fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
@@ -721,6 +732,16 @@ void checkVtpSizes(const std::string& path) {
     if (words[1] > kMaxBlockBytes || words[2] > kMaxBlockBytes)
       fail("the compressed data array \"" + name + "\" claims blocks of " +
            std::to_string(std::max(words[1], words[2])) + " bytes, more than 1 GiB");
+    // vtkXMLDataParser::ReadBlock allocates each block's compressed size before it reads.
+    const std::string full = headerBytes((3 + words[0]) * word);
+    if (full.size() < (3 + words[0]) * word) continue; // too short: the reader's own error
+    std::uint64_t compressed = 0;
+    for (std::uint64_t k = 0; k < words[0]; ++k) {
+      const std::uint64_t size = wordAt(full, 3 + k);
+      if (size > data.size() || (compressed += size) > data.size())
+        fail("the compressed data array \"" + name + "\" claims compressed blocks of " +
+             std::to_string(size) + " bytes, more than the file holds");
+    }
   }
 }
 
