@@ -18,6 +18,8 @@
 #include <vtkPoints.h>
 #include <vtkSTLReader.h>
 #include <vtkTriangleFilter.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -563,23 +565,6 @@ void checkStlSize(const std::string& path) {
 // 19 010 points), and small enough that the arrays the readers allocate for it fit in memory.
 constexpr double kMaxHeadElements = 20e6;
 
-// The value of attribute `name` in the XML start tag `tag` (from '<' to '>'), if present.
-std::optional<std::string> xmlAttribute(const std::string& tag, const std::string& name) {
-  for (std::size_t at = tag.find(name); at != std::string::npos; at = tag.find(name, at + 1)) {
-    const bool wordStart = at > 0 && std::isspace(static_cast<unsigned char>(tag[at - 1]));
-    std::size_t i = at + name.size();
-    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
-    if (!wordStart || i >= tag.size() || tag[i] != '=') continue;
-    ++i;
-    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
-    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) continue;
-    const std::size_t close = tag.find(tag[i], i + 1);
-    if (close == std::string::npos) return std::nullopt;
-    return tag.substr(i + 1, close - i - 1);
-  }
-  return std::nullopt;
-}
-
 // Decodes base64 from `text` at `pos` (white space skipped) until `bytes` bytes are out or the
 // text stops being base64; returns what it got.
 std::string decodeBase64(const std::string& text, std::size_t pos, std::size_t bytes) {
@@ -611,98 +596,72 @@ std::string decodeBase64(const std::string& text, std::size_t pos, std::size_t b
 
 // vtkXMLPolyDataReader believes the sizes a file declares: it allocates the arrays of a Piece's
 // NumberOfPoints and NumberOfPolys before reading them, and, for a compressed file, one entry
-// per block and one buffer of the block size that each data array's compression header
-// claims (a 2.8 KB file can claim 2.8 billion blocks: 11 GB written). So those are looked at
-// first, and refused when the file could not hold them.
+// per block, a buffer of the block size and one of each block's compressed size that each
+// data array's compression header claims (a 2.8 KB file can claim 2.8 billion blocks: 11 GB
+// written). So those are looked at first, and refused when the file could not hold them. The
+// file is parsed by VTK's own XML data parser, so that elements, attributes and the start of
+// the appended data are found exactly where the reader finds them.
 void checkVtpSizes(const std::string& path) {
   std::string data;
   {
     std::ifstream in(path, std::ios::binary);
     data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  std::ifstream stream(path, std::ios::binary);
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetStream(&stream);
+  if (!parser->Parse() || !parser->GetRootElement()) return; // the reader's parse error says it
+  vtkXMLDataElement* root = parser->GetRootElement();
   const auto fail = [&](const std::string& reason) { throw InvalidInput(path + ": " + reason); };
-  // The raw appended data can hold any bytes: tags are looked for before it only.
-  const std::size_t appended = data.find("<AppendedData");
-  const std::string xml = data.substr(0, appended);
-  std::size_t binaryStart = std::string::npos;
-  bool appendedBase64 = false;
-  if (appended != std::string::npos) {
-    const std::size_t tagEnd = data.find('>', appended);
-    if (tagEnd == std::string::npos) return; // the reader's parse error says it
-    appendedBase64 =
-        xmlAttribute(data.substr(appended, tagEnd - appended + 1), "encoding").value_or("raw") ==
-        "base64";
-    // As vtkXMLDataParser::FindAppendedDataPosition: the data start after the first character
-    // that is not white space after the tag, which should be '_' but is skipped whatever it is.
-    binaryStart = tagEnd + 1;
-    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-    while (binaryStart < data.size() && space(data[binaryStart])) ++binaryStart;
-    ++binaryStart;
-    if (binaryStart > data.size()) binaryStart = std::string::npos;
-  }
-  // Each start tag of `element` (every start tag when it is empty), with where its content
-  // begins.
-  const auto tags = [&](const std::string& element) {
-    std::vector<std::pair<std::string, std::size_t>> found;
-    const std::string open = "<" + element;
-    for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
-      const std::size_t next = at + open.size();
-      if (next >= xml.size()) break;
-      if (element.empty() && (xml[next] == '/' || xml[next] == '?' || xml[next] == '!'))
-        continue; // an end tag, a declaration or a comment
-      if (!element.empty() && !std::isspace(static_cast<unsigned char>(xml[next])) &&
-          xml[next] != '>' && xml[next] != '/')
-        continue; // another element whose name starts the same
-      const std::size_t end = xml.find('>', at);
-      if (end == std::string::npos) break;
-      found.emplace_back(xml.substr(at, end - at + 1), end + 1);
-    }
-    return found;
-  };
-  // Every element, not only those named Piece and DataArray: the reader takes the first child
-  // of <Points> (and of <Polys>, ...) as the array whatever its name.
-  const std::vector<std::pair<std::string, std::size_t>> elements = tags("");
-  for (const auto& [tag, content] : elements) {
-    (void)content;
+
+  std::vector<vtkXMLDataElement*> elements{root};
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    for (int k = 0; k < elements[i]->GetNumberOfNestedElements(); ++k)
+      elements.push_back(elements[i]->GetNestedElement(k));
+  // The counts of every element (the reader reads them as integers, as here).
+  for (vtkXMLDataElement* e : elements)
     for (const char* count :
          {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"}) {
-      const std::optional<std::string> text = xmlAttribute(tag, count);
-      if (!text) continue;
-      char* end = nullptr;
-      const double n = std::strtod(text->c_str(), &end);
-      if (end != text->c_str() && n > kMaxHeadElements)
-        fail(std::string(count) + " is " + *text + ", more than a head may have (" +
+      long long n = 0;
+      if (e->GetScalarAttribute(count, n) && static_cast<double>(n) > kMaxHeadElements)
+        fail(std::string(count) + " is " + std::to_string(n) + ", more than a head may have (" +
              std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
     }
+
+  const char* compressor = root->GetAttribute("compressor");
+  if (!compressor || !*compressor) return;
+  const char* headerType = root->GetAttribute("header_type");
+  const std::size_t word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
+  const char* byteOrder = root->GetAttribute("byte_order");
+  const bool bigEndian = byteOrder && std::string(byteOrder) == "BigEndian";
+  bool appendedBase64 = false;
+  if (vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData")) {
+    const char* encoding = appended->GetAttribute("encoding");
+    appendedBase64 = encoding && std::string(encoding) == "base64";
   }
-  const std::vector<std::pair<std::string, std::size_t>> files = tags("VTKFile");
-  if (files.empty()) return;
-  const std::string& fileTag = files.front().first;
-  if (xmlAttribute(fileTag, "compressor").value_or("").empty()) return;
-  const std::size_t word =
-      xmlAttribute(fileTag, "header_type").value_or("UInt32") == "UInt64" ? 8 : 4;
-  const bool bigEndian = xmlAttribute(fileTag, "byte_order").value_or("") == "BigEndian";
-  for (const auto& [tag, content] : elements) {
-    const std::string format = xmlAttribute(tag, "format").value_or("ascii");
+  const vtkTypeInt64 appendedStart = parser->GetAppendedDataPosition();
+
+  for (vtkXMLDataElement* e : elements) {
     // The header's first `bytes` bytes: blocks, block size, last block size, then the
-    // compressed size of each block.
+    // compressed size of each block. As vtkXMLReader::ReadArrayValues: an element with an
+    // offset reads appended data, whatever its format says; one without reads its own text,
+    // base64 when it says binary.
     std::function<std::string(std::size_t)> headerBytes;
-    if (format == "binary") {
-      headerBytes = [&, from = content](std::size_t bytes) {
-        return decodeBase64(xml, from, bytes);
-      };
-    } else if (format == "appended" && binaryStart != std::string::npos) {
-      const std::optional<std::string> offsetText = xmlAttribute(tag, "offset");
-      if (!offsetText) continue;
-      char* end = nullptr;
-      const double offset = std::strtod(offsetText->c_str(), &end);
-      if (end == offsetText->c_str() || !(offset >= 0) ||
-          offset >= static_cast<double>(data.size() - binaryStart))
+    long long offset = 0;
+    const char* format = e->GetAttribute("format");
+    if (e->GetScalarAttribute("offset", offset)) {
+      if (appendedStart <= 0 || offset < 0 ||
+          static_cast<unsigned long long>(appendedStart) + offset >= data.size())
         continue; // the reader says it
-      const std::size_t at = binaryStart + static_cast<std::size_t>(offset);
+      const std::size_t at = static_cast<std::size_t>(appendedStart + offset);
       headerBytes = [&, at](std::size_t bytes) {
         return appendedBase64 ? decodeBase64(data, at, bytes) : data.substr(at, bytes);
       };
+    } else if (format && std::string(format) == "binary") {
+      // The inline data start after the element's start tag.
+      const std::size_t tag = data.find('>', static_cast<std::size_t>(e->GetXMLByteIndex()));
+      if (tag == std::string::npos) continue;
+      headerBytes = [&, tag](std::size_t bytes) { return decodeBase64(data, tag + 1, bytes); };
     } else {
       continue;
     }
@@ -716,7 +675,8 @@ void checkVtpSizes(const std::string& path) {
     const std::string header = headerBytes(3 * word);
     if (header.size() < 3 * word) continue; // too short: the reader's own error
     const std::uint64_t words[3] = {wordAt(header, 0), wordAt(header, 1), wordAt(header, 2)};
-    const std::string name = xmlAttribute(tag, "Name").value_or("?");
+    const char* nameText = e->GetAttribute("Name");
+    const std::string name = nameText ? nameText : "?";
     if (words[0] > data.size() / word)
       fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
            " blocks, more than the file can hold");
