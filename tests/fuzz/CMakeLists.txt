@@ -81,7 +81,12 @@ function(tuft_fuzz_target name)
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
     set(findings ${CMAKE_CURRENT_BINARY_DIR}/findings/${name})
     file(MAKE_DIRECTORY ${found} ${findings})
-    set(common -rss_limit_mb=2048 -timeout=20 -print_final_stats=1
+    # Allocations beyond what the machine has fail as they do outside the sanitizer (with
+    # ASAN_OPTIONS allocator_may_return_null=1, set by sanitize.cmake and the presets) instead of
+    # ending the run: sizes read from inside a file's data can ask for any amount, and
+    # readHeadFile turns the failure into a refusal. What is allocated and used still counts
+    # against -rss_limit_mb.
+    set(common -rss_limit_mb=2048 -malloc_limit_mb=4096 -timeout=20 -print_final_stats=1
       -dict=${fuzz_dir}/dict/${name}.dict -artifact_prefix=${findings}/)
     if(TUFT_FUZZ_RUNS GREATER 0)
       add_test(NAME fuzz.run.${name}

@@ -23,7 +23,7 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "the sanitizer tree ${TREE} does not build")
 endif()
 
-set(ENV{ASAN_OPTIONS} "detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:max_allocation_size_mb=4096")
+set(ENV{ASAN_OPTIONS} "detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:max_allocation_size_mb=4096:allocator_may_return_null=1")
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
 set(ENV{LSAN_OPTIONS} "suppressions=${SOURCE}/tests/reliability/lsan.supp")
 execute_process(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${TREE}" -j ${JOBS}

@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <new>
 #include <optional>
 #include <sstream>
 
@@ -789,7 +790,14 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
     if (format == "STL") checkStlSize(path);
     if (format == "OBJ") checkObj(path);
     if (format == "VTP") checkVtpSizes(path);
-    reader->Update();
+    // What the checks cannot see, sizes read from inside the data (the cell offsets of a .vtp,
+    // say), can still make the reader ask for more memory than there is: a refusal too.
+    try {
+      reader->Update();
+    } catch (const std::bad_alloc&) {
+      throw InvalidInput(path + ": cannot be read as " + format +
+                         ": it asks for more memory than there is (a corrupt size or count)");
+    }
     if (!capture.empty() || reader->GetErrorCode() != 0)
       throw InvalidInput(path + ": cannot be read as " + format + ": " + capture.first());
     vtkSmartPointer<vtkPolyData> surface =
