@@ -238,6 +238,8 @@ public:
         if (ascii_) endOfLine(e, i);
       }
     }
+    // vtkPLYReader frees a line twice when the last one has no line break.
+    if (ascii_ && data_.back() != '\n') fail("the PLY data does not end with a line break");
   }
 
 private:
