@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -39,50 +40,70 @@ inline Vec3 bezierDerivative(const std::array<Vec3, 4>& b, double u) {
   return 3.0 * (v * v * (b[1] - b[0]) + 2.0 * v * u * (b[2] - b[1]) + u * u * (b[3] - b[2]));
 }
 
-inline double gaussLength(const std::array<Vec3, 4>& b, double u0, double u1) {
+// The squared speed |bezierDerivative(b, u)|^2 as the quartic c[0] + c[1] u + ... + c[4] u^4.
+// The derivative is A + B u + C u^2 with A = 3 (b1 - b0), B = 6 (b2 - 2 b1 + b0) and
+// C = 3 (b3 - 3 b2 + 3 b1 - b0), so |.|^2 = A.A + 2 A.B u + (B.B + 2 A.C) u^2 + 2 B.C u^3 +
+// C.C u^4: one polynomial per segment instead of three per node.
+inline std::array<double, 5> squaredSpeed(const std::array<Vec3, 4>& b) {
+  const Vec3 d10 = b[1] - b[0], d21 = b[2] - b[1], d32 = b[3] - b[2];
+  const Vec3 A = 3.0 * d10, B = 6.0 * (d21 - d10), C = 3.0 * ((d32 - d21) - (d21 - d10));
+  return {glm::dot(A, A), 2.0 * glm::dot(A, B), glm::dot(B, B) + 2.0 * glm::dot(A, C),
+          2.0 * glm::dot(B, C), glm::dot(C, C)};
+}
+
+// Arc length between u0 and u1 by 8-point Gauss-Legendre on the squared-speed quartic q.
+inline double gaussLength(const std::array<double, 5>& q, double u0, double u1) {
   const double half = 0.5 * (u1 - u0), mid = 0.5 * (u1 + u0);
 #if defined(__SSE2__)
-  // The speeds |bezierDerivative| at the eight nodes, two at a time (the arc length is most
-  // of the sampler's work). Each lane performs the scalar code's operations in its order, so
-  // the sum is the same to the bit.
-  const Vec3 d10 = b[1] - b[0], d21 = b[2] - b[1], d32 = b[3] - b[2];
+  // Two nodes at a time; each lane performs the scalar code's operations in its order, so the
+  // sum is the same to the bit.
   const __m128d halfs = _mm_set1_pd(half), mids = _mm_set1_pd(mid);
-  const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), three = _mm_set1_pd(3.0);
-  alignas(16) double speed[8];
+  const __m128d q0 = _mm_set1_pd(q[0]), q1 = _mm_set1_pd(q[1]), q2 = _mm_set1_pd(q[2]),
+                q3 = _mm_set1_pd(q[3]), q4 = _mm_set1_pd(q[4]);
+  // The weighted speeds are summed in pairs, (w0 + w4) + (w2 + w6) + ..., so that the
+  // additions do not wait on each other one by one; the scalar code below uses the same order.
+  __m128d sum[2];
   for (int i = 0; i < 8; i += 2) {
     const __m128d u = _mm_add_pd(mids, _mm_mul_pd(halfs, _mm_loadu_pd(kGaussNodes + i)));
-    const __m128d v = _mm_sub_pd(one, u);
-    const __m128d p = _mm_mul_pd(v, v), q = _mm_mul_pd(_mm_mul_pd(two, v), u), r = _mm_mul_pd(u, u);
-    const auto component = [&](double a, double c, double e) {
-      return _mm_mul_pd(three, _mm_add_pd(_mm_add_pd(_mm_mul_pd(p, _mm_set1_pd(a)),
-                                                     _mm_mul_pd(q, _mm_set1_pd(c))),
-                                          _mm_mul_pd(r, _mm_set1_pd(e))));
-    };
-    const __m128d x = component(d10.x, d21.x, d32.x), y = component(d10.y, d21.y, d32.y),
-                  z = component(d10.z, d21.z, d32.z);
-    _mm_store_pd(speed + i, _mm_sqrt_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)),
-                                                   _mm_mul_pd(z, z))));
+    __m128d p = _mm_add_pd(_mm_mul_pd(q4, u), q3);
+    p = _mm_add_pd(_mm_mul_pd(p, u), q2);
+    p = _mm_add_pd(_mm_mul_pd(p, u), q1);
+    p = _mm_add_pd(_mm_mul_pd(p, u), q0);
+    const __m128d speed = _mm_sqrt_pd(_mm_max_pd(p, _mm_setzero_pd()));
+    const __m128d weighted = _mm_mul_pd(_mm_loadu_pd(kGaussWeights + i), speed);
+    if (i < 4) sum[i / 2] = weighted;
+    else sum[(i - 4) / 2] = _mm_add_pd(sum[(i - 4) / 2], weighted);
   }
-  double sum = 0.0;
-  for (int i = 0; i < 8; ++i) sum += kGaussWeights[i] * speed[i];
-  return sum * half;
+  const __m128d pairs = _mm_add_pd(sum[0], sum[1]);
+  return (_mm_cvtsd_f64(pairs) + _mm_cvtsd_f64(_mm_unpackhi_pd(pairs, pairs))) * half;
 #else
-  double sum = 0.0;
-  for (int i = 0; i < 8; ++i)
-    sum += kGaussWeights[i] * glm::length(bezierDerivative(b, mid + half * kGaussNodes[i]));
-  return sum * half;
+  double weighted[8];
+  for (int i = 0; i < 8; ++i) {
+    const double u = mid + half * kGaussNodes[i];
+    const double p = (((q[4] * u + q[3]) * u + q[2]) * u + q[1]) * u + q[0];
+    weighted[i] = kGaussWeights[i] * std::sqrt(p > 0.0 ? p : 0.0); // as _mm_max_pd
+  }
+  const double even = (weighted[0] + weighted[4]) + (weighted[2] + weighted[6]);
+  const double odd = (weighted[1] + weighted[5]) + (weighted[3] + weighted[7]);
+  return (even + odd) * half;
 #endif
 }
 
 // Length of a segment between local parameters u0 <= u1.
-inline double segmentLength(const std::array<Vec3, 4>& segment, double u0, double u1) {
+inline double segmentLength(const std::array<double, 5>& squaredSpeed, double u0, double u1) {
   double total = 0.0;
   const double step = 1.0 / kQuadraturePieces;
-  for (int k = 0; k < kQuadraturePieces; ++k) {
+  // From the piece that holds u0 (the pieces before it add nothing) to the one that holds u1.
+  const int first = u0 > 0.0 ? std::min(int(u0 * kQuadraturePieces), kQuadraturePieces - 1) : 0;
+  for (int k = first; k < kQuadraturePieces && k * step < u1; ++k) {
     const double a = std::max(u0, k * step), b = std::min(u1, (k + 1) * step);
-    if (b > a) total += gaussLength(segment, a, b);
+    if (b > a) total += gaussLength(squaredSpeed, a, b);
   }
   return total;
+}
+
+inline double segmentLength(const std::array<Vec3, 4>& segment, double u0, double u1) {
+  return segmentLength(squaredSpeed(segment), u0, u1);
 }
 
 } // namespace tuft::detail

@@ -91,8 +91,8 @@ template <class T> void moveTail(const T* src, T* dst, std::size_t n, T shift) {
 // shrinks at its end by the difference only, so nothing is value-initialised but the few
 // elements at the end that the moved tail then covers.
 template <class T>
-void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
-                  const std::vector<T>& source, T shift = T{}) {
+void replaceRange(MeshArray<T>& v, std::size_t first, std::size_t oldCount,
+                  const MeshArray<T>& source, T shift = T{}) {
   static_assert(std::is_trivially_copyable_v<T>, "the tail is moved with memmove");
   const std::size_t newCount = source.size();
   const std::size_t tailBegin = first + oldCount;
@@ -116,7 +116,7 @@ void replaceRange(std::vector<T>& v, std::size_t first, std::size_t oldCount,
 
 // Copies source over v[first, first + source.size()).
 template <class T>
-void overwriteRange(std::vector<T>& v, std::size_t first, const std::vector<T>& source) {
+void overwriteRange(MeshArray<T>& v, std::size_t first, const MeshArray<T>& source) {
   std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
 }
 

@@ -121,6 +121,20 @@ double profileSlope(ProfileShape shape, const std::vector<double>& curve, double
                                       : profileSlope(shape, s, maxDiameter, peak);
 }
 
+ProfileValue profileValue(ProfileShape shape, const std::vector<double>& curve, double s,
+                          double maxDiameter, double peak) {
+  if (shape != ProfileShape::Smooth)
+    return {profileDiameter(shape, curve, s, maxDiameter, peak),
+            profileSlope(shape, curve, s, maxDiameter, peak)};
+  // The two functions above with their common angle: the same operations, one sincos.
+  const double clamped = std::clamp(s, 0.0, 1.0);
+  const bool inside = s > 0.0 && s < 1.0, rising = clamped <= peak;
+  const double x = rising ? clamped / peak : (clamped - peak) / (1.0 - peak);
+  const double sine = std::sin(kHalfPi * x), cosine = std::cos(kHalfPi * x);
+  if (rising) return {inside ? maxDiameter * sine : 0.0, maxDiameter * kHalfPi / peak * cosine};
+  return {inside ? maxDiameter * cosine : 0.0, -maxDiameter * kHalfPi / (1.0 - peak) * sine};
+}
+
 std::vector<double> resampleProfileCurve(const std::vector<double>& values, std::size_t count) {
   if (values.empty()) throw InvalidInput("profile curve: there are no values to resample");
   if (count < kMinProfileCurveValues || count > kMaxProfileCurveValues)

@@ -102,6 +102,7 @@ public:
     push(knotNode(stroke_.parameterBegin()));
     for (std::size_t i = 0; i < stroke_.segments.size(); ++i) {
       segment_ = &stroke_.segments[i];
+      squaredSpeed_ = detail::squaredSpeed(*segment_);
       t0_ = stroke_.knots[i];
       t1_ = stroke_.knots[i + 1];
       span_ = t1_ - t0_;
@@ -121,7 +122,7 @@ private:
 
   // Arc length between ta <= tb of the current segment (strokeLength's value).
   double length(double ta, double tb) const {
-    return detail::segmentLength(*segment_, u(ta), u(tb));
+    return detail::segmentLength(squaredSpeed_, u(ta), u(tb));
   }
 
   Node segmentNode(double t) const {
@@ -173,16 +174,23 @@ private:
   }
 
   // Depth-first bisection of [a, b]; appends the samples after a, up to and including b.
-  // A starting sample b (depth 0) gets its arc length here; below, its parent's split set it.
+  // A starting sample b (depth 0) gets its arc length here, as the lengths of the two halves
+  // (which a split needs anyway); below, its parent's split set it.
   void refine(Node& a, Node b, int depth) {
-    if (depth == 0) {
+    const double mid = 0.5 * (a.t + b.t);
+    if (depth == 0 && maxDepth_ == 0) {
       b.s = a.s + length(a.t, b.t);
       b.diameter = -1.0;
     }
-    const double mid = 0.5 * (a.t + b.t);
     if (depth < maxDepth_) {
       const bool bends = glm::dot(a.tangent, b.tangent) < cosMaxAngle_;
       const double toMid = length(a.t, mid);
+      double fromMid = -1.0; // the length of the second half, once known
+      if (depth == 0) {
+        fromMid = length(mid, b.t);
+        b.s = a.s + (toMid + fromMid);
+        b.diameter = -1.0;
+      }
       double midDiameter = -1.0;
       bool widthChanges = false;
       if (!bends) {
@@ -195,7 +203,7 @@ private:
         m.s = a.s + toMid;
         m.diameter = midDiameter;
         refine(a, m, depth + 1);
-        b.s = m.s + length(mid, b.t);
+        b.s = m.s + (fromMid < 0.0 ? length(mid, b.t) : fromMid);
         b.diameter = -1.0;
         refine(m, b, depth + 1);
         return;
@@ -212,6 +220,7 @@ private:
   std::size_t maxSamples_;
   std::vector<StrokeSample>& out_;
   const std::array<Vec3, 4>* segment_ = nullptr;
+  std::array<double, 5> squaredSpeed_{};
   double t0_ = 0, t1_ = 0, span_ = 1;
   Node last_;
 };
@@ -244,8 +253,9 @@ void sampleInto(const Stroke& stroke, ProfileShape profile, const std::vector<do
   const double slopeScale = 0.5 / total; // d(radius)/dl = (dD/ds) / 2 / L
   for (StrokeSample& sample : out) {
     sample.s = sample.s / total;
-    sample.radius = 0.5 * profileDiameter(profile, curve, sample.s, maxDiameter, peak);
-    sample.radiusSlope = slopeScale * profileSlope(profile, curve, sample.s, maxDiameter, peak);
+    const ProfileValue value = profileValue(profile, curve, sample.s, maxDiameter, peak);
+    sample.radius = 0.5 * value.diameter;
+    sample.radiusSlope = slopeScale * value.slope;
   }
   out.front().s = 0.0;
   out.back().s = 1.0;
@@ -350,14 +360,14 @@ void planFrames(const TuftPlan& plan, std::vector<Frame>& frames) {
 // the vertex indices of the band of 2M triangles between ring 0 and ring 1, relative to
 // ring 0's first vertex (band k is the same plus k M).
 struct RingTables {
-  std::vector<double> cos, sin;
+  std::vector<float> cos, sin; // single precision: the ring is computed in the output's floats
   std::vector<float> u;
   std::vector<std::uint32_t> band;
   explicit RingTables(int sides) : cos(sides), sin(sides), u(sides), band(6 * sides) {
     const auto M = static_cast<std::uint32_t>(sides);
     for (std::uint32_t j = 0; j < M; ++j) {
-      cos[j] = std::cos(2.0 * kPi * j / sides);
-      sin[j] = std::sin(2.0 * kPi * j / sides);
+      cos[j] = float(std::cos(2.0 * kPi * j / sides));
+      sin[j] = float(std::sin(2.0 * kPi * j / sides));
       u[j] = float(double(j) / sides);
       const std::uint32_t j1 = j + 1 == M ? 0 : j + 1;
       const std::uint32_t quad[6] = {j, j1, M + j1, j, M + j1, M + j};
@@ -389,6 +399,76 @@ void fillInt32(std::int32_t* out, std::size_t n, std::int32_t value) {
   for (; i + 4 <= n; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), v);
 #endif
   for (; i < n; ++i) out[i] = value;
+}
+
+// One ring of a plain (round) tuft in single precision: vertex j at
+// centre + cos_j radialN + sin_j radialB, its normal cos_j normalN + sin_j normalB - tilt.
+struct PlainRing {
+  glm::vec3 centre, radialN, radialB, normalN, normalB, tilt;
+  float v, r; // arc fraction (texture v) and radius of the ring
+};
+
+#if defined(__SSE2__)
+// Stores the vectors (x[i], y[i], z[i]), i = 0..3, as four consecutive vec3: 48 bytes in three
+// 16-byte stores instead of twelve 4-byte ones (the sweep is bound by its stores).
+inline void storeFourVec3(float* out, __m128 x, __m128 y, __m128 z) {
+  const __m128 xy01 = _mm_unpacklo_ps(x, y); // x0 y0 x1 y1
+  const __m128 xy23 = _mm_unpackhi_ps(x, y); // x2 y2 x3 y3
+  const __m128 zx01 = _mm_unpacklo_ps(z, x); // z0 x0 z1 x1
+  const __m128 yz01 = _mm_unpacklo_ps(y, z); // y0 z0 y1 z1
+  const __m128 zx23 = _mm_unpackhi_ps(z, x); // z2 x2 z3 x3
+  const __m128 yz23 = _mm_unpackhi_ps(y, z); // y2 z2 y3 z3
+  _mm_storeu_ps(out, _mm_shuffle_ps(xy01, zx01, _MM_SHUFFLE(3, 0, 1, 0)));     // x0 y0 z0 x1
+  _mm_storeu_ps(out + 4, _mm_shuffle_ps(yz01, xy23, _MM_SHUFFLE(1, 0, 3, 2))); // y1 z1 x2 y2
+  _mm_storeu_ps(out + 8, _mm_shuffle_ps(zx23, yz23, _MM_SHUFFLE(3, 2, 3, 0))); // z2 x3 y3 z3
+}
+#endif
+
+// Writes one plain ring's `sides` vertices. Four at a time where SSE2 is there, each lane
+// doing the scalar code's operations in its order, so both give the same floats.
+void writePlainRing(const PlainRing& ring, const RingTables& tables, glm::vec3* position,
+                    glm::vec3* normal, glm::vec2* texCoord, float* radius, float* arcFraction) {
+  const std::size_t sides = tables.cos.size();
+  const float* cosine = tables.cos.data();
+  const float* sine = tables.sin.data();
+  const float* u = tables.u.data();
+  std::size_t j = 0;
+#if defined(__SSE2__)
+  const auto splat = [](float f) { return _mm_set1_ps(f); };
+  const __m128 cx = splat(ring.centre.x), cy = splat(ring.centre.y), cz = splat(ring.centre.z);
+  const __m128 rnx = splat(ring.radialN.x), rny = splat(ring.radialN.y),
+               rnz = splat(ring.radialN.z);
+  const __m128 rbx = splat(ring.radialB.x), rby = splat(ring.radialB.y),
+               rbz = splat(ring.radialB.z);
+  const __m128 nnx = splat(ring.normalN.x), nny = splat(ring.normalN.y),
+               nnz = splat(ring.normalN.z);
+  const __m128 nbx = splat(ring.normalB.x), nby = splat(ring.normalB.y),
+               nbz = splat(ring.normalB.z);
+  const __m128 tx = splat(ring.tilt.x), ty = splat(ring.tilt.y), tz = splat(ring.tilt.z);
+  const __m128 v = splat(ring.v), r = splat(ring.r);
+  for (; j + 4 <= sides; j += 4) {
+    const __m128 c = _mm_loadu_ps(cosine + j), s = _mm_loadu_ps(sine + j);
+    const auto along = [&](__m128 a, __m128 b) {
+      return _mm_add_ps(_mm_mul_ps(c, a), _mm_mul_ps(s, b));
+    };
+    storeFourVec3(&position[j].x, _mm_add_ps(cx, along(rnx, rbx)), _mm_add_ps(cy, along(rny, rby)),
+                  _mm_add_ps(cz, along(rnz, rbz)));
+    storeFourVec3(&normal[j].x, _mm_sub_ps(along(nnx, nbx), tx), _mm_sub_ps(along(nny, nby), ty),
+                  _mm_sub_ps(along(nnz, nbz), tz));
+    const __m128 uj = _mm_loadu_ps(u + j);
+    _mm_storeu_ps(&texCoord[j].x, _mm_unpacklo_ps(uj, v));
+    _mm_storeu_ps(&texCoord[j + 2].x, _mm_unpackhi_ps(uj, v));
+    _mm_storeu_ps(radius + j, r);
+    _mm_storeu_ps(arcFraction + j, v);
+  }
+#endif
+  for (; j < sides; ++j) {
+    position[j] = ring.centre + (cosine[j] * ring.radialN + sine[j] * ring.radialB);
+    normal[j] = cosine[j] * ring.normalN + sine[j] * ring.normalB - ring.tilt;
+    texCoord[j] = glm::vec2(u[j], ring.v);
+    radius[j] = ring.r;
+    arcFraction[j] = ring.v;
+  }
 }
 
 // Where one tuft's vertices and triangles are written: its part of every output array.
@@ -454,16 +534,19 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
     // against the tangent by the slope dr/dl. The radial direction is a unit vector
     // perpendicular to the tangent, so every normal of the ring has the same length
     // sqrt(1 + slope^2): one square root per ring.
-    const Vec3 tilt = sample.radiusSlope * fr.tangent;
+    // The ring's vectors are scaled in double precision once; each vertex is then two
+    // single-precision combinations of them (the output is single precision anyway: this
+    // adds about one float rounding to each coordinate).
     const double unit = 1.0 / std::sqrt(1.0 + sample.radiusSlope * sample.radiusSlope);
-    for (std::uint32_t j = 0; j < sides; ++j) {
-      const Vec3 radial = tables.cos[j] * fr.normal + tables.sin[j] * fr.binormal;
-      position[j] = glm::vec3(sample.point + sample.radius * radial);
-      normal[j] = glm::vec3(unit * (radial - tilt));
-      texCoord[j] = glm::vec2(tables.u[j], v);
-      radius[j] = r;
-      arcFraction[j] = v;
-    }
+    const PlainRing ring{glm::vec3(sample.point),
+                         glm::vec3(sample.radius * fr.normal),
+                         glm::vec3(sample.radius * fr.binormal),
+                         glm::vec3(unit * fr.normal),
+                         glm::vec3(unit * fr.binormal),
+                         glm::vec3(unit * sample.radiusSlope * fr.tangent),
+                         v,
+                         r};
+    writePlainRing(ring, tables, position, normal, texCoord, radius, arcFraction);
     position += sides, normal += sides, texCoord += sides, radius += sides, arcFraction += sides;
   }
   apex(s[last], frames[last].tangent);
@@ -495,8 +578,8 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
 
 // Resizes an array whose every element is about to be overwritten. Growing past the capacity
 // drops the old content first, so that it is not copied into the new allocation, and advises
-// huge pages for a large one; within the capacity only the added tail is value-initialised.
-template <class T> void resizeForOverwrite(std::vector<T>& v, std::size_t n) {
+// huge pages for a large one; nothing is initialised (MeshArray).
+template <class T> void resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
   if (n > v.capacity()) {
     v.clear();
     v.reserve(n);

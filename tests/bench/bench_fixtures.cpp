@@ -68,7 +68,12 @@ HeadMesh icosphere(int subdivisions, double radius) {
 // adaptive threshold would otherwise recycle freed arrays below 32 MiB without returning
 // them, and whether a "fresh" buffer needs page faults would depend on which benchmarks ran
 // before.
-const bool gFixedMmapThreshold = mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
+// Small blocks, on the other hand, stay in the heap once freed, as they do in a long-running
+// program where glibc's adaptive thresholds have grown (fixing the mmap threshold above would
+// otherwise also fix the trim threshold at 128 KiB, and the sweep's per-tuft sample lists would
+// come back as new pages on every sweep).
+const bool gFixedMmapThreshold =
+    mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1 && mallopt(M_TRIM_THRESHOLD, 512 << 20) == 1;
 
 // Heap accounting for the replaced operator new/delete below.
 std::atomic<std::size_t> gHeapBytes{0};

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace tuft;
 
@@ -52,4 +53,19 @@ TEST(Profile, ZeroOutsideTheStroke) {
   EXPECT_EQ(profileDiameter(ProfileShape::Smooth, -0.1, 1.0, 0.5), 0.0);
   EXPECT_EQ(profileDiameter(ProfileShape::Smooth, 1.1, 1.0, 0.5), 0.0);
   EXPECT_EQ(profileDiameter(ProfileShape::Smooth, std::nan(""), 1.0, 0.5), 0.0);
+}
+
+// The sweep evaluates both at once; the result must be the two functions' own values.
+TEST(Profile, ValueIsDiameterAndSlopeToTheBit) {
+  const std::vector<double> curve = {0.3, 1.0, 0.6, 0.2};
+  for (ProfileShape shape : {ProfileShape::Smooth, ProfileShape::Linear, ProfileShape::Curve})
+    for (double peak : {0.01, 0.3, 0.99})
+      for (double s : {-0.5, 0.0, 1e-9, 0.01, 0.1234, 0.3, 0.30000000000000004, 0.5, 0.77, 0.99,
+                       1.0 - 1e-12, 1.0, 2.0, std::nan("")}) {
+        const ProfileValue v = profileValue(shape, curve, s, 2.5, peak);
+        const double d = profileDiameter(shape, curve, s, 2.5, peak);
+        const double k = profileSlope(shape, curve, s, 2.5, peak);
+        EXPECT_TRUE(v.diameter == d || (std::isnan(v.diameter) && std::isnan(d))) << s;
+        EXPECT_TRUE(v.slope == k || (std::isnan(v.slope) && std::isnan(k))) << s;
+      }
 }

@@ -607,7 +607,7 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t bytes) {
   for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
   return h;
 }
-template <class T> std::uint64_t hashArray(std::uint64_t h, const std::vector<T>& v) {
+template <class T> std::uint64_t hashArray(std::uint64_t h, const MeshArray<T>& v) {
   return fnv(h, v.data(), v.size() * sizeof(T));
 }
 std::uint64_t hashMesh(const HairMesh& m) {
@@ -693,9 +693,11 @@ const CrossSectionShape kShapes[] = {CrossSectionShape::Round, CrossSectionShape
 // --- the default style is the paper's tube, to the bit ---------------------------------------
 
 // The meshes of four fixed tufts (the straight, hairpin and helix tufts of test_sweep.cpp and
-// a thick tuft on the side of the head), hashed over every array, as the sweep made them before
-// tuft styles were added (commit 7f802ce). A different hash means the plain path changed: if
-// that is meant (a better sampler, say), the new hashes are printed by this test's failure.
+// a thick tuft on the side of the head), hashed over every array. First taken before tuft
+// styles were added (commit 7f802ce); taken again when the plain ring moved to single
+// precision and the arc length to the squared-speed quartic (same vertex counts, coordinates
+// within a few float roundings). A different hash means the plain path changed: if that is
+// meant (a better sampler, say), the new hashes are printed by this test's failure.
 TEST(StyledSweep, RoundFlatnessZeroNoTwistNoCurlGivesExactlyTodaysMesh) {
   std::vector<TuftGeometry> tufts(4);
   tufts[0] = straightTuft(1);
@@ -724,7 +726,7 @@ TEST(StyledSweep, RoundFlatnessZeroNoTwistNoCurlGivesExactlyTodaysMesh) {
   styled[2].style.curl = {CurlKind::Spiral, 2.0, 0.0, 0.5};
   styled[3].style.curl = {CurlKind::Wave, 0.0, 3.0, 0.0};
   styled[3].profileCurve = {0.5, 1.0}; // kept, but the profile is smooth
-  const std::uint64_t expected[2] = {0x3ba69393077f325cull, 0xe3820b5653b30dd1ull};
+  const std::uint64_t expected[2] = {0x7c5e6f111a6af95aull, 0xd1efabf7557218caull};
   int i = 0;
   for (int sides : {12, 5}) {
     SweepOptions o;

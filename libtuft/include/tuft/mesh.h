@@ -7,9 +7,34 @@
 #include "tuft/types.h"
 
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace tuft {
+
+//! std::allocator, except that a value-less construct() default-initialises: resize() of a
+//! vector of floats, ints or GLM vectors then leaves the new elements as the memory had them
+//! instead of writing zeros first. The sweep overwrites every element it sizes, so zeroing a
+//! fresh mesh would only add a pass over its bytes (about 3 ms per million vertices).
+template <class T> struct NoInitAllocator : std::allocator<T> {
+  template <class U> struct rebind {
+    using other = NoInitAllocator<U>;
+  };
+  NoInitAllocator() = default;
+  template <class U> NoInitAllocator(const NoInitAllocator<U>&) noexcept {}
+  template <class U> void construct(U* p) noexcept(noexcept(::new (static_cast<void*>(p)) U)) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args> void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+//! The arrays of a HairMesh: a std::vector whose resize() does not zero what it adds
+//! (assign(), insert() and the value-taking resize() still write their values).
+template <class T> using MeshArray = std::vector<T, NoInitAllocator<T>>;
 
 //! Where one tuft's vertices and triangles lie in a HairMesh.
 struct TuftRange {
@@ -25,14 +50,14 @@ struct TuftRange {
 //! 2-manifold, outward-oriented triangle mesh: rings of `sides` vertices between a root apex
 //! (its first vertex) and a tip apex (its last vertex).
 struct HairMesh {
-  std::vector<glm::vec3> positions;      //!< vertex positions
-  std::vector<glm::vec3> normals;        //!< unit outward normals
-  std::vector<glm::vec2> texCoords;      //!< u around the tuft in [0,1), v from root (0) to tip (1)
-  std::vector<float> radius;             //!< tube radius at the vertex's ring
-  std::vector<float> arcFraction;        //!< arc-length fraction s of the vertex's ring
-  std::vector<std::int32_t> vertexTuft;  //!< tuft id per vertex
-  std::vector<std::uint32_t> triangles;  //!< three vertex indices per triangle
-  std::vector<std::int32_t> triangleTuft;//!< tuft id per triangle
+  MeshArray<glm::vec3> positions;       //!< vertex positions
+  MeshArray<glm::vec3> normals;         //!< unit outward normals
+  MeshArray<glm::vec2> texCoords;       //!< u around the tuft in [0,1), v from root (0) to tip (1)
+  MeshArray<float> radius;              //!< tube radius at the vertex's ring
+  MeshArray<float> arcFraction;         //!< arc-length fraction s of the vertex's ring
+  MeshArray<std::int32_t> vertexTuft;   //!< tuft id per vertex
+  MeshArray<std::uint32_t> triangles;   //!< three vertex indices per triangle
+  MeshArray<std::int32_t> triangleTuft; //!< tuft id per triangle
   std::vector<TuftRange> tufts;          //!< one entry per tuft, in order
 
   std::size_t vertexCount() const { return positions.size(); }

@@ -53,6 +53,17 @@ double profileDiameter(ProfileShape shape, const std::vector<double>& curve, dou
 double profileSlope(ProfileShape shape, const std::vector<double>& curve, double s,
                     double maxDiameter, double peak);
 
+//! A diameter and its slope at one arc-length fraction.
+struct ProfileValue {
+  double diameter = 0.0; //!< profileDiameter
+  double slope = 0.0;    //!< profileSlope
+};
+
+//! profileDiameter and profileSlope at s together, equal to them to the bit (the smooth
+//! shape's sine and cosine come from one evaluation of the angle). The sweep's per-sample call.
+ProfileValue profileValue(ProfileShape shape, const std::vector<double>& curve, double s,
+                          double maxDiameter, double peak);
+
 //! The same profile curve with `count` values (kMinProfileCurveValues..kMaxProfileCurveValues),
 //! each the curve's relative diameter at its new position, so that an editor can add or
 //! remove a handle without changing the shape more than needed. Values are kept above 0.

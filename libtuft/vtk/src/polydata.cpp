@@ -158,9 +158,9 @@ void wrapBuffer(Array& array, typename Array::ValueType* buffer, vtkIdType count
 // array) is kept here under that pointer until VTK lets go of it.
 class HandedOverBuffers {
 public:
-  template <class T> void* keep(std::vector<T>&& values) {
+  template <class T> void* keep(MeshArray<T>&& values) {
     // Moving a vector keeps its buffer: the pointer VTK gets is the mesh's own.
-    auto owner = std::make_shared<std::vector<T>>(std::move(values));
+    auto owner = std::make_shared<MeshArray<T>>(std::move(values));
     void* data = owner->data();
     keep(data, std::move(owner));
     return data;
@@ -211,14 +211,14 @@ void releaseHandedOver(void* data) {
 // A VTK array that takes over `values` (left empty) without copying; it frees them with
 // releaseHandedOver when it is deleted or reallocates.
 template <typename Array, typename T>
-vtkSmartPointer<Array> handOver(const char* name, int components, std::vector<T>& values) {
+vtkSmartPointer<Array> handOver(const char* name, int components, MeshArray<T>& values) {
   using Value = typename Array::ValueType;
   static_assert(sizeof(T) % sizeof(Value) == 0, "a mesh element must be whole VTK values");
   auto array = vtkSmartPointer<Array>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
   if (values.empty()) {
-    std::vector<T>().swap(values);
+    MeshArray<T>().swap(values);
     array->SetNumberOfTuples(0);
     return array;
   }
