@@ -65,10 +65,12 @@ inline double gaussLength(const std::array<double, 5>& q, double u0, double u1) 
   __m128d sum[2];
   for (int i = 0; i < 8; i += 2) {
     const __m128d u = _mm_add_pd(mids, _mm_mul_pd(halfs, _mm_loadu_pd(kGaussNodes + i)));
-    __m128d p = _mm_add_pd(_mm_mul_pd(q4, u), q3);
-    p = _mm_add_pd(_mm_mul_pd(p, u), q2);
-    p = _mm_add_pd(_mm_mul_pd(p, u), q1);
-    p = _mm_add_pd(_mm_mul_pd(p, u), q0);
+    // Estrin's scheme, (q0 + q1 u) + u^2 ((q2 + q3 u) + q4 u^2): half the dependent steps of
+    // Horner's, and the sampler waits on each length before it decides the next split.
+    const __m128d u2 = _mm_mul_pd(u, u);
+    const __m128d low = _mm_add_pd(q0, _mm_mul_pd(q1, u));
+    const __m128d high = _mm_add_pd(_mm_add_pd(q2, _mm_mul_pd(q3, u)), _mm_mul_pd(q4, u2));
+    const __m128d p = _mm_add_pd(low, _mm_mul_pd(u2, high));
     const __m128d speed = _mm_sqrt_pd(_mm_max_pd(p, _mm_setzero_pd()));
     const __m128d weighted = _mm_mul_pd(_mm_loadu_pd(kGaussWeights + i), speed);
     if (i < 4) sum[i / 2] = weighted;
@@ -80,7 +82,8 @@ inline double gaussLength(const std::array<double, 5>& q, double u0, double u1) 
   double weighted[8];
   for (int i = 0; i < 8; ++i) {
     const double u = mid + half * kGaussNodes[i];
-    const double p = (((q[4] * u + q[3]) * u + q[2]) * u + q[1]) * u + q[0];
+    const double u2 = u * u;
+    const double p = (q[0] + q[1] * u) + u2 * ((q[2] + q[3] * u) + q[4] * u2);
     weighted[i] = kGaussWeights[i] * std::sqrt(p > 0.0 ? p : 0.0); // as _mm_max_pd
   }
   const double even = (weighted[0] + weighted[4]) + (weighted[2] + weighted[6]);

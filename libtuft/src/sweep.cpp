@@ -93,7 +93,7 @@ public:
           double maxDiameter, double peak, double length, const SweepOptions& options,
           std::vector<StrokeSample>& out)
       : stroke_(stroke), profile_(profile), curve_(curve), maxDiameter_(maxDiameter), peak_(peak),
-        length_(length), cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
+        perLength_(1.0 / length), cosMaxAngle_(std::cos(options.maxAngleDegrees * kPi / 180.0)),
         diameterTolerance_(options.radiusTolerance * maxDiameter), maxDepth_(options.maxDepth),
         maxSamples_(kMaxHairTriangles / (2 * static_cast<std::size_t>(options.sides)) + 2),
         out_(out) {}
@@ -106,6 +106,7 @@ public:
       t0_ = stroke_.knots[i];
       t1_ = stroke_.knots[i + 1];
       span_ = t1_ - t0_;
+      perSpan_ = 1.0 / span_;
       for (int k = 1; k <= minSamplesPerSegment; ++k) {
         const double t = k == minSamplesPerSegment ? t1_ : t0_ + span_ * k / minSamplesPerSegment;
         // Interior starting samples lie inside the segment; the one on the knot is evaluated
@@ -118,7 +119,8 @@ public:
   }
 
 private:
-  double u(double t) const { return (t - t0_) / span_; }
+  // Products with reciprocals: these sit on the chain of dependent steps the sampler is.
+  double u(double t) const { return (t - t0_) * perSpan_; }
 
   // Arc length between ta <= tb of the current segment (strokeLength's value).
   double length(double ta, double tb) const {
@@ -130,7 +132,7 @@ private:
     n.t = t;
     const double local = u(t);
     n.point = detail::bezierPoint(*segment_, local);
-    n.tangent = glm::normalize(detail::bezierDerivative(*segment_, local) / span_);
+    n.tangent = glm::normalize(detail::bezierDerivative(*segment_, local)); // span_ > 0
     return n;
   }
 
@@ -152,7 +154,7 @@ private:
   }
 
   double diameter(Node& n) const {
-    if (n.diameter < 0.0) n.diameter = diameterAt(n.s / length_);
+    if (n.diameter < 0.0) n.diameter = diameterAt(n.s * perLength_);
     return n.diameter;
   }
 
@@ -194,7 +196,7 @@ private:
       double midDiameter = -1.0;
       bool widthChanges = false;
       if (!bends) {
-        midDiameter = diameterAt((a.s + toMid) / length_);
+        midDiameter = diameterAt((a.s + toMid) * perLength_);
         widthChanges =
             std::abs(midDiameter - 0.5 * (diameter(a) + diameter(b))) > diameterTolerance_;
       }
@@ -215,13 +217,13 @@ private:
   const Stroke& stroke_;
   ProfileShape profile_;
   const std::vector<double>& curve_;
-  double maxDiameter_, peak_, length_, cosMaxAngle_, diameterTolerance_;
+  double maxDiameter_, peak_, perLength_, cosMaxAngle_, diameterTolerance_;
   int maxDepth_;
   std::size_t maxSamples_;
   std::vector<StrokeSample>& out_;
   const std::array<Vec3, 4>* segment_ = nullptr;
   std::array<double, 5> squaredSpeed_{};
-  double t0_ = 0, t1_ = 0, span_ = 1;
+  double t0_ = 0, t1_ = 0, span_ = 1, perSpan_ = 1;
   Node last_;
 };
 
@@ -251,8 +253,9 @@ void sampleInto(const Stroke& stroke, ProfileShape profile, const std::vector<do
   // profile at each.
   const double total = out.back().s;
   const double slopeScale = 0.5 / total; // d(radius)/dl = (dD/ds) / 2 / L
+  const double perTotal = 1.0 / total;
   for (StrokeSample& sample : out) {
-    sample.s = sample.s / total;
+    sample.s = sample.s * perTotal;
     const ProfileValue value = profileValue(profile, curve, sample.s, maxDiameter, peak);
     sample.radius = 0.5 * value.diameter;
     sample.radiusSlope = slopeScale * value.slope;
