@@ -591,7 +591,50 @@ template <class T> void resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-void resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangles) {
+// Touches every memory page of [begin, end) once, writing a zero byte at the first address
+// of the range and at each page boundary inside it: a freshly allocated array then takes its
+// page faults (the kernel clearing each page) in one tight pass, before the sweep's writes
+// start, instead of in the middle of them, where every cleared page evicts the tuft being
+// written from the caches. Only bytes inside the range are written, so threads touching
+// neighbouring ranges never write the same byte; the range is overwritten afterwards.
+void touchPages(void* begin, void* end) {
+  constexpr std::uintptr_t page = 4096;
+  auto* first = static_cast<volatile unsigned char*>(begin);
+  auto* last = static_cast<volatile unsigned char*>(end);
+  if (first >= last) return;
+  *first = 0;
+  const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(begin) + page) & ~(page - 1);
+  for (std::uintptr_t p = start; p < reinterpret_cast<std::uintptr_t>(end); p += page)
+    *reinterpret_cast<volatile unsigned char*>(p) = 0;
+}
+
+// touchPages for the parts of every output array that tufts [begin, end) will write.
+void touchPages(HairMesh& m, std::size_t begin, std::size_t end) {
+  if (begin >= end) return;
+  const TuftRange &a = m.tufts[begin], &b = m.tufts[end - 1];
+  const std::size_t v0 = a.firstVertex, v1 = std::size_t(b.firstVertex) + b.vertexCount;
+  const std::size_t t0 = a.firstTriangle, t1 = std::size_t(b.firstTriangle) + b.triangleCount;
+  const auto touch = [](auto& v, std::size_t from, std::size_t to) {
+    touchPages(v.data() + from, v.data() + to);
+  };
+  touch(m.positions, v0, v1);
+  touch(m.normals, v0, v1);
+  touch(m.texCoords, v0, v1);
+  touch(m.radius, v0, v1);
+  touch(m.arcFraction, v0, v1);
+  touch(m.vertexTuft, v0, v1);
+  touch(m.triangles, 3 * t0, 3 * t1);
+  touch(m.triangleTuft, t0, t1);
+}
+
+// Returns true when any array had to be allocated anew (its pages are not in memory yet).
+bool resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangles) {
+  const bool fresh = out.positions.capacity() < vertices || out.normals.capacity() < vertices ||
+                     out.texCoords.capacity() < vertices || out.radius.capacity() < vertices ||
+                     out.arcFraction.capacity() < vertices ||
+                     out.vertexTuft.capacity() < vertices ||
+                     out.triangles.capacity() < 3 * triangles ||
+                     out.triangleTuft.capacity() < triangles;
   resizeForOverwrite(out.positions, vertices);
   resizeForOverwrite(out.normals, vertices);
   resizeForOverwrite(out.texCoords, vertices);
@@ -600,6 +643,7 @@ void resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangl
   resizeForOverwrite(out.vertexTuft, vertices);
   resizeForOverwrite(out.triangles, 3 * triangles);
   resizeForOverwrite(out.triangleTuft, triangles);
+  return fresh;
 }
 
 // Runs body(begin, end) over [0, count) split into contiguous chunks, one per thread.
@@ -723,9 +767,10 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
                         " triangles (settings.sides, settings.sampling), at most " +
                         std::to_string(kMaxHairTriangles) + " are allowed");
   }
-  resizeForOverwrite(out, vertices, triangles);
+  const bool fresh = resizeForOverwrite(out, vertices, triangles);
   const RingTables tables(options.sides);
   parallelChunks(tufts.size(), options.threads, [&](std::size_t begin, std::size_t end) {
+    if (fresh) touchPages(out, begin, end);
     std::vector<Frame> frames;
     for (std::size_t i = begin; i < end; ++i) {
       const TuftRange& range = out.tufts[i];

@@ -64,10 +64,11 @@ HeadMesh icosphere(int subdivisions, double radius) {
   return mesh;
 }
 
-// Large arrays are always new pages from the kernel, given back when freed: glibc's
-// adaptive threshold would otherwise recycle freed arrays below 32 MiB without returning
-// them, and whether a "fresh" buffer needs page faults would depend on which benchmarks ran
-// before.
+// Large arrays are new pages from the kernel, given back when freed: glibc's adaptive
+// threshold would otherwise recycle freed arrays below 32 MiB without returning them, and
+// whether a "fresh" buffer needs page faults would depend on which benchmarks ran before
+// (the benchmarks of fresh outputs also call malloc_trim between iterations, which catches
+// the large blocks glibc still serves from free heap memory).
 // Small blocks, on the other hand, stay in the heap once freed, as they do in a long-running
 // program where glibc's adaptive thresholds have grown (fixing the mmap threshold above would
 // otherwise also fix the trim threshold at 128 KiB, and the sweep's per-tuft sample lists would

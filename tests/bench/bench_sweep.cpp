@@ -22,6 +22,8 @@
 #include <vtkTubeFilter.h>
 
 #include <cstring>
+#include <malloc.h>
+#include <sys/resource.h>
 #include <map>
 #include <memory>
 #include <utility>
@@ -56,6 +58,32 @@ void meshCounters(benchmark::State& state, const HairMesh& mesh) {
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(mesh.byteSize()));
 }
 
+// Minor page faults of the process so far (each a page the kernel had to clear and map).
+double minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_minflt);
+}
+
+// The page faults per iteration since `before` (minorFaults() just before the timed loop), as
+// the counter "faults": whether a "fresh" buffer really was new memory in this run (one fault
+// per 4 KiB page, or per 2 MiB huge page).
+void faultCounter(benchmark::State& state, double before) {
+  if (state.iterations() > 0)
+    state.counters["faults"] = (minorFaults() - before) / double(state.iterations());
+}
+
+// Between two iterations of the benchmarks compared with memcpy into fresh buffers (not timed): gives
+// every freed page back to the kernel (malloc_trim also releases free pages inside the heap),
+// so that the next iteration's allocations are new memory whatever ran before. Without it,
+// glibc may serve a large array from free heap memory an earlier benchmark left behind, and
+// "fresh" would quietly mean "reused" (the "faults" counter shows which it was).
+void returnFreedMemory(benchmark::State& state) {
+  state.PauseTiming();
+  malloc_trim(0);
+  state.ResumeTiming();
+}
+
 // --- the sweep -------------------------------------------------------------------------------
 
 // Into one HairMesh whose buffers are reused from one iteration to the next, as the modeler
@@ -65,11 +93,13 @@ void Sweep_Reuse(benchmark::State& state) {
   const SweepOptions options = sweepOptions(int(state.range(1)));
   HairMesh mesh;
   sweepHairstyle(tufts, kHeadCenter, kBurying, options, mesh); // warm the buffers
+  const double faults = minorFaults();
   for (auto _ : state) {
     sweepHairstyle(tufts, kHeadCenter, kBurying, options, mesh);
     benchmark::DoNotOptimize(mesh.positions.data());
     benchmark::ClobberMemory();
   }
+  faultCounter(state, faults);
   meshCounters(state, mesh);
 }
 
@@ -77,10 +107,15 @@ void Sweep_Reuse(benchmark::State& state) {
 void Sweep_Fresh(benchmark::State& state) {
   const auto& tufts = hairstyle(std::size_t(state.range(0)));
   const SweepOptions options = sweepOptions(int(state.range(1)));
+  const double faults = minorFaults();
   for (auto _ : state) {
-    HairMesh mesh = sweepHairstyle(tufts, kHeadCenter, kBurying, options);
-    benchmark::DoNotOptimize(mesh.positions.data());
+    {
+      HairMesh mesh = sweepHairstyle(tufts, kHeadCenter, kBurying, options);
+      benchmark::DoNotOptimize(mesh.positions.data());
+    }
+    returnFreedMemory(state);
   }
+  faultCounter(state, faults);
   meshCounters(state, sweptHairstyle(std::size_t(state.range(0))));
 }
 
@@ -113,11 +148,13 @@ void HairToPolyData(benchmark::State& state) {
 void Sweep_HandOverToPolyData(benchmark::State& state) {
   const auto& tufts = hairstyle(std::size_t(state.range(0)));
   const SweepOptions options = sweepOptions(int(state.range(1)));
+  const double faults = minorFaults();
   for (auto _ : state) {
     HairMesh mesh = sweepHairstyle(tufts, kHeadCenter, kBurying, options);
     vtkSmartPointer<vtkPolyData> polyData = tuft::vtk::hairToPolyData(std::move(mesh), "bench");
     benchmark::DoNotOptimize(polyData.Get());
   }
+  faultCounter(state, faults);
   meshCounters(state, sweptHairstyle(std::size_t(state.range(0))));
 }
 
@@ -249,12 +286,14 @@ vtkSmartPointer<vtkPolyData> vtkTubes(const std::vector<VtkTuft>& input, bool tr
 void VtkPipeline(benchmark::State& state, bool triangulate) {
   const auto& input = vtkInput(std::size_t(state.range(0)));
   vtkIdType points = 0, cells = 0;
+  const double faults = minorFaults();
   for (auto _ : state) {
     vtkSmartPointer<vtkPolyData> out = vtkTubes(input, triangulate);
     points = out->GetNumberOfPoints();
     cells = out->GetNumberOfCells();
     benchmark::DoNotOptimize(out.Get());
   }
+  faultCounter(state, faults);
   state.counters["tufts"] = double(input.size());
   state.counters["vertices"] = double(points);
   state.counters["cells"] = double(cells);
@@ -297,6 +336,7 @@ void copyIntoFreshBuffers(benchmark::State& state, bool zeroed) {
       {m.vertexTuft.data(), m.vertexTuft.size() * sizeof(std::int32_t)},
       {m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t)},
       {m.triangleTuft.data(), m.triangleTuft.size() * sizeof(std::int32_t)}};
+  const double faults = minorFaults();
   for (auto _ : state) {
     std::unique_ptr<char[]> copies[8];
     for (int i = 0; i < 8; ++i) {
@@ -310,7 +350,10 @@ void copyIntoFreshBuffers(benchmark::State& state, bool zeroed) {
       benchmark::DoNotOptimize(copies[i].get());
     }
     benchmark::ClobberMemory();
+    for (auto& copy : copies) copy.reset();
+    returnFreedMemory(state);
   }
+  faultCounter(state, faults);
   meshCounters(state, m);
 }
 

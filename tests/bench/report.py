@@ -129,10 +129,21 @@ def build(context, stats, render=None, modeler=None):
               "strips), 1000 tufts: %s ms, %s times sweep + hairToPolyData."
               % (r.cell("VtkPipeline_Triangles/1000"),
                  fmt_ratio(r.ratio("VtkPipeline_Triangles/1000", "Sweep_ToPolyData/1000/1"))))
+    faults = [(label, name % n, n) for n in (1000, 10000)
+              for label, name in (("fresh sweep", "Sweep_Fresh/%d/1"),
+                                  ("memcpy fresh", "Memcpy_Fresh/%d"),
+                                  ("reused sweep", "Sweep_Reuse/%d/1"))
+              if r.has(name % n) and r.counter(name % n, "faults") is not None]
+    if faults:
+        r.add("")
+        r.add("Page faults per iteration (4 KiB pages, or 2 MiB huge pages where the kernel gave "
+              "them), which say whether \"fresh\" was new memory: " +
+              "; ".join("%s %d tufts: %.0f" % (label, n, r.counter(name, "faults"))
+                        for label, name, n in faults) + ".")
     if r.has("Memcpy_FreshZeroed/1000"):
         r.add("")
-        r.add("memcpy into fresh buffers that are zero-filled first (what std::vector::resize does "
-              "to a new HairMesh's arrays): " +
+        r.add("memcpy into fresh buffers that are zero-filled first (what std::vector::resize "
+              "would do to a new HairMesh's arrays without MeshArray's allocator): " +
               "; ".join("%d tufts: %s ms, %s times the memcpy into fresh buffers; the fresh "
                         "sweep is %s times it" % (
                             n, r.cell("Memcpy_FreshZeroed/%d" % n),
