@@ -73,8 +73,10 @@ inline double gaussLength(const std::array<double, 5>& q, double u0, double u1) 
     const __m128d p = _mm_add_pd(low, _mm_mul_pd(u2, high));
     const __m128d speed = _mm_sqrt_pd(_mm_max_pd(p, _mm_setzero_pd()));
     const __m128d weighted = _mm_mul_pd(_mm_loadu_pd(kGaussWeights + i), speed);
-    if (i < 4) sum[i / 2] = weighted;
-    else sum[(i - 4) / 2] = _mm_add_pd(sum[(i - 4) / 2], weighted);
+    if (i < 4)
+      sum[i / 2] = weighted;
+    else
+      sum[(i - 4) / 2] = _mm_add_pd(sum[(i - 4) / 2], weighted);
   }
   const __m128d pairs = _mm_add_pd(sum[0], sum[1]);
   return (_mm_cvtsd_f64(pairs) + _mm_cvtsd_f64(_mm_unpackhi_pd(pairs, pairs))) * half;

@@ -415,12 +415,12 @@ struct PlainRing {
 // Stores the vectors (x[i], y[i], z[i]), i = 0..3, as four consecutive vec3: 48 bytes in three
 // 16-byte stores instead of twelve 4-byte ones (the sweep is bound by its stores).
 inline void storeFourVec3(float* out, __m128 x, __m128 y, __m128 z) {
-  const __m128 xy01 = _mm_unpacklo_ps(x, y); // x0 y0 x1 y1
-  const __m128 xy23 = _mm_unpackhi_ps(x, y); // x2 y2 x3 y3
-  const __m128 zx01 = _mm_unpacklo_ps(z, x); // z0 x0 z1 x1
-  const __m128 yz01 = _mm_unpacklo_ps(y, z); // y0 z0 y1 z1
-  const __m128 zx23 = _mm_unpackhi_ps(z, x); // z2 x2 z3 x3
-  const __m128 yz23 = _mm_unpackhi_ps(y, z); // y2 z2 y3 z3
+  const __m128 xy01 = _mm_unpacklo_ps(x, y);                                   // x0 y0 x1 y1
+  const __m128 xy23 = _mm_unpackhi_ps(x, y);                                   // x2 y2 x3 y3
+  const __m128 zx01 = _mm_unpacklo_ps(z, x);                                   // z0 x0 z1 x1
+  const __m128 yz01 = _mm_unpacklo_ps(y, z);                                   // y0 z0 y1 z1
+  const __m128 zx23 = _mm_unpackhi_ps(z, x);                                   // z2 x2 z3 x3
+  const __m128 yz23 = _mm_unpackhi_ps(y, z);                                   // y2 z2 y3 z3
   _mm_storeu_ps(out, _mm_shuffle_ps(xy01, zx01, _MM_SHUFFLE(3, 0, 1, 0)));     // x0 y0 z0 x1
   _mm_storeu_ps(out + 4, _mm_shuffle_ps(yz01, xy23, _MM_SHUFFLE(1, 0, 3, 2))); // y1 z1 x2 y2
   _mm_storeu_ps(out + 8, _mm_shuffle_ps(zx23, yz23, _MM_SHUFFLE(3, 2, 3, 0))); // z2 x3 y3 z3
@@ -629,12 +629,11 @@ void touchPages(HairMesh& m, std::size_t begin, std::size_t end) {
 
 // Returns true when any array had to be allocated anew (its pages are not in memory yet).
 bool resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangles) {
-  const bool fresh = out.positions.capacity() < vertices || out.normals.capacity() < vertices ||
-                     out.texCoords.capacity() < vertices || out.radius.capacity() < vertices ||
-                     out.arcFraction.capacity() < vertices ||
-                     out.vertexTuft.capacity() < vertices ||
-                     out.triangles.capacity() < 3 * triangles ||
-                     out.triangleTuft.capacity() < triangles;
+  const bool fresh =
+      out.positions.capacity() < vertices || out.normals.capacity() < vertices ||
+      out.texCoords.capacity() < vertices || out.radius.capacity() < vertices ||
+      out.arcFraction.capacity() < vertices || out.vertexTuft.capacity() < vertices ||
+      out.triangles.capacity() < 3 * triangles || out.triangleTuft.capacity() < triangles;
   resizeForOverwrite(out.positions, vertices);
   resizeForOverwrite(out.normals, vertices);
   resizeForOverwrite(out.texCoords, vertices);

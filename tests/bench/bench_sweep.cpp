@@ -23,9 +23,9 @@
 
 #include <cstring>
 #include <malloc.h>
-#include <sys/resource.h>
 #include <map>
 #include <memory>
+#include <sys/resource.h>
 #include <utility>
 
 namespace tuft::bench {
@@ -73,8 +73,8 @@ void faultCounter(benchmark::State& state, double before) {
     state.counters["faults"] = (minorFaults() - before) / double(state.iterations());
 }
 
-// Between two iterations of the benchmarks compared with memcpy into fresh buffers (not timed): gives
-// every freed page back to the kernel (malloc_trim also releases free pages inside the heap),
+// Between two iterations of the benchmarks compared with memcpy into fresh buffers (not timed):
+// gives every freed page back to the kernel (malloc_trim also releases free pages inside the heap),
 // so that the next iteration's allocations are new memory whatever ran before. Without it,
 // glibc may serve a large array from free heap memory an earlier benchmark left behind, and
 // "fresh" would quietly mean "reused" (the "faults" counter shows which it was).

@@ -44,7 +44,8 @@ TEST(Profile, SlopeMatchesFiniteDifferences) {
     for (double s : {0.05, 0.2, 0.45, 0.7, 0.95}) {
       const double h = 1e-6;
       const double numeric =
-          (profileDiameter(shape, s + h, 1.5, 0.3) - profileDiameter(shape, s - h, 1.5, 0.3)) / (2 * h);
+          (profileDiameter(shape, s + h, 1.5, 0.3) - profileDiameter(shape, s - h, 1.5, 0.3)) /
+          (2 * h);
       EXPECT_NEAR(profileSlope(shape, s, 1.5, 0.3), numeric, 1e-5) << "s = " << s;
     }
 }

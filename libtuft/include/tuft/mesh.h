@@ -19,9 +19,7 @@ namespace tuft {
 //! instead of writing zeros first. The sweep overwrites every element it sizes, so zeroing a
 //! fresh mesh would only add a pass over its bytes (about 3 ms per million vertices).
 template <class T> struct NoInitAllocator : std::allocator<T> {
-  template <class U> struct rebind {
-    using other = NoInitAllocator<U>;
-  };
+  template <class U> struct rebind { using other = NoInitAllocator<U>; };
   NoInitAllocator() = default;
   template <class U> NoInitAllocator(const NoInitAllocator<U>&) noexcept {}
   template <class U> void construct(U* p) noexcept(noexcept(::new (static_cast<void*>(p)) U)) {
@@ -38,12 +36,12 @@ template <class T> using MeshArray = std::vector<T, NoInitAllocator<T>>;
 
 //! Where one tuft's vertices and triangles lie in a HairMesh.
 struct TuftRange {
-  std::int32_t tuftId = 0;          //!< the tuft's id in the project
-  std::uint32_t firstVertex = 0;    //!< index of its first vertex
-  std::uint32_t vertexCount = 0;    //!< number of its vertices
-  std::uint32_t firstTriangle = 0;  //!< index of its first triangle
-  std::uint32_t triangleCount = 0;  //!< number of its triangles
-  Color color;                      //!< the tuft's colour
+  std::int32_t tuftId = 0;         //!< the tuft's id in the project
+  std::uint32_t firstVertex = 0;   //!< index of its first vertex
+  std::uint32_t vertexCount = 0;   //!< number of its vertices
+  std::uint32_t firstTriangle = 0; //!< index of its first triangle
+  std::uint32_t triangleCount = 0; //!< number of its triangles
+  Color color;                     //!< the tuft's colour
 };
 
 //! Triangle meshes of many tufts, one vertex layout for all. Each tuft is a closed,
@@ -58,7 +56,7 @@ struct HairMesh {
   MeshArray<std::int32_t> vertexTuft;   //!< tuft id per vertex
   MeshArray<std::uint32_t> triangles;   //!< three vertex indices per triangle
   MeshArray<std::int32_t> triangleTuft; //!< tuft id per triangle
-  std::vector<TuftRange> tufts;          //!< one entry per tuft, in order
+  std::vector<TuftRange> tufts;         //!< one entry per tuft, in order
 
   std::size_t vertexCount() const { return positions.size(); }
   std::size_t triangleCount() const { return triangles.size() / 3; }
