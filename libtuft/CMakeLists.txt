@@ -10,5 +10,8 @@ target_link_libraries(tuft_core
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads tuft_warnings)
 target_compile_definitions(tuft_core PUBLIC GLM_FORCE_XYZW_ONLY)
 set_target_properties(tuft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The sweep is the hot loop of every edit: optimised fully whatever the build type's level.
-set_source_files_properties(src/sweep.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# The sweep is the hot loop of every edit: optimised fully whatever the build type's level
+# (GCC's -O2 leaves its short fixed loops scalar; errno is never read).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/sweep.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+endif()
