@@ -84,9 +84,10 @@ struct Node {
 
 // Bisects the starting intervals of one stroke where the tangent turns too much or the
 // diameter leaves its linear interpolation. Every interval lies inside one Bezier segment,
-// so points, tangents and arc lengths are evaluated on that segment directly, with the same
-// arithmetic as strokePoint, strokeTangent and strokeLength; and the arc length of every
-// piece is integrated once (a piece's end is known from its parent's split).
+// so points, tangents and arc lengths are evaluated on that segment directly, with the
+// formulas of strokePoint, strokeTangent and strokeLength (the same values to rounding: the
+// local parameter comes from a reciprocal here); and the arc length of every piece is
+// integrated once (a piece's end is known from its parent's split).
 class Sampler {
 public:
   Sampler(const Stroke& stroke, ProfileShape profile, const std::vector<double>& curve,
@@ -122,7 +123,7 @@ private:
   // Products with reciprocals: these sit on the chain of dependent steps the sampler is.
   double u(double t) const { return (t - t0_) * perSpan_; }
 
-  // Arc length between ta <= tb of the current segment (strokeLength's value).
+  // Arc length between ta <= tb of the current segment (strokeLength's value, to rounding).
   double length(double ta, double tb) const {
     return detail::segmentLength(squaredSpeed_, u(ta), u(tb));
   }
