@@ -45,7 +45,8 @@ struct CurveKnots {
 
 // The piece that holds s and the local parameter in it.
 std::ptrdiff_t curvePiece(std::size_t n, double s, double& local) {
-  const double x = std::clamp(s, 0.0, 1.0) * double(n + 1);
+  // NaN counts as 0 (std::clamp would keep it, and its conversion to an integer is undefined).
+  const double x = (s > 0.0 ? std::min(s, 1.0) : 0.0) * double(n + 1);
   const auto k = std::min<std::ptrdiff_t>(std::ptrdiff_t(x), std::ptrdiff_t(n));
   local = x - double(k);
   return k;

@@ -494,6 +494,49 @@ TEST(ReadHeadFile, VtpDeclaringMorePointsThanAHeadIsRefused) {
                 ": NumberOfPoints is 3000000000, more than a head may have (20000000)");
 }
 
+// vtkTriangleFilter reads a strip's first points whatever its size: a strip of no points made
+// it read address 0 (fuzz_head_vtp; the input is tests/fuzz/regressions/head_vtp/
+// strip-of-no-points.vtp). Strips and polygons of fewer than 3 points are refused.
+TEST(ReadHeadFile, VtpStripOfFewerThanThreePointsIsRefused) {
+  TempDir dir;
+  const std::string head =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      " <PolyData>\n"
+      "  <Piece NumberOfPoints=\"4\" NumberOfStrips=\"1\">\n"
+      "   <Points>\n"
+      "    <DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">\n"
+      "     0 0 0 1 0 0 0 1 0 1 1 0\n"
+      "    </DataArray>\n"
+      "   </Points>\n"
+      "   <Strips>\n"
+      "    <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">";
+  const std::string tail = "</DataArray>\n"
+                           "   </Strips>\n"
+                           "  </Piece>\n"
+                           " </PolyData>\n"
+                           "</VTKFile>\n";
+  const auto write = [&](const std::string& name, const std::string& connectivity,
+                         const std::string& offsets) {
+    writeText(dir.file(name), head + connectivity +
+                                  "</DataArray>\n    <DataArray type=\"Int64\" "
+                                  "Name=\"offsets\" format=\"ascii\">" +
+                                  offsets + tail);
+    return dir.file(name);
+  };
+  const std::string two = write("two.vtp", "0 1", "2");
+  EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(two); }),
+            two + ": triangle strip 0 has 2 points, at least 3 are needed");
+  // The same file with a strip of four points is a head of two triangles.
+  const std::string four = write("four.vtp", "0 1 2 3", "4");
+  EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(four); }), "");
+  EXPECT_EQ(tuft::vtk::readHeadFile(four).triangles.size(), 2u);
+  const std::string found =
+      std::string(TUFT_TEST_SOURCE_DIR) + "/fuzz/regressions/head_vtp/strip-of-no-points.vtp";
+  EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(found); }),
+            found + ": triangle strip 0 has 0 points, at least 3 are needed");
+}
+
 // --- data directory and builtin heads -------------------------------------------------------
 
 TEST(DataDirectory, EnvironmentOverridesTheDefault) {

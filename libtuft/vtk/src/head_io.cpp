@@ -149,9 +149,16 @@ vtkSmartPointer<vtkPolyData> checkedSurface(vtkPolyData* data, const std::string
   for (vtkCellArray* cells : {data->GetPolys(), data->GetStrips()}) {
     if (!cells) continue;
     if (!cells->IsValid()) throw InvalidInput(path + ": the file's cell offsets are corrupt");
+    const char* kind = cells == data->GetStrips() ? "triangle strip " : "polygon ";
     vtkNew<vtkIdList> cell;
     vtkIdType index = 0;
     for (cells->InitTraversal(); cells->GetNextCell(cell); ++index) {
+      // vtkTriangleFilter reads the first points of a strip without looking at its size (a
+      // strip of no points: SEGV in vtkTriangleStrip::DecomposeStrip, found by fuzz_head_vtp).
+      if (cell->GetNumberOfIds() < 3)
+        throw InvalidInput(path + ": " + kind + std::to_string(index) + " has " +
+                           std::to_string(cell->GetNumberOfIds()) +
+                           " points, at least 3 are needed");
       for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k) {
         const vtkIdType id = cell->GetId(k);
         if (id < 0 || id >= pointCount)
