@@ -412,61 +412,14 @@ struct PlainRing {
   float v, r; // arc fraction (texture v) and radius of the ring
 };
 
-#if defined(__SSE2__)
-// Stores the vectors (x[i], y[i], z[i]), i = 0..3, as four consecutive vec3: 48 bytes in three
-// 16-byte stores instead of twelve 4-byte ones (the sweep is bound by its stores).
-inline void storeFourVec3(float* out, __m128 x, __m128 y, __m128 z) {
-  const __m128 xy01 = _mm_unpacklo_ps(x, y);                                   // x0 y0 x1 y1
-  const __m128 xy23 = _mm_unpackhi_ps(x, y);                                   // x2 y2 x3 y3
-  const __m128 zx01 = _mm_unpacklo_ps(z, x);                                   // z0 x0 z1 x1
-  const __m128 yz01 = _mm_unpacklo_ps(y, z);                                   // y0 z0 y1 z1
-  const __m128 zx23 = _mm_unpackhi_ps(z, x);                                   // z2 x2 z3 x3
-  const __m128 yz23 = _mm_unpackhi_ps(y, z);                                   // y2 z2 y3 z3
-  _mm_storeu_ps(out, _mm_shuffle_ps(xy01, zx01, _MM_SHUFFLE(3, 0, 1, 0)));     // x0 y0 z0 x1
-  _mm_storeu_ps(out + 4, _mm_shuffle_ps(yz01, xy23, _MM_SHUFFLE(1, 0, 3, 2))); // y1 z1 x2 y2
-  _mm_storeu_ps(out + 8, _mm_shuffle_ps(zx23, yz23, _MM_SHUFFLE(3, 2, 3, 0))); // z2 x3 y3 z3
-}
-#endif
-
-// Writes one plain ring's `sides` vertices. Four at a time where SSE2 is there, each lane
-// doing the scalar code's operations in its order, so both give the same floats.
+// Writes one plain ring's `sides` vertices.
 void writePlainRing(const PlainRing& ring, const RingTables& tables, glm::vec3* position,
                     glm::vec3* normal, glm::vec2* texCoord, float* radius, float* arcFraction) {
   const std::size_t sides = tables.cos.size();
   const float* cosine = tables.cos.data();
   const float* sine = tables.sin.data();
   const float* u = tables.u.data();
-  std::size_t j = 0;
-#if defined(__SSE2__)
-  const auto splat = [](float f) { return _mm_set1_ps(f); };
-  const __m128 cx = splat(ring.centre.x), cy = splat(ring.centre.y), cz = splat(ring.centre.z);
-  const __m128 rnx = splat(ring.radialN.x), rny = splat(ring.radialN.y),
-               rnz = splat(ring.radialN.z);
-  const __m128 rbx = splat(ring.radialB.x), rby = splat(ring.radialB.y),
-               rbz = splat(ring.radialB.z);
-  const __m128 nnx = splat(ring.normalN.x), nny = splat(ring.normalN.y),
-               nnz = splat(ring.normalN.z);
-  const __m128 nbx = splat(ring.normalB.x), nby = splat(ring.normalB.y),
-               nbz = splat(ring.normalB.z);
-  const __m128 tx = splat(ring.tilt.x), ty = splat(ring.tilt.y), tz = splat(ring.tilt.z);
-  const __m128 v = splat(ring.v), r = splat(ring.r);
-  for (; j + 4 <= sides; j += 4) {
-    const __m128 c = _mm_loadu_ps(cosine + j), s = _mm_loadu_ps(sine + j);
-    const auto along = [&](__m128 a, __m128 b) {
-      return _mm_add_ps(_mm_mul_ps(c, a), _mm_mul_ps(s, b));
-    };
-    storeFourVec3(&position[j].x, _mm_add_ps(cx, along(rnx, rbx)), _mm_add_ps(cy, along(rny, rby)),
-                  _mm_add_ps(cz, along(rnz, rbz)));
-    storeFourVec3(&normal[j].x, _mm_sub_ps(along(nnx, nbx), tx), _mm_sub_ps(along(nny, nby), ty),
-                  _mm_sub_ps(along(nnz, nbz), tz));
-    const __m128 uj = _mm_loadu_ps(u + j);
-    _mm_storeu_ps(&texCoord[j].x, _mm_unpacklo_ps(uj, v));
-    _mm_storeu_ps(&texCoord[j + 2].x, _mm_unpackhi_ps(uj, v));
-    _mm_storeu_ps(radius + j, r);
-    _mm_storeu_ps(arcFraction + j, v);
-  }
-#endif
-  for (; j < sides; ++j) {
+  for (std::size_t j = 0; j < sides; ++j) {
     position[j] = ring.centre + (cosine[j] * ring.radialN + sine[j] * ring.radialB);
     normal[j] = cosine[j] * ring.normalN + sine[j] * ring.normalB - ring.tilt;
     texCoord[j] = glm::vec2(u[j], ring.v);
