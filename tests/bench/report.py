@@ -302,7 +302,8 @@ def build(context, stats, render=None, modeler=None):
         return fmt(r.ms(a, "median", "cpu")) + " ms" if r.has(a) else None
 
     v = r.ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1")
-    target("sweep + merge >= 10x faster than VTK (1000 tufts, to vtkPolyData)",
+    target("sweep + merge >= 10x faster than VTK (1000 tufts, to vtkPolyData), the mesh copied "
+           "(hairToPolyData(const HairMesh&))",
            fmt_ratio(v) + "x", None if v is None else v >= 10,
            cpu_ratio("VtkPipeline_Strips/1000", "Sweep_ToPolyData/1000/1"))
     v = r.ratio("VtkPipeline_Strips/1000", "Sweep_HandOverToPolyData/1000/1")
