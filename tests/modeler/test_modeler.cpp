@@ -57,6 +57,7 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <utility>
 
 using namespace tuft;
 using namespace tuft::modeler;
@@ -176,6 +177,12 @@ int treeChildren(QTreeWidget* tree, int kindFill, std::int32_t fillId) {
   return -1;
 }
 
+// Chooses the fill panel's start and end tufts.
+void chooseFillEnds(FillPanel& panel, std::int32_t start, std::int32_t end) {
+  panel.startBox()->setCurrentIndex(panel.startBox()->findData(start));
+  panel.endBox()->setCurrentIndex(panel.endBox()->findData(end));
+}
+
 } // namespace
 
 class ModelerTest : public QObject {
@@ -195,6 +202,8 @@ private:
   //! Returns the new tuft's id.
   std::int32_t drawTuft(MainWindow& window, const Vec3& direction,
                         const std::vector<QPoint>& offsets);
+  //! Two short tufts drawn with drawTuft, one on each side of the back of the head.
+  std::pair<std::int32_t, std::int32_t> drawTwoBackTufts(MainWindow& window);
   //! The scripted session of the screenshot test and of the undo test.
   std::vector<Project> scriptedSession(MainWindow& window);
 
@@ -269,6 +278,12 @@ std::int32_t ModelerTest::drawTuft(MainWindow& window, const Vec3& direction,
     return 0;
   }
   return window.document()->project().tufts.back().id;
+}
+
+std::pair<std::int32_t, std::int32_t> ModelerTest::drawTwoBackTufts(MainWindow& window) {
+  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
+  return {drawTuft(window, {0.55, -0.55, 0.6}, shape),
+          drawTuft(window, {-0.55, -0.55, 0.6}, shape)};
 }
 
 void ModelerTest::drawTuftRootOnHeadPointsOnPlane() {
@@ -516,14 +531,11 @@ void ModelerTest::dSliderChangesDiameter() {
 void ModelerTest::fillMadeThroughPanelsAppears() {
   auto window = makeWindow();
   Document* document = window->document();
-  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
-  const std::int32_t a = drawTuft(*window, {0.55, -0.55, 0.6}, shape);
-  const std::int32_t b = drawTuft(*window, {-0.55, -0.55, 0.6}, shape);
+  const auto [a, b] = drawTwoBackTufts(*window);
   QVERIFY(a != 0 && b != 0);
 
   FillPanel* panel = window->fillPanel();
-  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
-  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  chooseFillEnds(*panel, a, b);
   panel->mWControl()->slider()->setValue(80);
   panel->mUControl()->spinBox()->setValue(30);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
@@ -593,8 +605,7 @@ void ModelerTest::fillBetweenDifferentCountsIsRefused() {
   const Project before = document->project();
   const int steps = document->undoStack()->count();
   FillPanel* panel = window->fillPanel();
-  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
-  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  chooseFillEnds(*panel, a, b);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
   QVERIFY(document->project() == before);
   QCOMPARE(document->undoStack()->count(), steps);
@@ -618,8 +629,7 @@ std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
   states.push_back(window.document()->project());
   if (a == 0 || b == 0) return {};
   FillPanel* panel = window.fillPanel();
-  panel->startBox()->setCurrentIndex(panel->startBox()->findData(a));
-  panel->endBox()->setCurrentIndex(panel->endBox()->findData(b));
+  chooseFillEnds(*panel, a, b);
   panel->mWControl()->spinBox()->setValue(60);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
   states.push_back(window.document()->project());
@@ -1225,13 +1235,10 @@ void ModelerTest::styleSpinBoxDragIsOneUndoStep() {
 void ModelerTest::styleEditRegeneratesFill() {
   auto window = makeWindow();
   Document* document = window->document();
-  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
-  const std::int32_t a = drawTuft(*window, {0.55, -0.55, 0.6}, shape);
-  const std::int32_t b = drawTuft(*window, {-0.55, -0.55, 0.6}, shape);
+  const auto [a, b] = drawTwoBackTufts(*window);
   QVERIFY(a != 0 && b != 0);
   FillPanel* fills = window->fillPanel();
-  fills->startBox()->setCurrentIndex(fills->startBox()->findData(a));
-  fills->endBox()->setCurrentIndex(fills->endBox()->findData(b));
+  chooseFillEnds(*fills, a, b);
   QTest::mouseClick(fills->createButton(), Qt::LeftButton);
   QCOMPARE(document->project().fills.size(), std::size_t(1));
   const Fill fill = document->project().fills.front();

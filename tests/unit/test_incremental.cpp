@@ -3,6 +3,7 @@
 #include "mesh_checks.h"
 #include "tuft/error.h"
 #include "tuft/incremental.h"
+#include "tufts.h"
 
 #include <gtest/gtest.h>
 
@@ -10,20 +11,11 @@
 #include <iterator>
 
 using namespace tuft;
+using tuft::test::lockAt;
 
 namespace {
 
 const Vec3 kH{0, 0, 0};
-
-TuftGeometry lockAt(int id, double x) {
-  TuftGeometry t;
-  t.id = id;
-  t.controlPoints = {{x, 0, 10}, {x + 1, 0, 13}, {x + 1.5, 0.5, 16}, {x + 1, 1, 19}};
-  t.maxDiameter = 1.5;
-  t.peak = 0.4;
-  t.color = {std::uint8_t(10 * id), 20, 30};
-  return t;
-}
 
 // A tuft that bends much more, so it needs more samples than lockAt.
 TuftGeometry curlAt(int id, double x) {

@@ -8,6 +8,7 @@
 #include "tuft/project.h"
 #include "tuft/sweep.h"
 #include "tuft/vtk/polydata.h"
+#include "tufts.h"
 
 #include <gtest/gtest.h>
 
@@ -31,18 +32,9 @@ using tuft::InvalidInput;
 using tuft::test::twoTufts;
 
 using tuft::test::invalidInputMessage;
+using tuft::test::lockAt;
 
 namespace {
-
-tuft::TuftGeometry lockAt(int id, double x) {
-  tuft::TuftGeometry t;
-  t.id = id;
-  t.controlPoints = {{x, 0, 10}, {x + 1, 0, 13}, {x + 1.5, 0.5, 16}, {x + 1, 1, 19}};
-  t.maxDiameter = 1.5;
-  t.peak = 0.4;
-  t.color = {std::uint8_t(10 * id), 20, 30};
-  return t;
-}
 
 std::vector<tuft::TuftGeometry> threeLocks() {
   return {lockAt(1, 0), lockAt(2, 4), lockAt(3, 8)};
