@@ -181,19 +181,16 @@ private:
   // (which a split needs anyway); below, its parent's split set it.
   void refine(Node& a, Node b, int depth) {
     const double mid = 0.5 * (a.t + b.t);
-    if (depth == 0 && maxDepth_ == 0) {
-      b.s = a.s + length(a.t, b.t);
+    double toMid = -1.0, fromMid = -1.0; // the lengths of the two halves, once known
+    if (depth == 0) {
+      toMid = length(a.t, mid);
+      fromMid = length(mid, b.t);
+      b.s = a.s + (toMid + fromMid);
       b.diameter = -1.0;
     }
     if (depth < maxDepth_) {
       const bool bends = glm::dot(a.tangent, b.tangent) < cosMaxAngle_;
-      const double toMid = length(a.t, mid);
-      double fromMid = -1.0; // the length of the second half, once known
-      if (depth == 0) {
-        fromMid = length(mid, b.t);
-        b.s = a.s + (toMid + fromMid);
-        b.diameter = -1.0;
-      }
+      if (toMid < 0.0) toMid = length(a.t, mid);
       double midDiameter = -1.0;
       bool widthChanges = false;
       if (!bends) {
@@ -535,14 +532,17 @@ void writeTuft(const TuftGeometry& tuft, const TuftPlan& plan, const RingTables&
 
 // Resizes an array whose every element is about to be overwritten. Growing past the capacity
 // drops the old content first, so that it is not copied into the new allocation, and advises
-// huge pages for a large one; nothing is initialised (MeshArray).
-template <class T> void resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
-  if (n > v.capacity()) {
+// huge pages for a large one; nothing is initialised (MeshArray). Returns true when the
+// array was allocated anew (its pages are not in memory yet).
+template <class T> bool resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
+  const bool grows = n > v.capacity();
+  if (grows) {
     v.clear();
     v.reserve(n);
     if (n * sizeof(T) >= kHugePageBytes) adviseHugePages(v.data(), n * sizeof(T));
   }
   v.resize(n);
+  return grows;
 }
 
 // Touches every memory page of [begin, end) once, writing a zero byte at the first address
@@ -581,21 +581,16 @@ void touchPages(HairMesh& m, std::size_t begin, std::size_t end) {
   touch(m.triangleTuft, t0, t1);
 }
 
-// Returns true when any array had to be allocated anew (its pages are not in memory yet).
+// Returns true when any array had to be allocated anew.
 bool resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangles) {
-  const bool fresh =
-      out.positions.capacity() < vertices || out.normals.capacity() < vertices ||
-      out.texCoords.capacity() < vertices || out.radius.capacity() < vertices ||
-      out.arcFraction.capacity() < vertices || out.vertexTuft.capacity() < vertices ||
-      out.triangles.capacity() < 3 * triangles || out.triangleTuft.capacity() < triangles;
-  resizeForOverwrite(out.positions, vertices);
-  resizeForOverwrite(out.normals, vertices);
-  resizeForOverwrite(out.texCoords, vertices);
-  resizeForOverwrite(out.radius, vertices);
-  resizeForOverwrite(out.arcFraction, vertices);
-  resizeForOverwrite(out.vertexTuft, vertices);
-  resizeForOverwrite(out.triangles, 3 * triangles);
-  resizeForOverwrite(out.triangleTuft, triangles);
+  bool fresh = resizeForOverwrite(out.positions, vertices);
+  fresh |= resizeForOverwrite(out.normals, vertices);
+  fresh |= resizeForOverwrite(out.texCoords, vertices);
+  fresh |= resizeForOverwrite(out.radius, vertices);
+  fresh |= resizeForOverwrite(out.arcFraction, vertices);
+  fresh |= resizeForOverwrite(out.vertexTuft, vertices);
+  fresh |= resizeForOverwrite(out.triangles, 3 * triangles);
+  fresh |= resizeForOverwrite(out.triangleTuft, triangles);
   return fresh;
 }
 
