@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/project.h"
@@ -255,28 +256,11 @@ ExitStatus runBake(const BakeOptions& options) {
   const Project project = loadProject(options.project);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 
-  // A head file is named relative to the project file and must lie inside its folder: keep
-  // it findable from the new place, or say why the baked project cannot go there.
-  std::string headPath = project.head.path;
-  if (!headPath.empty()) {
-    const std::filesystem::path absoluteHead =
-        (std::filesystem::absolute(folder.empty() ? "." : folder) / headPath).lexically_normal();
-    const std::filesystem::path outFolder =
-        std::filesystem::absolute(std::filesystem::path(options.output)).parent_path();
-    const std::filesystem::path relative = absoluteHead.lexically_relative(outFolder);
-    if (relative.empty() || *relative.begin() == "..") {
-      throw InvalidInput(options.output + ": the head file " + absoluteHead.string() +
-                         " would lie outside the baked project's folder (head paths stay "
-                         "inside it); write the baked project into " +
-                         absoluteHead.parent_path().string() + " or a folder above it");
-    }
-    headPath = relative.string();
-  }
-
-  const HeadMesh head = vtk::loadHead(project.head, folder.empty() ? "." : folder.string());
-  const HeadSurface surface(head);
-  Project baked = bakeFills(project, surface);
-  baked.head.path = headPath;
+  const std::string projectDir = folder.empty() ? "." : folder.string();
+  // Checked before the work: a head file the baked project could not name is refused.
+  const Project relocated = relocateProject(project, projectDir, options.output);
+  const HeadMesh head = vtk::loadHead(project.head, projectDir);
+  const Project baked = bakeAllFills(relocated, HeadSurface(head));
   saveProject(baked, options.output);
   std::cout << "wrote " << options.output << ": " << baked.tufts.size() << " tufts, "
             << project.fills.size() << " fills baked\n";

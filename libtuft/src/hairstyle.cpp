@@ -79,14 +79,6 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
   return style;
 }
 
-Project bakeFills(const Project& project, const HeadSurface& head) {
-  Hairstyle style = expandHairstyle(project, head);
-  Project baked = project;
-  baked.fills.clear();
-  baked.tufts = std::move(style.tufts);
-  return baked;
-}
-
 std::vector<TuftGeometry> hairGeometry(const std::vector<Tuft>& tufts,
                                        const ProjectSettings& settings) {
   std::vector<TuftGeometry> geometry;

@@ -65,10 +65,10 @@ tuft_add_cli_test(NAME cli.tiny.bake.reload
   EXPECT_STDOUT "head: +file tiny-copy/sphere-head\\.obj\nuser tufts: +8\nfills: +0\ntotal tufts: +8\n")
 set_tests_properties(cli.tiny.bake PROPERTIES FIXTURES_SETUP tiny_baked)
 set_tests_properties(cli.tiny.bake.reload PROPERTIES FIXTURES_REQUIRED tiny_baked)
-# A head file cannot be left outside the baked project's folder.
+# A head file cannot be left outside the folder of the baked project.
 tuft_add_cli_test(NAME cli.error.bake-head-outside ARGS bake ${tiny} -o ${out}/tiny-elsewhere.tuft.json
   EXPECT_EXIT 2
-  EXPECT_STDERR "^tuft: .*/tiny-elsewhere\\.tuft\\.json: the head file .*/sphere-head\\.obj would lie outside the baked project's folder"
+  EXPECT_STDERR "^tuft: .*/tiny-elsewhere\\.tuft\\.json: the head file .*/sphere-head\\.obj would lie outside the project's folder"
   NO_FILE ${out}/tiny-elsewhere.tuft.json)
 tuft_add_cli_test(NAME cli.tiny.render.options DISPLAY
   ARGS render ${tiny} -o ${out}/tiny-options.png --size 90x60 --view top --no-head --style wireframe

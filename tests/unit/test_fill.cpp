@@ -3,6 +3,7 @@
 // hairstyle expansion that numbers and bakes fills.
 
 #include "tuft/error.h"
+#include "tuft/edits.h"
 #include "tuft/fill.h"
 #include "tuft/hairstyle.h"
 #include "tuft/head.h"
@@ -10,6 +11,7 @@
 #include "tuft/sweep.h"
 
 #include "mesh_checks.h"
+#include "fills.h"
 #include "messages.h"
 #include "shapes.h"
 
@@ -31,52 +33,20 @@ using tuft::ProjectSettings;
 using tuft::Tuft;
 using tuft::Vec3;
 
+using tuft::test::dir;
+using tuft::test::hangingTuft;
 using tuft::test::invalidInputMessage;
+using tuft::test::makeFill;
+using tuft::test::sphereHead;
+using tuft::test::twoFillProject;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 dir(double theta, double phi) {
-  return {std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi)};
-}
-
 double wrap(double a) {
   a = std::remainder(a, 2 * kPi);
   return a <= -kPi ? a + 2 * kPi : a;
-}
-
-// A sphere head of radius 9.5 cm around the origin, like the cranium of the builtin head.
-const HeadSurface& sphereHead() {
-  static const HeadSurface head(tuft::test::icosphere(4, 9.5));
-  return head;
-}
-
-// A tuft hanging down along the head from the scalp point in direction (theta, phi): its
-// points leave the scalp outwards and fall towards the neck, all at the root's azimuth.
-Tuft hangingTuft(std::int32_t id, double theta, double phi, int d = 50, int p = 50,
-                 int points = 4) {
-  Tuft t;
-  t.id = id;
-  t.name = "base " + std::to_string(id);
-  t.d = d;
-  t.p = p;
-  const auto hit = sphereHead().scalpPoint(dir(theta, phi));
-  t.points.push_back(hit ? hit->point : 9.5 * dir(theta, phi));
-  for (int i = 1; i < points; ++i)
-    t.points.push_back((9.8 + 0.4 * i) * dir(theta + 0.05 * i, phi - 0.3 * i));
-  return t;
-}
-
-Fill makeFill(std::int32_t start, std::int32_t end, int mW, int mU = 1, int mD = 1) {
-  Fill f;
-  f.id = 2;
-  f.start = start;
-  f.end = end;
-  f.mW = mW;
-  f.mU = mU;
-  f.mD = mD;
-  return f;
 }
 
 Vec3 rootDir(const Tuft& t) {
@@ -782,22 +752,6 @@ TEST(GenerateFillErrors, TooManyTufts) {
 
 namespace {
 
-Project twoFillProject() {
-  Project project;
-  project.name = "fills";
-  project.tufts.push_back(hangingTuft(1, 0.0, 0.3, 60));
-  project.tufts.push_back(hangingTuft(5, kPi / 2, 0.3, 40));
-  project.tufts.push_back(hangingTuft(3, 2.5, 0.4, 50));
-  Fill f1 = makeFill(1, 5, 50, 40, 60);
-  f1.id = 1;
-  Fill f2 = makeFill(3, 3, 30, 1, 80);
-  f2.id = 4;
-  f2.random = true;
-  f2.seed = 99;
-  project.fills = {f1, f2};
-  return project;
-}
-
 } // namespace
 
 TEST(ExpandHairstyle, UserTuftsFirstThenFillsNumberedInOrder) {
@@ -845,7 +799,7 @@ TEST(ExpandHairstyle, ErrorsNameTheFill) {
 TEST(BakeFills, RoundTrip) {
   const Project project = twoFillProject();
   const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
-  const Project baked = tuft::bakeFills(project, sphereHead());
+  const Project baked = tuft::bakeAllFills(project, sphereHead());
   EXPECT_TRUE(baked.fills.empty());
   EXPECT_EQ(baked.tufts, style.tufts);
   EXPECT_EQ(baked.name, project.name);
@@ -854,7 +808,7 @@ TEST(BakeFills, RoundTrip) {
     EXPECT_TRUE(baked.tufts[i].fill.has_value()) << i;
   EXPECT_NO_THROW(tuft::validateProject(baked, "baked"));
   // Baking again changes nothing, and the baked hairstyle draws the same tufts.
-  EXPECT_EQ(tuft::bakeFills(baked, sphereHead()), baked);
+  EXPECT_EQ(tuft::bakeAllFills(baked, sphereHead()), baked);
   EXPECT_EQ(tuft::expandHairstyle(baked, sphereHead()).tufts, style.tufts);
   // Through the file format and back.
   EXPECT_EQ(tuft::parseProject(tuft::serializeProject(baked), "baked"), baked);

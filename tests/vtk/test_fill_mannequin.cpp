@@ -2,6 +2,7 @@
 // samples: every generated root on the scalp, every neck root where hair grows, every tuft a
 // closed 2-manifold mesh, and the counts that Fig. 11's densities give.
 
+#include "tuft/edits.h"
 #include "tuft/fill.h"
 #include "tuft/hairstyle.h"
 #include "tuft/head.h"
@@ -93,7 +94,7 @@ TEST(FillOnMannequin, EveryTuftIsAClosedManifoldMesh) {
 
 TEST(FillOnMannequin, BakedSampleDrawsTheSameTufts) {
   const tuft::Project project = sample("anime-fill");
-  const tuft::Project baked = tuft::bakeFills(project, mannequin());
+  const tuft::Project baked = tuft::bakeAllFills(project, mannequin());
   EXPECT_TRUE(baked.fills.empty());
   EXPECT_NO_THROW(tuft::validateProject(baked, "baked anime-fill"));
   EXPECT_EQ(tuft::expandHairstyle(baked, mannequin()).tufts,

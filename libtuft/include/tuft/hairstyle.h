@@ -32,9 +32,6 @@ struct Hairstyle {
 //! ("fills[2]: ...") when one cannot be generated.
 Hairstyle expandHairstyle(const Project& project, const HeadSurface& head);
 
-//! The project with every fill replaced by its generated tufts (each remembering its fill).
-Project bakeFills(const Project& project, const HeadSurface& head);
-
 //! Sweep input of every tuft of a hairstyle.
 std::vector<TuftGeometry> hairGeometry(const std::vector<Tuft>& tufts,
                                        const ProjectSettings& settings);
