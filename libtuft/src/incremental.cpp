@@ -114,12 +114,6 @@ void replaceRange(MeshArray<T>& v, std::size_t first, std::size_t oldCount,
   std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
 }
 
-// Copies source over v[first, first + source.size()).
-template <class T>
-void overwriteRange(MeshArray<T>& v, std::size_t first, const MeshArray<T>& source) {
-  std::copy(source.begin(), source.end(), v.begin() + std::ptrdiff_t(first));
-}
-
 } // namespace
 
 ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec3& headCenter,
@@ -134,27 +128,20 @@ ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec
   sweepTuft(tuft, headCenter, f, options, scratch);
 
   TuftRange& range = mesh.tufts[index];
-  const std::uint32_t firstVertex = range.firstVertex, firstTriangle = range.firstTriangle;
   const auto vertices = static_cast<std::uint32_t>(scratch.vertexCount());
   const auto triangles = static_cast<std::uint32_t>(scratch.triangleCount());
-  // The new tuft's triangles index its own vertices from 0.
-  for (std::uint32_t& v : scratch.triangles) v += firstVertex;
-
   const bool inPlace = vertices == range.vertexCount && triangles == range.triangleCount;
   if (inPlace) {
-    overwriteRange(mesh.positions, firstVertex, scratch.positions);
-    overwriteRange(mesh.normals, firstVertex, scratch.normals);
-    overwriteRange(mesh.texCoords, firstVertex, scratch.texCoords);
-    overwriteRange(mesh.radius, firstVertex, scratch.radius);
-    overwriteRange(mesh.arcFraction, firstVertex, scratch.arcFraction);
-    overwriteRange(mesh.vertexTuft, firstVertex, scratch.vertexTuft);
-    overwriteRange(mesh.triangles, 3 * std::size_t(firstTriangle), scratch.triangles);
-    overwriteRange(mesh.triangleTuft, firstTriangle, scratch.triangleTuft);
+    // The tuft's own ranges, written the way every merge writes a tuft.
+    writeTuftRange(mesh, index, scratch, tuft.id, tuft.color);
   } else {
+    const std::uint32_t firstVertex = range.firstVertex, firstTriangle = range.firstTriangle;
     const std::size_t totalVertices = mesh.vertexCount() - range.vertexCount + vertices;
     const std::size_t totalTriangles = mesh.triangleCount() - range.triangleCount + triangles;
     if (totalVertices > 0xffffffffu / 2 || 3 * totalTriangles > 0xffffffffu)
       throw InvalidInput("resweepTuft: the hairstyle would be too large for 32-bit indices");
+    // The new tuft's triangles index its own vertices from 0.
+    for (std::uint32_t& v : scratch.triangles) v += firstVertex;
     replaceRange(mesh.positions, firstVertex, range.vertexCount, scratch.positions);
     replaceRange(mesh.normals, firstVertex, range.vertexCount, scratch.normals);
     replaceRange(mesh.texCoords, firstVertex, range.vertexCount, scratch.texCoords);
@@ -173,10 +160,10 @@ ResweepChange resweepTuft(const TuftGeometry& tuft, std::size_t index, const Vec
       mesh.tufts[i].firstVertex += vertexShift;
       mesh.tufts[i].firstTriangle += triangleShift;
     }
+    range = scratch.tufts.front();
+    range.firstVertex = firstVertex;
+    range.firstTriangle = firstTriangle;
   }
-  range = scratch.tufts.front();
-  range.firstVertex = firstVertex;
-  range.firstTriangle = firstTriangle;
   return inPlace ? ResweepChange::InPlace : ResweepChange::Resized;
 }
 

@@ -68,4 +68,17 @@ struct HairMesh {
   void clear();
 };
 
+//! Writes `piece`, the mesh of one tuft whose triangles index its own vertices from 0 (what
+//! sweepTuft makes in an empty mesh), over tuft `index` of `mesh`: its ranges of the vertex
+//! arrays and of the triangles (indices shifted to the range's first vertex), the TuftId
+//! arrays and the range itself under `id` and `color`. The one way a tuft's sweep goes into a
+//! merged mesh (appendTuft, the merge and patch of sweep_cache.h, resweepTuft). Throws
+//! InvalidInput, `mesh` unchanged, when there is no tuft `index`, when its range does not
+//! have piece's vertex and triangle counts, or when it lies outside the arrays.
+void writeTuftRange(HairMesh& mesh, std::size_t index, const HairMesh& piece, std::int32_t id,
+                    const Color& color);
+
+//! Appends `piece` (as for writeTuftRange) to `out` as a new last tuft, under `id` and `color`.
+void appendTuft(HairMesh& out, const HairMesh& piece, std::int32_t id, const Color& color);
+
 } // namespace tuft
