@@ -1,6 +1,7 @@
 // The incremental sweep of a whole hairstyle (sweep_cache.h) and the one way a tuft goes into
 // a merged mesh (writeTuftRange, appendTuft in mesh.h): whatever was reused, the merged mesh
 // must be the one sweepHairstyle makes of the same tufts, to the bit.
+#include "messages.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/project.h"
@@ -10,11 +11,11 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <string>
 #include <vector>
 
 using namespace tuft;
+using tuft::test::invalidInputMessage;
 using tuft::test::lockAt;
 
 namespace {
@@ -66,15 +67,6 @@ void expectSameMesh(const HairMesh& a, const HairMesh& b) {
     EXPECT_EQ(a.tufts[i].triangleCount, b.tufts[i].triangleCount) << i;
     EXPECT_EQ(a.tufts[i].color, b.tufts[i].color) << i;
   }
-}
-
-std::string invalidInputMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "(nothing thrown)";
 }
 
 } // namespace

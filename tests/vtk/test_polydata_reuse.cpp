@@ -322,3 +322,145 @@ TEST(ValidateHairMesh, FindsEveryBadPositionAndIndexWhereverItIs) {
   EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::validateHairMesh(empty, "x"); }),
             "x: triangle 0 uses vertex 0 of 0");
 }
+
+namespace {
+
+// hairToPolyData followed by the modeler's colours: what both updates must give.
+vtkSmartPointer<vtkPolyData> coloredPolyData(const HairMesh& mesh, const std::string& name) {
+  const vtkSmartPointer<vtkPolyData> pd = tuft::vtk::hairToPolyData(mesh, name);
+  pd->GetPointData()->AddArray(tuft::vtk::tuftColors(mesh));
+  return pd;
+}
+
+// Six locks, and the same six after tufts 1 and 4 were swept again with the same counts (a tip
+// moved), tuft 4 in a new colour and under a new id: the same layout.
+struct Edit {
+  HairMesh before, after;
+};
+Edit editedLocks() {
+  std::vector<tuft::TuftGeometry> tufts;
+  for (int i = 0; i < 6; ++i) tufts.push_back(lockAt(i + 1, 4.0 * i));
+  Edit e;
+  e.before = tuft::sweepHairstyle(tufts, {0, 0, 0}, 1.0, tuft::SweepOptions{});
+  tufts[1].controlPoints.back() += tuft::Vec3(0.01, 0, 0);
+  tufts[4].controlPoints.back() += tuft::Vec3(0, 0.01, 0);
+  tufts[4].color = {200, 100, 50};
+  tufts[4].id = 40;
+  e.after = tuft::sweepHairstyle(tufts, {0, 0, 0}, 1.0, tuft::SweepOptions{});
+  return e;
+}
+
+// Whether the two meshes have the same tuft ranges.
+bool sameLayout(const HairMesh& a, const HairMesh& b) {
+  if (a.tufts.size() != b.tufts.size()) return false;
+  for (std::size_t i = 0; i < a.tufts.size(); ++i)
+    if (a.tufts[i].firstVertex != b.tufts[i].firstVertex ||
+        a.tufts[i].vertexCount != b.tufts[i].vertexCount ||
+        a.tufts[i].firstTriangle != b.tufts[i].firstTriangle ||
+        a.tufts[i].triangleCount != b.tufts[i].triangleCount)
+      return false;
+  return true;
+}
+
+} // namespace
+
+TEST(UpdateHairPolyData, WithTuftColorsIsTheConversionFollowedByTuftColors) {
+  const HairMesh first = sweptLocks();
+  const HairMesh second = sweptLocks(0.01);
+  ASSERT_EQ(second.vertexCount(), first.vertexCount());
+  const auto pd = vtkSmartPointer<vtkPolyData>::New();
+  EXPECT_FALSE(tuft::vtk::updateHairPolyData(first, "first", *pd, tuft::vtk::HairColors::PerTuft));
+  expectSamePolyData(pd, coloredPolyData(first, "first"));
+  const void* colors = pd->GetPointData()->GetArray("Colors")->GetVoidPointer(0);
+  const std::vector<const void*> before = arrayPointers(pd);
+  // The same counts: every array reused, the colours' too.
+  EXPECT_TRUE(tuft::vtk::updateHairPolyData(second, "second", *pd, tuft::vtk::HairColors::PerTuft));
+  expectSamePolyData(pd, coloredPolyData(second, "second"));
+  EXPECT_EQ(arrayPointers(pd), before);
+  EXPECT_EQ(pd->GetPointData()->GetArray("Colors")->GetVoidPointer(0), colors);
+  // Without colours again: the array goes.
+  EXPECT_TRUE(tuft::vtk::updateHairPolyData(second, "second", *pd));
+  expectSamePolyData(pd, tuft::vtk::hairToPolyData(second, "second"));
+}
+
+TEST(UpdateHairPolyDataRanges, TheEditedTuftsRangesMakeTheConversionOfTheNewMesh) {
+  const Edit e = editedLocks();
+  ASSERT_TRUE(sameLayout(e.before, e.after));
+  ASSERT_NE(e.before.positions, e.after.positions);
+  const vtkSmartPointer<vtkPolyData> pd = coloredPolyData(e.before, "before");
+  const std::vector<const void*> before = arrayPointers(pd);
+  const void* colors = pd->GetPointData()->GetArray("Colors")->GetVoidPointer(0);
+  const vtkMTimeType time = pd->GetMTime();
+  const vtkMTimeType radiusTime = pd->GetPointData()->GetArray("Radius")->GetMTime();
+
+  tuft::vtk::updateHairPolyDataRanges(e.after, {1, 4}, "after", *pd,
+                                      tuft::vtk::HairColors::PerTuft);
+  // Array for array, bit for bit: points, triangles, every point and cell array (the colours
+  // included), the field data with the new name.
+  expectSamePolyData(pd, coloredPolyData(e.after, "after"));
+  EXPECT_EQ(arrayPointers(pd), before);
+  EXPECT_EQ(pd->GetPointData()->GetArray("Colors")->GetVoidPointer(0), colors);
+  EXPECT_GT(pd->GetMTime(), time);
+  EXPECT_GT(pd->GetPointData()->GetArray("Radius")->GetMTime(), radiusTime);
+  EXPECT_GT(pd->GetPoints()->GetMTime(), time);
+  // The cached range follows the new values.
+  double range[2];
+  pd->GetCellData()->GetArray("TuftId")->GetRange(range);
+  EXPECT_EQ(range[1], 40.0);
+}
+
+TEST(UpdateHairPolyDataRanges, WithoutColoursAndWithNoTufts) {
+  const Edit e = editedLocks();
+  const vtkSmartPointer<vtkPolyData> pd = tuft::vtk::hairToPolyData(e.before, "locks");
+  tuft::vtk::updateHairPolyDataRanges(e.after, {4, 1}, "locks", *pd);
+  expectSamePolyData(pd, tuft::vtk::hairToPolyData(e.after, "locks"));
+  // No tufts: only the name.
+  tuft::vtk::updateHairPolyDataRanges(e.after, {}, "renamed", *pd);
+  expectSamePolyData(pd, tuft::vtk::hairToPolyData(e.after, "renamed"));
+}
+
+TEST(UpdateHairPolyDataRanges, RefusesAnotherLayoutAndBadRangesLeavingThePolyDataAsItWas) {
+  const Edit e = editedLocks();
+  const vtkSmartPointer<vtkPolyData> pd = coloredPolyData(e.before, "locks");
+  const auto unchanged = [&] { expectSamePolyData(pd, coloredPolyData(e.before, "locks")); };
+  using tuft::vtk::HairColors;
+  using tuft::vtk::updateHairPolyDataRanges;
+
+  const HairMesh other = sweptLocks();
+  EXPECT_EQ(invalidInputMessage(
+                [&] { updateHairPolyDataRanges(other, {0}, "locks", *pd, HairColors::PerTuft); }),
+            "locks: hair mesh: the polydata's points array is not laid out for " +
+                std::to_string(other.vertexCount()) + " x 3 values");
+  unchanged();
+  EXPECT_EQ(invalidInputMessage(
+                [&] { updateHairPolyDataRanges(e.after, {6}, "locks", *pd, HairColors::PerTuft); }),
+            "locks: hair mesh: tuft index 6 is outside a mesh of 6 tufts");
+  HairMesh bad = e.after;
+  bad.positions[bad.tufts[4].firstVertex + 3].y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(invalidInputMessage([&] {
+              updateHairPolyDataRanges(bad, {1, 4}, "locks", *pd, HairColors::PerTuft);
+            }),
+            "locks: hair mesh: position " + std::to_string(bad.tufts[4].firstVertex + 3) +
+                " is not finite");
+  unchanged();
+  bad = e.after;
+  bad.triangles[3 * bad.tufts[1].firstTriangle + 2] = 100000;
+  EXPECT_EQ(invalidInputMessage(
+                [&] { updateHairPolyDataRanges(bad, {1}, "locks", *pd, HairColors::PerTuft); }),
+            "locks: hair mesh: triangle " + std::to_string(bad.tufts[1].firstTriangle) +
+                " uses vertex 100000 of " + std::to_string(bad.vertexCount()));
+  unchanged();
+  // Colours asked for where there are none.
+  const vtkSmartPointer<vtkPolyData> plain = tuft::vtk::hairToPolyData(e.before, "locks");
+  EXPECT_EQ(invalidInputMessage([&] {
+              updateHairPolyDataRanges(e.after, {1}, "locks", *plain, HairColors::PerTuft);
+            }),
+            "locks: hair mesh: the polydata's Colors array is not laid out for " +
+                std::to_string(e.after.vertexCount()) + " x 3 values");
+  expectSamePolyData(plain, tuft::vtk::hairToPolyData(e.before, "locks"));
+  // An empty polydata has no layout at all.
+  const auto empty = vtkSmartPointer<vtkPolyData>::New();
+  EXPECT_EQ(invalidInputMessage([&] { updateHairPolyDataRanges(e.after, {1}, "", *empty); }),
+            "hair mesh: the polydata's points array is not laid out for " +
+                std::to_string(e.after.vertexCount()) + " x 3 values");
+}

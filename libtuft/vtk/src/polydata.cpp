@@ -16,8 +16,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -294,6 +296,88 @@ vtkSmartPointer<Array> reuseOrCopy(vtkAbstractArray* previous, const char* name,
   return array;
 }
 
+// Every vertex's colour: its tuft's (mesh.tufts), the default tuft colour outside every range.
+void fillColor(unsigned char* rgb, std::size_t count, const Color& color) {
+  for (std::size_t i = 0; i < count; ++i) {
+    rgb[3 * i] = color.r;
+    rgb[3 * i + 1] = color.g;
+    rgb[3 * i + 2] = color.b;
+  }
+}
+
+void writeTuftColors(const HairMesh& mesh, unsigned char* rgb) {
+  fillColor(rgb, mesh.vertexCount(), Color{});
+  for (const TuftRange& range : mesh.tufts) {
+    const std::size_t end = std::min<std::size_t>(
+        std::size_t(range.firstVertex) + range.vertexCount, mesh.vertexCount());
+    if (range.firstVertex < end)
+      fillColor(rgb + 3 * std::size_t(range.firstVertex), end - range.firstVertex, range.color);
+  }
+}
+
+// The arrays updateHairPolyDataRanges writes into.
+struct RangeArrays {
+  vtkFloatArray *points = nullptr, *normals = nullptr, *texCoords = nullptr, *radius = nullptr,
+                *arcFraction = nullptr;
+  vtkIntArray *vertexTuft = nullptr, *triangleTuft = nullptr;
+  vtkTypeInt32Array* connectivity = nullptr;
+  vtkUnsignedCharArray* colors = nullptr;
+};
+
+// `array` as an Array (exactly) of `components` x `tuples`; throws InvalidInput otherwise.
+template <typename Array>
+Array* layoutArray(vtkAbstractArray* array, int components, std::size_t tuples, const char* what,
+                   const std::string& source) {
+  if (!array || typeid(*array) != typeid(Array) || array->GetNumberOfComponents() != components ||
+      array->GetNumberOfTuples() != static_cast<vtkIdType>(tuples)) {
+    throw InvalidInput(source + ": the polydata's " + what + " array is not laid out for " +
+                       std::to_string(tuples) + " x " + std::to_string(components) + " values");
+  }
+  return static_cast<Array*>(array);
+}
+
+// Copies `count` mesh elements (each whole VTK values) to the array's tuple `first` on.
+template <typename T, typename Array>
+void copyValues(const T* from, std::size_t count, Array& array, std::size_t first) {
+  using Value = typename Array::ValueType;
+  static_assert(sizeof(T) % sizeof(Value) == 0, "a mesh element must be whole VTK values");
+  constexpr std::size_t per = sizeof(T) / sizeof(Value);
+  if (count > 0)
+    std::memcpy(array.GetPointer(0) + per * first, static_cast<const void*>(from),
+                count * sizeof(T));
+}
+
+// What validateHairMesh checks of one tuft: its range lies inside the arrays, its positions
+// are finite and its triangles use vertices of the mesh.
+void validateTuftRange(const HairMesh& mesh, std::size_t index, const std::string& source) {
+  const TuftRange& r = mesh.tufts[index];
+  const std::size_t vertices = mesh.vertexCount();
+  if (std::size_t(r.firstVertex) + r.vertexCount > vertices ||
+      std::size_t(r.firstTriangle) + r.triangleCount > mesh.triangleCount()) {
+    throw InvalidInput(source + ": tufts[" + std::to_string(index) + "] (id " +
+                       std::to_string(r.tuftId) + ") lies outside the mesh arrays");
+  }
+  const float* positions = reinterpret_cast<const float*>(mesh.positions.data() + r.firstVertex);
+  if (anyNotFinite(positions, 3 * std::size_t(r.vertexCount))) {
+    for (std::size_t i = r.firstVertex; i < std::size_t(r.firstVertex) + r.vertexCount; ++i) {
+      const glm::vec3& p = mesh.positions[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw InvalidInput(source + ": position " + std::to_string(i) + " is not finite");
+      }
+    }
+  }
+  const std::size_t first = 3 * std::size_t(r.firstTriangle),
+                    count = 3 * std::size_t(r.triangleCount);
+  if (anyAtLeast(mesh.triangles.data() + first, count, vertices)) {
+    for (std::size_t i = first; i < first + count; ++i) {
+      if (mesh.triangles[i] >= vertices) {
+        throw InvalidInput(source + ": triangle " + std::to_string(i / 3) + " uses vertex " +
+                           std::to_string(mesh.triangles[i]) + " of " + std::to_string(vertices));
+      }
+    }
+  }
+}
+
 } // namespace
 
 void validateHairMesh(const HairMesh& mesh, const std::string& source) {
@@ -386,8 +470,8 @@ vtkSmartPointer<vtkPolyData> hairToPolyData(HairMesh&& mesh, const std::string& 
   return polyData;
 }
 
-bool updateHairPolyData(const HairMesh& mesh, const std::string& projectName,
-                        vtkPolyData& polyData) {
+bool updateHairPolyData(const HairMesh& mesh, const std::string& projectName, vtkPolyData& polyData,
+                        HairColors colors) {
   validateHairMesh(mesh, meshSource(projectName));
   const std::size_t vertices = mesh.vertexCount();
   const std::size_t triangles = mesh.triangleCount();
@@ -424,35 +508,127 @@ bool updateHairPolyData(const HairMesh& mesh, const std::string& projectName,
                                           vertices, mesh.vertexTuft.data(), reuse);
   a.triangleTuft = reuseOrCopy<vtkIntArray>(cellData->GetArray(arrays::kTuftId), arrays::kTuftId, 1,
                                             triangles, mesh.triangleTuft.data(), reuse);
+  vtkSmartPointer<vtkUnsignedCharArray> rgb;
+  if (colors == HairColors::PerTuft) {
+    rgb = reusable<vtkUnsignedCharArray>(pointData->GetAbstractArray(arrays::kColors), 3, vertices,
+                                         reuse);
+    if (!rgb) {
+      rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      rgb->SetName(arrays::kColors);
+      rgb->SetNumberOfComponents(3);
+      rgb->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+    }
+    writeTuftColors(mesh, rgb->GetPointer(0));
+    rgb->DataChanged();
+    rgb->Modified();
+  }
   // Empty it (points, cells, every attribute array, field data), then lay it out again, so
-  // that it holds exactly what hairToPolyData makes.
+  // that it holds exactly what hairToPolyData makes (and the colours after it).
   polyData.Initialize();
   assemble(a, projectName, polyData);
+  if (rgb) polyData.GetPointData()->AddArray(rgb);
   return reuse.all;
 }
 
 vtkSmartPointer<vtkUnsignedCharArray> tuftColors(const HairMesh& mesh) {
-  const Color fallback;
   auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colors->SetName(arrays::kColors);
   colors->SetNumberOfComponents(3);
   colors->SetNumberOfTuples(static_cast<vtkIdType>(mesh.vertexCount()));
-  unsigned char* rgb = colors->GetPointer(0);
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
-    rgb[3 * i] = fallback.r;
-    rgb[3 * i + 1] = fallback.g;
-    rgb[3 * i + 2] = fallback.b;
-  }
-  for (const TuftRange& range : mesh.tufts) {
-    const std::size_t end = std::min<std::size_t>(
-        std::size_t(range.firstVertex) + range.vertexCount, mesh.vertexCount());
-    for (std::size_t i = range.firstVertex; i < end; ++i) {
-      rgb[3 * i] = range.color.r;
-      rgb[3 * i + 1] = range.color.g;
-      rgb[3 * i + 2] = range.color.b;
-    }
-  }
+  writeTuftColors(mesh, colors->GetPointer(0));
   return colors;
+}
+
+void updateHairPolyDataRanges(const HairMesh& mesh, const std::vector<std::size_t>& tufts,
+                              const std::string& projectName, vtkPolyData& polyData,
+                              HairColors colors) {
+  const std::string source = meshSource(projectName);
+  const std::size_t vertices = mesh.vertexCount();
+  const std::size_t triangles = mesh.triangleCount();
+  // The mesh: its arrays' sizes, then what of it is written.
+  requireSize(mesh.normals.size(), vertices, "normals", source);
+  requireSize(mesh.texCoords.size(), vertices, "texCoords", source);
+  requireSize(mesh.radius.size(), vertices, "radius", source);
+  requireSize(mesh.arcFraction.size(), vertices, "arcFraction", source);
+  requireSize(mesh.vertexTuft.size(), vertices, "vertexTuft", source);
+  if (mesh.triangles.size() % 3 != 0) {
+    throw InvalidInput(source + ": triangles has " + std::to_string(mesh.triangles.size()) +
+                       " indices, not a multiple of 3");
+  }
+  requireSize(mesh.triangleTuft.size(), triangles, "triangleTuft", source);
+  for (std::size_t index : tufts) {
+    if (index >= mesh.tufts.size()) {
+      throw InvalidInput(source + ": tuft index " + std::to_string(index) +
+                         " is outside a mesh of " + std::to_string(mesh.tufts.size()) + " tufts");
+    }
+    validateTuftRange(mesh, index, source);
+  }
+  // The polydata: every array as updateHairPolyData lays it out for this mesh.
+  RangeArrays a;
+  a.points =
+      layoutArray<vtkFloatArray>(polyData.GetPoints() ? polyData.GetPoints()->GetData() : nullptr,
+                                 3, vertices, "points", source);
+  vtkCellArray* polys = polyData.GetPolys();
+  if (!polys || polys->IsStorage64Bit() || polys->GetNumberOfCells() != vtkIdType(triangles)) {
+    throw InvalidInput(source + ": the polydata's triangles are not laid out for this mesh");
+  }
+  a.connectivity = layoutArray<vtkTypeInt32Array>(polys->GetConnectivityArray32(), 1,
+                                                  mesh.triangles.size(), "connectivity", source);
+  vtkPointData* pointData = polyData.GetPointData();
+  a.normals = layoutArray<vtkFloatArray>(pointData->GetArray(arrays::kNormals), 3, vertices,
+                                         arrays::kNormals, source);
+  a.texCoords = layoutArray<vtkFloatArray>(pointData->GetArray(arrays::kTCoords), 2, vertices,
+                                           arrays::kTCoords, source);
+  a.radius = layoutArray<vtkFloatArray>(pointData->GetArray(arrays::kRadius), 1, vertices,
+                                        arrays::kRadius, source);
+  a.arcFraction = layoutArray<vtkFloatArray>(pointData->GetArray(arrays::kArcFraction), 1, vertices,
+                                             arrays::kArcFraction, source);
+  a.vertexTuft = layoutArray<vtkIntArray>(pointData->GetArray(arrays::kTuftId), 1, vertices,
+                                          "point TuftId", source);
+  a.triangleTuft = layoutArray<vtkIntArray>(polyData.GetCellData()->GetArray(arrays::kTuftId), 1,
+                                            triangles, "cell TuftId", source);
+  if (colors == HairColors::PerTuft) {
+    a.colors = layoutArray<vtkUnsignedCharArray>(pointData->GetAbstractArray(arrays::kColors), 3,
+                                                 vertices, arrays::kColors, source);
+  }
+  auto* name =
+      vtkStringArray::SafeDownCast(polyData.GetFieldData()->GetAbstractArray(arrays::kProjectName));
+  if (!name || name->GetNumberOfValues() != 1) {
+    throw InvalidInput(source + ": the polydata has no ProjectName");
+  }
+
+  // Checked: now the writes, range by range.
+  for (std::size_t index : tufts) {
+    const TuftRange& r = mesh.tufts[index];
+    const std::size_t v = r.firstVertex, n = r.vertexCount;
+    const std::size_t t = r.firstTriangle, m = r.triangleCount;
+    copyValues(mesh.positions.data() + v, n, *a.points, v);
+    copyValues(mesh.normals.data() + v, n, *a.normals, v);
+    copyValues(mesh.texCoords.data() + v, n, *a.texCoords, v);
+    copyValues(mesh.radius.data() + v, n, *a.radius, v);
+    copyValues(mesh.arcFraction.data() + v, n, *a.arcFraction, v);
+    copyValues(mesh.vertexTuft.data() + v, n, *a.vertexTuft, v);
+    copyValues(mesh.triangles.data() + 3 * t, 3 * m, *a.connectivity, 3 * t);
+    copyValues(mesh.triangleTuft.data() + t, m, *a.triangleTuft, t);
+    if (a.colors) fillColor(a.colors->GetPointer(0) + 3 * v, n, r.color);
+  }
+  if (name->GetValue(0) != projectName) {
+    name->SetValue(0, projectName);
+    name->Modified();
+  }
+  if (!tufts.empty()) {
+    const std::initializer_list<vtkAbstractArray*> written = {
+        a.points,     a.normals,      a.texCoords,    a.radius, a.arcFraction,
+        a.vertexTuft, a.triangleTuft, a.connectivity, a.colors};
+    for (vtkAbstractArray* array : written) {
+      if (!array) continue;
+      array->DataChanged();
+      array->Modified();
+    }
+    polyData.GetPoints()->Modified();
+    polys->Modified();
+  }
+  polyData.Modified();
 }
 
 } // namespace tuft::vtk

@@ -4,7 +4,8 @@
 //! first, then convert. Triangles go into a 32-bit vtkCellArray in one SetData call (no
 //! per-cell insertion), so a hairstyle of a million triangles converts in a few copies; or in
 //! none, when the mesh is handed over (the HairMesh&& overload) or the arrays of an earlier
-//! conversion are reused (updateHairPolyData).
+//! conversion are reused (updateHairPolyData), or only the edited tufts' ranges are written
+//! (updateHairPolyDataRanges).
 
 #include "tuft/mesh.h"
 
@@ -12,7 +13,9 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace tuft::vtk {
 
@@ -49,15 +52,37 @@ vtkSmartPointer<vtkPolyData> hairToPolyData(const tuft::HairMesh& mesh,
 //! array, the tuft ranges too: call tuftColors before, if its colours are wanted).
 vtkSmartPointer<vtkPolyData> hairToPolyData(tuft::HairMesh&& mesh, const std::string& projectName);
 
-//! Makes `polyData` what hairToPolyData(mesh, projectName) would make, array for array and
+//! Whether a polydata also has tuftColors' "Colors" point array (the modeler shows it).
+enum class HairColors {
+  None,   //!< only hairToPolyData's arrays
+  PerTuft //!< and "Colors" after them, as hairToPolyData followed by AddArray(tuftColors(mesh))
+};
+
+//! Makes `polyData` what hairToPolyData(mesh, projectName) would make (and, with
+//! HairColors::PerTuft, the "Colors" array of tuftColors(mesh) after it), array for array and
 //! bit for bit, but into the arrays `polyData` already has where they have the right type,
 //! components and size (as after an earlier call for a mesh of the same vertex and triangle
 //! counts: then nothing is allocated and the arrays keep their addresses); other arrays are
-//! made anew. Arrays that hairToPolyData does not make (tuftColors' "Colors", say) are
-//! removed. Validates first and throws like hairToPolyData, leaving `polyData` as it was.
-//! Returns true when every one of the mesh's arrays went into an existing VTK array.
+//! made anew. Other arrays that hairToPolyData does not make ("Colors" without PerTuft, say)
+//! are removed. Validates first and throws like hairToPolyData, leaving `polyData` as it was.
+//! Returns true when every one of the arrays went into an existing VTK array.
 bool updateHairPolyData(const tuft::HairMesh& mesh, const std::string& projectName,
-                        vtkPolyData& polyData);
+                        vtkPolyData& polyData, HairColors colors = HairColors::None);
+
+//! The in-place update of a mesh of the same layout: `polyData` holds updateHairPolyData(old,
+//! ..., colors) of a mesh `old` with the tuft ranges of `mesh`, and `mesh` differs from it only
+//! inside the ranges of tufts `tufts` (indices into mesh.tufts). Writes those ranges of every
+//! array (points, triangles, Normals, TCoords, Radius, ArcFraction, both TuftId, and "Colors"
+//! from the tufts' colours with PerTuft) and the ProjectName, and marks what it wrote modified;
+//! `polyData` is then what updateHairPolyData(mesh, projectName, colors) makes, and nothing
+//! is allocated or copied outside those ranges. Validates what it writes (the ranges lie inside
+//! the mesh, their positions are finite, their triangles' indices are below its vertex count)
+//! and that every array of `polyData` has the mesh's type, components and size; throws
+//! InvalidInput (naming the project, as hairToPolyData does) otherwise, leaving `polyData` as
+//! it was.
+void updateHairPolyDataRanges(const tuft::HairMesh& mesh, const std::vector<std::size_t>& tufts,
+                              const std::string& projectName, vtkPolyData& polyData,
+                              HairColors colors = HairColors::None);
 
 //! Per-vertex RGB colours taken from each tuft's colour (mesh.tufts), named "Colors".
 //! Vertices outside every tuft range get the default tuft colour.
