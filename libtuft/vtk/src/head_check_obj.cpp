@@ -1,0 +1,106 @@
+#include "head_check.h"
+
+#include "tuft/error.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace tuft::vtk::detail {
+
+// vtkOBJReader does not check the texture-coordinate and normal indices of faces: one out of
+// range, as a corrupted file easily has, makes it write past its arrays. So the text is
+// checked first: every v, vt and vn line must hold numbers, and every index of every f, l and
+// p line must name one of them (negative indices count back from the line, as OBJ says).
+void checkObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  std::size_t total[3] = {0, 0, 0}; // v, vt, vn in the whole file
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "v")
+      ++total[0];
+    else if (keyword == "vt")
+      ++total[1];
+    else if (keyword == "vn")
+      ++total[2];
+  }
+  const auto fail = [&](std::size_t number, const std::string& reason) {
+    throw InvalidInput(path + ": line " + std::to_string(number + 1) + ": " + reason);
+  };
+  std::size_t sofar[3] = {0, 0, 0};
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    // vtkOBJReader splits words and reads numbers in its own way (strtol skips any white
+    // space, so "1/\v2" would give it a texture index): a line with control characters could
+    // be read differently there than here, so none is accepted outside comments.
+    if (lines[n].rfind('#', 0) != 0)
+      for (char c : lines[n])
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+          fail(n, "control character in the line");
+    std::istringstream words(lines[n]);
+    std::string keyword;
+    words >> keyword;
+    const int kind = keyword == "v" ? 0 : keyword == "vt" ? 1 : keyword == "vn" ? 2 : -1;
+    if (kind >= 0) {
+      const int needed = kind == 1 ? 1 : 3;
+      for (int k = 0; k < needed; ++k) {
+        std::string word;
+        words >> word;
+        char* end = nullptr;
+        const double value = std::strtod(word.c_str(), &end);
+        // vtkOBJReader's own number parser reads "nan" and "inf" as 0: refused here, or a
+        // vertex that is not a number would silently move to the origin.
+        if (word.empty() || *end != '\0')
+          fail(n, "\"" + keyword + "\" needs " + std::to_string(needed) + " numbers");
+        if (!std::isfinite(value))
+          fail(n, "\"" + keyword + "\": \"" + word + "\" is not a finite number");
+      }
+      ++sofar[kind];
+      continue;
+    }
+    if (keyword != "f" && keyword != "l" && keyword != "p") continue;
+    for (std::string corner; words >> corner;) {
+      // The forms are v, v/vt, v//vn and v/vt/vn.
+      std::vector<std::string> parts(1);
+      for (char c : corner) {
+        if (c == '/')
+          parts.emplace_back();
+        else
+          parts.back() += c;
+      }
+      const bool wellFormed = parts.size() <= 3 && !parts[0].empty() &&
+                              !(parts.size() == 2 && parts[1].empty()) &&
+                              !(parts.size() == 3 && parts[2].empty());
+      if (!wellFormed) fail(n, "bad index \"" + corner + "\"");
+      for (std::size_t part = 0; part < parts.size(); ++part) {
+        const std::string& text = parts[part];
+        if (text.empty()) continue; // the vt of v//vn
+        char* end = nullptr;
+        errno = 0;
+        const long long index = std::strtoll(text.c_str(), &end, 10);
+        // Out of range, strtoll gives its limits: refused (and -LLONG_MIN is not a number).
+        if (*end != '\0' || index == 0 || errno == ERANGE ||
+            !(std::isdigit(static_cast<unsigned char>(text.back()))))
+          fail(n, "bad index \"" + corner + "\"");
+        const bool inRange = index > 0 ? static_cast<std::size_t>(index) <= total[part]
+                                       : static_cast<std::size_t>(-index) <= sofar[part];
+        if (!inRange)
+          fail(n, "index \"" + corner + "\" refers to a missing " +
+                      (part == 0   ? "vertex"
+                       : part == 1 ? "texture coordinate"
+                                   : "normal"));
+      }
+    }
+  }
+}
+
+} // namespace tuft::vtk::detail
