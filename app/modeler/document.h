@@ -3,13 +3,15 @@
 //! The modeler's document: a project, its head with the ray queries, every tuft after the
 //! fills ran, and the swept hair as one vtkPolyData. Edits replace the whole project state
 //! (so undo can restore it exactly), but only tufts whose geometry changed are swept again:
-//! each swept tuft is cached by its geometry, and the cache survives renumbering, so editing
-//! one tuft in a thousand re-sweeps that tuft and the fills that depend on it, nothing else.
+//! the library's sweep cache (tuft/sweep_cache.h) keys each swept tuft by its geometry and
+//! survives renumbering, so editing one tuft in a thousand re-sweeps that tuft and the fills
+//! that depend on it, nothing else, and writes only their ranges when the layout is kept.
 
 #include "tuft/hairstyle.h"
 #include "tuft/head.h"
 #include "tuft/mesh.h"
 #include "tuft/project.h"
+#include "tuft/sweep_cache.h"
 
 #include <QObject>
 #include <QString>
@@ -36,18 +38,6 @@ struct HeadData {
   vtkSmartPointer<vtkPolyData> polyData;      //!< the head for rendering and picking
 };
 
-//! One swept tuft, cached by its geometry (the id and colour are applied when merging).
-struct SweptTuft {
-  std::vector<tuft::Vec3> controlPoints;                   //!< S_1..S_n
-  double maxDiameter = 0;                                  //!< D
-  double peak = 0;                                         //!< p'
-  tuft::ProfileShape profile = tuft::ProfileShape::Smooth; //!< profile
-  std::vector<double> profileCurve;                        //!< the profile curve's values
-  tuft::TuftStyle style;                                   //!< cross-section, twist and curl
-  std::size_t hash = 0;                                    //!< of the six fields above
-  tuft::HairMesh mesh;                                     //!< its sweep, alone
-};
-
 //! Timings of the last rebuild, in milliseconds.
 struct RebuildTiming {
   double expand = 0;    //!< running the fills
@@ -65,14 +55,13 @@ struct DocumentState {
   std::shared_ptr<const HeadData> head; //!< its head
   tuft::Hairstyle hairstyle;            //!< user tufts then generated ones
   std::vector<std::int32_t> owner;      //!< per hairstyle tuft: its fill id, 0 = user tuft
-  std::vector<std::shared_ptr<const SweptTuft>> swept;      //!< per hairstyle tuft
-  tuft::HairMesh mesh;                                      //!< the merged hair
-  vtkSmartPointer<vtkPolyData> polyData;                    //!< `mesh` with its colours
-  RebuildTiming timing;                                     //!< how long the build took
+  tuft::SweepCache sweep;               //!< every hairstyle tuft swept alone (sweep_cache.h)
+  tuft::HairMesh mesh;                  //!< the merged hair (see patchOf)
+  RebuildTiming timing;                 //!< how long the build took
   std::vector<std::shared_ptr<const HeadData>> recentHeads; //!< heads kept for undo, newest first
-  //! Set when `mesh` and `polyData` are still to be taken over from this (the current) state
-  //! and updated in place: the same tufts with the same vertex and triangle counts, only
-  //! `changedTufts` (hairstyle indices) differ. Document::install does it.
+  //! Set when the hair keeps the layout of this (the current) state's: `mesh` is then still
+  //! to be taken over from it and only the `changedTufts` (hairstyle indices) written into it
+  //! and into the hair polydata, which Document::install does.
   const DocumentState* patchOf = nullptr;
   std::vector<std::size_t> changedTufts; //!< see patchOf
 };
@@ -117,7 +106,8 @@ public:
   //! Builds everything a project makes. `projectDir` resolves relative head paths (they are
   //! made absolute in the result). `previous` lends its head and swept tufts when they still
   //! fit. Throws tuft::Error (InvalidInput for a bad project or fill, IoError for a head
-  //! that cannot be read). Thread-safe: touches no Document.
+  //! that cannot be read). Thread-safe: touches no Document. The hair polydata is made or
+  //! updated when the state is installed (adopt, change, setProject).
   static std::unique_ptr<DocumentState> build(const tuft::Project& project,
                                               const std::string& projectDir,
                                               const DocumentState* previous, int threads = 0);
@@ -164,9 +154,9 @@ signals:
   void failed(const QString& message);
 
 private:
+  //! Makes `state` the current one: its mesh merged or patched (patchOf), the hair polydata
+  //! updated to it.
   void install(std::unique_ptr<DocumentState> state);
-  //! Writes the changed tufts of a state built with patchOf into its mesh and the polydata.
-  void patchRanges(DocumentState& state);
 
   std::unique_ptr<DocumentState> state_;
   vtkSmartPointer<vtkPolyData> hairData_;
