@@ -2,7 +2,8 @@
 # - reliability.kill.save: save_victim saves two large projects in turn and is killed with
 #   SIGKILL at random moments; after every kill the file is one of the two, whole.
 # - reliability.kill.export.<format>: the same for `tuft export`: the target is absent or
-#   complete, and only recognisable temporaries are ever left.
+#   complete, and only recognisable temporaries are ever left; for .gltf, two hairstyles
+#   exported over each other, and the .gltf always names a .bin that holds its buffer.
 # - sanitize.*: the AddressSanitizer + UndefinedBehaviorSanitizer tree (sanitize.cmake).
 # - memcheck.*: the CLI under valgrind's memcheck (memcheck.cmake).
 
@@ -18,7 +19,7 @@ set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 add_test(NAME reliability.kill.save
   COMMAND kill_test save $<TARGET_FILE:save_victim> ${scratch}/save ${TUFT_KILL_SAVES})
 set_tests_properties(reliability.kill.save PROPERTIES LABELS reliability TIMEOUT 600)
-foreach(format vtp obj)
+foreach(format vtp obj gltf)
   add_test(NAME reliability.kill.export.${format}
     COMMAND kill_test export $<TARGET_FILE:tuft>
       ${TUFT_TEST_SOURCE_DIR}/hostile/projects/heads/sphere.obj ${scratch}/export-${format}

@@ -11,10 +11,15 @@
 //!     `tuft export` writes a large hairstyle (kExportTufts tufts of victim project A on the
 //!     head mesh <head>) to <folder>/out<extension>. After each kill the target must be absent
 //!     (when it was absent before) or byte for byte the complete export.
+//!     With the extension .gltf, the runs export two hairstyles in turn over each other's
+//!     files, and after each kill out.gltf must be absent (when it was before) or one of the two
+//!     complete exports, and the .bin it names must be there and hold that export's buffer
+//!     (the pair is never mixed: scene_export.h).
 //!
 //! A SIGKILL leaves no chance to remove a temporary file. Such leftovers are allowed only
-//! under the writer's recognisable name (".<target name>.tmp-..."), never under the
-//! target's; they are counted and removed. The kill moments are random but reproducible:
+//! under the writer's recognisable name (".<target name>.tmp-<pid>-<n><ext>", tuft/atomic_file.h),
+//! never under the target's; they are counted and removed. So is a .bin that no .gltf names
+//! (a kill between the renames of a glTF pair). The kill moments are random but reproducible:
 //! $TUFT_KILL_SEED (default 1) seeds them. The test fails, too, when the kills never landed
 //! inside a write, since it would then have shown nothing.
 
@@ -29,6 +34,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -141,7 +147,7 @@ int removeLeftovers(const fs::path& folder, const std::vector<std::string>& keep
     if (std::find(keep.begin(), keep.end(), name) != keep.end()) continue;
     if (!std::regex_match(name, temporary))
       fail("kill " + std::to_string(kill) + ": an unexpected file was left: " + name);
-    fs::remove(entry.path());
+    fs::remove_all(entry.path()); // a writer's temporary folder too
     ++count;
   }
   return count;
@@ -176,7 +182,7 @@ int runSave(const std::string& victim, const fs::path& folder, int kills) {
   std::mt19937_64 random = randomEngine();
   std::uniform_int_distribution<long> delay(0, 3 * saveUs);
   const std::regex temporary("\\." + escapeForRegex(path.filename().string()) +
-                             "\\.tmp-[0-9]+-[0-9]+");
+                             "\\.tmp-[0-9]+-[0-9]+\\.json");
   int found[2] = {0, 0}, leftovers = 0;
   for (int kill = 0; kill < kills; ++kill) {
     Child child = spawn({victim, path.string()}, true, true);
@@ -245,8 +251,8 @@ int runExport(const std::string& tuftProgram, const fs::path& head, const fs::pa
 
   std::mt19937_64 random = randomEngine();
   std::uniform_int_distribution<long> delay(0, runUs * 6 / 5);
-  const std::regex temporary("\\." + escapeForRegex(target.filename().string()) + "\\.tmp-.{6}" +
-                             escapeForRegex(extension));
+  const std::regex temporary("\\." + escapeForRegex(target.filename().string()) +
+                             "\\.tmp-[0-9]+-[0-9]+" + escapeForRegex(extension));
   int absent = 0, whole = 0, finished = 0, leftovers = 0;
   for (int kill = 0; kill < kills; ++kill) {
     // Every other run replaces a complete file rather than creating one.
@@ -284,12 +290,123 @@ int runExport(const std::string& tuftProgram, const fs::path& head, const fs::pa
   return 0;
 }
 
+// --- export of a .gltf and its .bin -------------------------------------------------------------
+
+// The .bin a .gltf names (its one buffer's uri), or "" when it names none.
+std::string bufferName(const std::string& gltf) {
+  static const std::regex uri(R"re("uri": "([^"]*)")re");
+  std::smatch match;
+  return std::regex_search(gltf, match, uri) ? match[1].str() : std::string();
+}
+
+int runExportGltf(const std::string& tuftProgram, const fs::path& head, const fs::path& folder,
+                  int kills) {
+  resetFolder(folder);
+  fs::copy_file(head, folder / head.filename());
+  const fs::path target = folder / "out.gltf";
+  // Two hairstyles whose buffers differ, each exported once beside a copy of the head under
+  // the name the runs use, so that the .gltf names the .bin exactly as theirs will.
+  std::string gltf[2], bin[2], binName[2];
+  fs::path projectPath[2];
+  long runUs = 0;
+  for (int which = 0; which < 2; ++which) {
+    tuft::Project project = tuft::reliability::victimProject(which);
+    project.tufts.resize(kExportTufts);
+    project.head.builtin.clear();
+    project.head.path = head.filename().string();
+    projectPath[which] = folder / (which == 0 ? "a.tuft.json" : "b.tuft.json");
+    tuft::saveProject(project, projectPath[which].string());
+    const fs::path reference = folder / (which == 0 ? "reference-a" : "reference-b");
+    fs::create_directory(reference);
+    const Clock::time_point before = Clock::now();
+    Child child = spawn({tuftProgram, "export", projectPath[which].string(), "-o",
+                         (reference / target.filename()).string()},
+                        false, true);
+    const int status = reap(child);
+    runUs = std::max<long>(
+        runUs,
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - before).count());
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("a reference export failed");
+    gltf[which] = readFile(reference / target.filename());
+    binName[which] = bufferName(gltf[which]);
+    if (binName[which].empty()) fail("the reference .gltf names no .bin");
+    bin[which] = readFile(reference / binName[which]);
+  }
+  if (binName[0] == binName[1]) fail("the two hairstyles have one buffer name");
+  std::cout << "one export of " << gltf[0].size() << " + " << bin[0].size() << " bytes takes "
+            << runUs / 1000.0 << " ms\n";
+
+  std::mt19937_64 random = randomEngine();
+  std::uniform_int_distribution<long> delay(0, runUs * 6 / 5);
+  const std::regex temporary(
+      R"(\.out(\.gltf|\.[0-9a-f]{16}\.bin)\.tmp-[0-9]+-[0-9]+(\.gltf|\.bin)?)");
+  const std::regex unnamedBin(R"(out\.[0-9a-f]{16}\.bin)");
+  int absent = 0, found[2] = {0, 0}, finished = 0, leftovers = 0, unnamed = 0;
+  bool present = false;
+  for (int kill = 0; kill < kills; ++kill) {
+    // Each run replaces what the last one left: the other hairstyle's pair, mostly.
+    const int which = kill % 2;
+    Child child = spawn({tuftProgram, "export", projectPath[which].string(), "-o", target.string()},
+                        false, false);
+    sleepMicroseconds(delay(random));
+    ::kill(child.pid, SIGKILL);
+    const int status = reap(child);
+    if (WIFEXITED(status)) {
+      if (WEXITSTATUS(status) != 0) fail("kill " + std::to_string(kill) + ": the export failed");
+      ++finished;
+    }
+    const std::string at = "kill " + std::to_string(kill) + ": ";
+    std::error_code error;
+    std::vector<std::string> keep = {head.filename().string(), "a.tuft.json", "b.tuft.json",
+                                     "reference-a", "reference-b"};
+    if (!fs::exists(target, error)) {
+      if (present) fail(at + "the complete .gltf was removed");
+      ++absent;
+    } else {
+      const std::string text = readFile(target);
+      const int is = text == gltf[0] ? 0 : text == gltf[1] ? 1 : -1;
+      if (is < 0)
+        fail(at + target.string() + " is neither export (" + std::to_string(text.size()) +
+             " bytes)");
+      if (readFile(folder / binName[is]) != bin[is])
+        fail(at + "the .gltf names " + binName[is] + ", which does not hold its buffer (" +
+             (fs::exists(folder / binName[is], error) ? "other bytes" : "missing") + ")");
+      ++found[is];
+      present = true;
+      keep.push_back(target.filename().string());
+      keep.push_back(binName[is]);
+    }
+    // A .bin nothing names: the kill fell between the renames of a pair.
+    for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
+      const std::string name = entry.path().filename().string();
+      if (std::find(keep.begin(), keep.end(), name) == keep.end() &&
+          std::regex_match(name, unnamedBin)) {
+        fs::remove(entry.path());
+        ++unnamed;
+      }
+    }
+    leftovers += removeLeftovers(folder, keep, temporary, kill) > 0;
+  }
+  std::cout << kills << " kills of `tuft export` to .gltf: out.gltf was absent " << absent
+            << " times, hairstyle A " << found[0] << " times and B " << found[1]
+            << " times, always with its own .bin (" << finished << " runs finished first); "
+            << leftovers << " kills left a temporary file, " << unnamed
+            << " a .bin no .gltf named; removed\n";
+  if (leftovers == 0)
+    fail("no kill landed inside the writing of the files; the test showed nothing");
+  if (found[0] == 0 || found[1] == 0) fail("the pair was never replaced by the other hairstyle's");
+  fs::remove_all(folder);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.size() == 4 && args[0] == "save") return runSave(args[1], args[2], std::stoi(args[3]));
+    if (args.size() == 6 && args[0] == "export" && args[5] == ".gltf")
+      return runExportGltf(args[1], args[2], args[3], std::stoi(args[4]));
     if (args.size() == 6 && args[0] == "export")
       return runExport(args[1], args[2], args[3], std::stoi(args[4]), args[5]);
   } catch (const std::exception& e) {

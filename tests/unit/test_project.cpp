@@ -1565,7 +1565,8 @@ TEST(ProjectFiles, SaveIntoAMissingFolderFails) {
     saveProject(validProject(), path);
     ADD_FAILURE() << "no error";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot save: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              path + ": cannot save: folder " + dir.file("none") + " does not exist");
   }
   EXPECT_TRUE(listDir(dir.path()).empty());
 }

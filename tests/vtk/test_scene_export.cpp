@@ -18,11 +18,13 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -32,6 +34,8 @@ namespace {
 
 constexpr tuft::Color kRed{200, 30, 40};
 constexpr tuft::Color kGreen{20, 180, 60};
+// The .bin of "hair.gltf": named by 16 hex digits of its content's hash (scene_export.h).
+const std::regex kBinName("hair\\.[0-9a-f]{16}\\.bin");
 
 // Two swept tufts, 5 sides, 2 uniform samples per segment: tuft 7 (3 control points, so 5
 // rings: 27 vertices) and tuft 9 (2 control points, 3 rings: 17 vertices); 80 triangles.
@@ -118,6 +122,10 @@ protected:
     std::ifstream in(file);
     return nlohmann::json::parse(in);
   }
+  // The file the .gltf's one buffer names.
+  static std::string bufferOf(const std::string& gltf) {
+    return json(gltf)["buffers"][0]["uri"].get<std::string>();
+  }
   fs::path dir_;
 };
 
@@ -142,7 +150,10 @@ TEST_F(SceneExport, GltfHasOneNodePerTuftAMaterialPerColourAndItsBin) {
   options.projectName = "bob";
   options.tuftNames = {"", "fringe"};
   tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), options);
-  EXPECT_EQ(entries(), (std::vector<std::string>{"hair.bin", "hair.gltf"}));
+  const std::vector<std::string> names = entries();
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_TRUE(std::regex_match(names[0], kBinName)) << names[0];
+  EXPECT_EQ(names[1], "hair.gltf");
 
   const nlohmann::json gltf = json(path("hair.gltf"));
   std::vector<std::string> nodes;
@@ -178,9 +189,64 @@ TEST_F(SceneExport, GltfHasOneNodePerTuftAMaterialPerColourAndItsBin) {
   EXPECT_EQ(indices["count"], 3 * 2 * 5 * 3);
 
   ASSERT_EQ(gltf["buffers"].size(), 1u);
-  EXPECT_EQ(gltf["buffers"][0]["uri"], "hair.bin");
-  EXPECT_EQ(gltf["buffers"][0]["byteLength"].get<std::uintmax_t>(),
-            fs::file_size(path("hair.bin")));
+  EXPECT_EQ(gltf["buffers"][0]["uri"], names[0]);
+  EXPECT_EQ(gltf["buffers"][0]["byteLength"].get<std::uintmax_t>(), fs::file_size(path(names[0])));
+}
+
+TEST_F(SceneExport, GltfAndBinAreReplacedAsAPair) {
+  tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), "bob");
+  const std::vector<std::string> first = entries();
+  const std::string firstBin = bufferOf(path("hair.gltf"));
+  EXPECT_EQ(first, (std::vector<std::string>{firstBin, "hair.gltf"}));
+  // The same buffer again: the same name (it is named by its content), nothing more.
+  tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), "bob");
+  EXPECT_EQ(entries(), first);
+  // Another buffer (the head added): a new .bin, and the old one is gone.
+  const tuft::HeadMesh head = tetrahedron();
+  tuft::vtk::HairFileOptions options;
+  options.head = &head;
+  tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), options);
+  const std::string secondBin = bufferOf(path("hair.gltf"));
+  EXPECT_NE(secondBin, firstBin);
+  EXPECT_EQ(entries(), (std::vector<std::string>{secondBin, "hair.gltf"}));
+  EXPECT_EQ(json(path("hair.gltf"))["buffers"][0]["byteLength"].get<std::uintmax_t>(),
+            fs::file_size(path(secondBin)));
+}
+
+TEST_F(SceneExport, GltfRemovesOnlyTheBinsItWrote) {
+  // A .gltf of an earlier version named its buffer "<stem>.bin": replaced, it goes.
+  std::ofstream(path("hair.gltf")) << R"({"buffers": [{"byteLength": 3, "uri": "hair.bin"}]})";
+  std::ofstream(path("hair.bin")) << "old";
+  tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), "bob");
+  EXPECT_EQ(entries(), (std::vector<std::string>{bufferOf(path("hair.gltf")), "hair.gltf"}));
+  // A buffer of another name may belong to something else: it stays.
+  std::ofstream(path("hair.gltf")) << R"({"buffers": [{"byteLength": 3, "uri": "textures.bin"}]})";
+  std::ofstream(path("textures.bin")) << "old";
+  tuft::vtk::writeHair(sweptPair(), path("hair.gltf"), "bob");
+  EXPECT_EQ(entries(),
+            (std::vector<std::string>{bufferOf(path("hair.gltf")), "hair.gltf", "textures.bin"}));
+}
+
+TEST_F(SceneExport, GltfBinNamesAreSafeInAUri) {
+  tuft::vtk::writeHair(sweptPair(), path("my hair #2.gltf"), "bob");
+  const std::string bin = bufferOf(path("my hair #2.gltf"));
+  EXPECT_TRUE(std::regex_match(bin, std::regex("my_hair__2\\.[0-9a-f]{16}\\.bin"))) << bin;
+  EXPECT_EQ(entries(), (std::vector<std::string>{"my hair #2.gltf", bin}));
+}
+
+TEST_F(SceneExport, GltfThroughASymbolicLinkGoesBesideItsTarget) {
+  fs::create_directory(dir_ / "real");
+  std::ofstream(path("real/hair.gltf")) << "{}";
+  fs::create_symlink("real/hair.gltf", dir_ / "link.gltf");
+  tuft::vtk::writeHair(sweptPair(), path("link.gltf"), "bob");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(path("link.gltf"))));
+  const std::string bin = bufferOf(path("real/hair.gltf"));
+  EXPECT_TRUE(std::regex_match(bin, kBinName)) << bin;
+  EXPECT_EQ(entries(), (std::vector<std::string>{"link.gltf", "real"}));
+  std::vector<std::string> inReal;
+  for (const auto& e : fs::directory_iterator(dir_ / "real")) inReal.push_back(e.path().filename());
+  std::sort(inReal.begin(), inReal.end());
+  EXPECT_EQ(inReal, (std::vector<std::string>{bin, "hair.gltf"}));
 }
 
 TEST_F(SceneExport, GltfWithTheHeadAsItsOwnNode) {
@@ -292,5 +358,5 @@ TEST_F(SceneExport, FailuresLeaveTheFolderAsItWas) {
   EXPECT_THROW(tuft::vtk::writeHair(broken, path("hair.gltf"), "bob"), tuft::InvalidInput);
   EXPECT_EQ(bytesOf(path("hair.gltf")), before);
   EXPECT_THROW(tuft::vtk::writeHair(sweptPair(), path("missing/hair.fbx"), "bob"), tuft::IoError);
-  EXPECT_EQ(entries(), (std::vector<std::string>{"hair.bin", "hair.gltf"}));
+  EXPECT_EQ(entries(), (std::vector<std::string>{bufferOf(path("hair.gltf")), "hair.gltf"}));
 }

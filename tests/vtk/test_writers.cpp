@@ -16,9 +16,13 @@
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <sys/mount.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -241,4 +245,57 @@ TEST_F(HairWriters, AtomicWriteGivesTheUsualPermissions) {
   ::umask(mask);
   const auto perms = fs::status(file).permissions();
   EXPECT_EQ(static_cast<unsigned>(perms) & 0777u, 0666u & ~static_cast<unsigned>(mask));
+}
+
+TEST_F(HairWriters, WritingThroughASymbolicLinkKeepsTheLinkAndTheMode) {
+  const std::string real = path("real.stl");
+  std::ofstream(real) << "old";
+  ASSERT_EQ(::chmod(real.c_str(), 0640), 0);
+  fs::create_symlink("real.stl", dir_ / "link.stl");
+  tuft::vtk::writeHair(twoTufts(), path("link.stl"), "bob");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(path("link.stl"))));
+  EXPECT_EQ(fs::file_size(real), 80u + 4u + 16u * 50u);
+  EXPECT_EQ(static_cast<unsigned>(fs::status(real).permissions()) & 0777u, 0640u);
+  EXPECT_EQ(entries(), 2u);
+}
+
+// Every format on a full file system: a 4 KiB tmpfs filled up, where one can be mounted (root
+// in a container that permits mount(2)). Writers that check their writes, and writers that do
+// not (VTK's PLY and OBJ writers, Assimp's), all end in the same error, and nothing is left.
+TEST_F(HairWriters, AFullDiskIsReportedAndLeavesNothing) {
+  const fs::path small = dir_ / "small";
+  fs::create_directory(small);
+  if (::mount("none", small.c_str(), "tmpfs", 0, "size=4k") != 0)
+    GTEST_SKIP() << "no tmpfs can be mounted here: " << std::strerror(errno)
+                 << " (tests/unit/test_atomic_file.cpp checks the writer with a file size limit)";
+  std::ofstream(small / "old.vtp") << "old";
+  {
+    std::ofstream filler(small / "filler", std::ios::binary);
+    filler << std::string(8192, 'x');
+  }
+  std::vector<std::string> errors;
+  for (const std::string& ext : tuft::vtk::hairFormats()) {
+    const std::string file = (small / ("hair" + ext)).string();
+    try {
+      tuft::vtk::writeHair(twoTufts(), file, "bob");
+      errors.push_back(file + " was written");
+    } catch (const tuft::IoError& e) {
+      if (std::string(e.what()) != "cannot write " + file + ": No space left on device")
+        errors.push_back(e.what());
+    }
+  }
+  // The old file stays when it is replaced.
+  try {
+    tuft::vtk::writeHair(twoTufts(), (small / "old.vtp").string(), "bob");
+    errors.push_back("old.vtp was written");
+  } catch (const tuft::IoError&) {
+  }
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(small)) left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  const std::string old = contents((small / "old.vtp").string());
+  ::umount(small.c_str());
+  EXPECT_EQ(errors, std::vector<std::string>{});
+  EXPECT_EQ(left, (std::vector<std::string>{"filler", "old.vtp"}));
+  EXPECT_EQ(old, "old");
 }

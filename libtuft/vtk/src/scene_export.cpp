@@ -1,6 +1,7 @@
 #include "tuft/vtk/scene_export.h"
 
 #include "fbx_repair.h"
+#include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/vtk/polydata.h"
 
@@ -8,19 +9,19 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
-#include <stdlib.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <memory>
+#include <regex>
+#include <string_view>
 #include <unordered_map>
 
 namespace tuft::vtk {
@@ -295,28 +296,208 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-// Removes the temporary folder however the export ends.
-struct TemporaryFolder {
-  fs::path path;
-  ~TemporaryFolder() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
-  }
-};
+// The first `count` bytes of a file (fewer when it is shorter).
+std::vector<std::uint8_t> readStart(const std::string& file, std::size_t count) {
+  std::ifstream in(file, std::ios::binary);
+  std::vector<char> bytes(count);
+  in.read(bytes.data(), static_cast<std::streamsize>(count));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+}
 
-// Debian's Assimp 5.2.5 leaves out the null records of binary FBX (fbx_repair.h).
-void repairFbxFile(const fs::path& file, const std::string& target) {
-  std::vector<std::uint8_t> bytes;
-  {
-    std::ifstream in(file, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (!in && !in.eof()) throw IoError("cannot write " + target + ": cannot read back the FBX");
+// Runs Assimp's exporter into `file` (a temporary path). Its failure on a full disk is
+// reported as the system would.
+void exportScene(const aiScene& scene, SceneFormat format, const std::string& file,
+                 const AtomicFile& out) {
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, assimpFormatId(format), file) != aiReturn_SUCCESS)
+    out.failShort(exporter.GetErrorString());
+}
+
+// --- .glb and .fbx: one file each --------------------------------------------------------------
+
+void writeGlb(const aiScene& scene, const std::string& path) {
+  AtomicFile file(path);
+  exportScene(scene, SceneFormat::Glb, file.temporaryPath(), file);
+  // The header claims the file's length (glTF 2.0, "GLB File Format Specification").
+  const std::vector<std::uint8_t> b = readStart(file.temporaryPath(), 12);
+  if (b.size() < 12 || std::string(b.begin(), b.begin() + 4) != "glTF")
+    file.failShort("the GLB writer's output has no GLB header");
+  file.commit(std::uint32_t(b[8]) | std::uint32_t(b[9]) << 8 | std::uint32_t(b[10]) << 16 |
+              std::uint32_t(b[11]) << 24);
+}
+
+// Assimp 5.2's FBX writer aborts the program (an ai_assert on a stream position) when its file
+// cannot be written, a full disk say: it writes into memory, and the bytes go to the file
+// through the atomic writer, whose writes are checked.
+void writeFbx(const aiScene& scene, const std::string& path) {
+  AtomicFile file(path);
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, assimpFormatId(SceneFormat::Fbx));
+  if (!blob) file.fail(exporter.GetErrorString());
+  const auto* data = static_cast<const std::uint8_t*>(blob->data);
+  // Debian's Assimp 5.2.5 leaves out the null records of binary FBX (fbx_repair.h).
+  const std::vector<std::uint8_t> repaired =
+      detail::repairFbxNullRecords(std::vector<std::uint8_t>(data, data + blob->size), path);
+  file.write(std::string_view(reinterpret_cast<const char*>(repaired.data()), repaired.size()));
+  file.commit();
+}
+
+// --- .gltf and its .bin (docs/interop.md, "File names") ----------------------------------------
+//
+// The .bin is named after its content, "<stem>.<16 hex digits>.bin", and committed before the
+// .gltf that names it; the .bin the old .gltf named is removed last. At every moment the .gltf
+// on disk names a .bin that is there and holds its buffer: before the .gltf's rename the old
+// pair is untouched (the new .bin has another name, or the same name and the same bytes),
+// after it the new pair is complete. A kill in between leaves at most an unnamed .bin.
+
+// The name Assimp gives the buffer of a scene exported as kExportName: its stem with ".bin".
+constexpr const char* kExportName = "scene.gltf";
+constexpr const char* kExportBuffer = "scene.bin";
+
+// FNV-1a, 64 bits, of a file: names the .bin by its content. A different file that happens to
+// have the same hash gets another name (uniqueBinName), so this needs no cryptographic hash.
+std::uint64_t contentHash(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t hash = 14695981039346656037ull;
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const std::streamsize got = in.gcount();
+    for (std::streamsize i = 0; i < got; ++i) {
+      hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
+      hash *= 1099511628211ull;
+    }
   }
-  const std::vector<std::uint8_t> repaired = detail::repairFbxNullRecords(bytes, target);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(repaired.data()), std::streamsize(repaired.size()));
-  out.close();
-  if (!out) throw IoError("cannot write " + target + ": " + std::strerror(errno));
+  return hash;
+}
+
+bool sameContent(const std::string& a, const std::string& b) {
+  std::error_code errorA, errorB;
+  const std::uintmax_t sizeA = fs::file_size(a, errorA), sizeB = fs::file_size(b, errorB);
+  if (errorA || errorB || sizeA != sizeB) return false;
+  std::ifstream x(a, std::ios::binary), y(b, std::ios::binary);
+  return std::equal(std::istreambuf_iterator<char>(x), std::istreambuf_iterator<char>(),
+                    std::istreambuf_iterator<char>(y), std::istreambuf_iterator<char>());
+}
+
+// The stem in characters every reader takes in a URI as they are (RFC 3986's unreserved
+// characters): readers that decode percent escapes and readers that do not find the same file.
+std::string uriSafeStem(const std::string& stem) {
+  std::string out = stem;
+  for (char& c : out) {
+    const bool unreserved = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                            (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' || c == '~';
+    if (!unreserved) c = '_';
+  }
+  return out;
+}
+
+// "<stem>.<hash>.bin" in `folder`, or "<stem>.<hash>-<k>.bin" when a file of that name holds
+// other bytes.
+std::string uniqueBinName(const fs::path& folder, const std::string& stem, const std::string& bin,
+                          const AtomicFile& out) {
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(contentHash(bin)));
+  for (int k = 1; k < 100; ++k) {
+    const std::string name =
+        stem + "." + hash + (k == 1 ? std::string() : "-" + std::to_string(k)) + ".bin";
+    std::error_code ec;
+    if (!fs::exists(folder / name, ec) || sameContent((folder / name).string(), bin)) return name;
+  }
+  out.fail("no free name for the .bin");
+}
+
+// The buffers an existing .gltf written by this program names: "<stem>.bin" (the name before
+// buffers were named by content) or "<uri-safe stem>.<hash>[-<k>].bin", beside it. Any other
+// file a .gltf names may belong to something else and is left alone.
+std::vector<std::string> ownBuffersOf(const std::string& gltf, const std::string& stem) {
+  std::error_code ec;
+  if (!fs::is_regular_file(gltf, ec) || fs::file_size(gltf, ec) > (64u << 20)) return {};
+  std::ifstream in(gltf, std::ios::binary);
+  const nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
+  if (!document.is_object() || !document.contains("buffers") || !document["buffers"].is_array())
+    return {};
+  const std::regex own(
+      std::regex_replace(uriSafeStem(stem), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+      R"(\.[0-9a-f]{16}(-[0-9]+)?\.bin)");
+  std::vector<std::string> names;
+  for (const nlohmann::json& buffer : document["buffers"]) {
+    if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
+    const std::string uri = buffer["uri"];
+    if (uri == stem + ".bin" || std::regex_match(uri, own)) names.push_back(uri);
+  }
+  return names;
+}
+
+void writeGltf(const aiScene& scene, const std::string& path) {
+  AtomicFile gltf(path);
+  const fs::path target(gltf.target());
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string stem = target.stem().string();
+
+  // Assimp writes the .gltf and its .bin by their names: into a folder of its own.
+  const TemporaryFolder work(path);
+  const fs::path exported = fs::path(work.path()) / kExportName;
+  const fs::path exportedBin = fs::path(work.path()) / kExportBuffer;
+  exportScene(scene, SceneFormat::Gltf, exported.string(), gltf);
+  std::ifstream in(exported, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+  if (!document.is_object()) gltf.failShort("the glTF writer's output is not JSON");
+
+  std::string binName;
+  std::optional<std::uintmax_t> binSize;
+  if (document.contains("buffers")) {
+    const nlohmann::json& buffers = document["buffers"];
+    if (!buffers.is_array() || buffers.size() != 1 || !buffers[0].is_object() ||
+        buffers[0].value("uri", "") != kExportBuffer || !buffers[0].contains("byteLength") ||
+        !buffers[0]["byteLength"].is_number_unsigned())
+      gltf.fail("the glTF writer's buffers are not the one expected (" + buffers.dump() + ")");
+    binSize = buffers[0]["byteLength"].get<std::uintmax_t>();
+    // The .gltf claims the .bin's length.
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(exportedBin, ec);
+    if (ec) gltf.failShort("the glTF writer wrote no .bin");
+    if (size != *binSize)
+      gltf.failShort(std::to_string(size) + " of " + std::to_string(*binSize) +
+                     " bytes of the .bin were written");
+    binName = uniqueBinName(folder, uriSafeStem(stem), exportedBin.string(), gltf);
+    // Assimp's pretty writer puts the key, a colon and a space before the value; a quote in a
+    // name or any other string is escaped, so this text is the uri and nothing else.
+    const std::string from = std::string("\"uri\": \"") + kExportBuffer + "\"";
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+      gltf.fail("the glTF writer's buffer uri was not found");
+    text.replace(at, from.size(), "\"uri\": \"" + binName + "\"");
+  }
+
+  const std::vector<std::string> oldBuffers = ownBuffersOf(gltf.target(), stem);
+  bool binCreated = false; // a .bin of that name was not there: nothing else names it
+  if (binSize) {
+    AtomicFile bin((folder / binName).string());
+    std::error_code ec;
+    binCreated = !fs::exists(bin.target(), ec);
+    fs::rename(exportedBin, bin.temporaryPath(), ec);
+    if (ec) bin.fail(ec.message());
+    bin.commit(*binSize);
+  }
+  try {
+    gltf.write(text);
+    gltf.commit();
+  } catch (...) {
+    // Nothing left behind: the old .gltf names its own .bin, never this new one.
+    std::error_code ec;
+    if (binCreated) fs::remove(folder / binName, ec);
+    throw;
+  }
+  // The new pair is in place: the old .bin is named by nothing this export wrote.
+  for (const std::string& old : oldBuffers) {
+    if (old == binName) continue;
+    std::error_code ec;
+    fs::remove(folder / old, ec);
+  }
 }
 
 } // namespace
@@ -342,42 +523,17 @@ void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat f
   requireTuftsCoverTriangles(mesh);
   std::unique_ptr<aiScene> scene = buildScene(mesh, format, options);
 
-  const fs::path target(path);
-  if (target.filename().empty()) throw IoError("cannot write " + path + ": not a file name");
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) {
-    throw IoError("cannot write " + path + ": folder " + folder.string() + " does not exist");
+  switch (format) {
+  case SceneFormat::Gltf:
+    writeGltf(*scene, path);
+    break;
+  case SceneFormat::Glb:
+    writeGlb(*scene, path);
+    break;
+  case SceneFormat::Fbx:
+    writeFbx(*scene, path);
+    break;
   }
-  // A hidden folder beside the target (one file system, so the renames are atomic), named
-  // like writeFileAtomically's temporary files.
-  std::string pattern = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  if (!::mkdtemp(pattern.data())) {
-    throw IoError("cannot write " + path + ": " + std::string(std::strerror(errno)));
-  }
-  TemporaryFolder temporary{pattern};
-  const fs::path inner = temporary.path / target.filename();
-
-  Assimp::Exporter exporter;
-  if (exporter.Export(scene.get(), assimpFormatId(format), inner.string()) != aiReturn_SUCCESS) {
-    throw IoError("cannot write " + path + ": " + exporter.GetErrorString());
-  }
-  if (!fs::is_regular_file(inner, ec) || fs::file_size(inner, ec) == 0) {
-    throw IoError("cannot write " + path + ": nothing was written");
-  }
-  if (format == SceneFormat::Fbx) repairFbxFile(inner, path);
-  // Companion files (a .gltf's .bin) first, so that the main file never names a missing one.
-  std::vector<fs::path> companions;
-  for (const fs::directory_entry& entry : fs::directory_iterator(temporary.path)) {
-    if (entry.path() != inner) companions.push_back(entry.path());
-  }
-  for (const fs::path& file : companions) {
-    fs::rename(file, folder / file.filename(), ec);
-    if (ec)
-      throw IoError("cannot write " + (folder / file.filename()).string() + ": " + ec.message());
-  }
-  fs::rename(inner, target, ec);
-  if (ec) throw IoError("cannot write " + path + ": " + ec.message());
 }
 
 } // namespace tuft::vtk

@@ -1,10 +1,14 @@
 #include "tuft/vtk/writers.h"
 
+#include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/vtk/polydata.h"
 #include "tuft/vtk/scene_export.h"
 
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
@@ -12,17 +16,15 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <glm/geometric.hpp>
+#include <optional>
+#include <sstream>
 #include <string>
 
 namespace tuft::vtk {
@@ -69,17 +71,105 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
-std::string systemError(int code) {
-  return std::strerror(code);
+// A binary STL claims its size in its header: 80 bytes of text, the triangle count, 50 bytes
+// per triangle.
+std::uintmax_t binaryStlSize(vtkPolyData* polyData) {
+  return 84u + 50u * static_cast<std::uintmax_t>(polyData->GetNumberOfPolys());
 }
 
-// Flushes the file's data to the disk, so that the rename never exposes an empty file
-// after a crash.
-void syncFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
+// The size a binary PLY file of triangles claims in its header: the header itself, then per
+// element the count times its properties' sizes, a face being its list's count and 3 indices.
+// nullopt when the header cannot be read (the commit then checks only that there is a file).
+std::optional<std::uintmax_t> binaryPlySize(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string header;
+  std::string line;
+  while (header.size() < 65536 && std::getline(in, line)) {
+    header += line + "\n";
+    if (line == "end_header") break;
+  }
+  if (line != "end_header") return std::nullopt;
+  const auto typeSize = [](const std::string& type) -> std::uintmax_t {
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+        type == "float32")
+      return 4;
+    if (type == "double" || type == "float64") return 8;
+    return 0;
+  };
+  std::uintmax_t size = header.size();
+  std::uintmax_t count = 0, element = 0;
+  std::istringstream lines(header);
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string keyword, a, b;
+    words >> keyword >> a >> b;
+    if (keyword == "element") {
+      size += count * element;
+      count = std::strtoull(b.c_str(), nullptr, 10);
+      element = 0;
+    } else if (keyword == "property" && a == "list") {
+      std::string index;
+      words >> index; // "property list uchar int vertex_indices": triangles, 3 indices each
+      element += typeSize(b) + 3 * typeSize(index);
+    } else if (keyword == "property") {
+      element += typeSize(a);
+    }
+  }
+  return size + count * element;
+}
+
+// VTK's OBJ writer does not check its stream: a file cut short by a full disk is told by its
+// end, which must be the last triangle's face line ("f a/a/a b/b/b c/c/c" with 1-based
+// indices, for a mesh with normals and texture coordinates).
+void checkObjEnd(const std::string& file, vtkPolyData* polyData, const AtomicFile& out) {
+  const vtkIdType polys = polyData->GetNumberOfPolys();
+  if (polys == 0) return;
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  polyData->GetPolys()->GetCellAtId(polys - 1, npts, pts);
+  std::string last = "f";
+  for (vtkIdType i = 0; i < npts; ++i) {
+    const std::string index = std::to_string(pts[i] + 1);
+    last += " " + index + "/" + index + "/" + index;
+  }
+  last += "\n";
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  std::string end(last.size(), '\0');
+  if (size >= static_cast<std::streamoff>(last.size())) {
+    in.seekg(size - static_cast<std::streamoff>(last.size()));
+    in.read(end.data(), static_cast<std::streamsize>(end.size()));
+  }
+  if (!in || end != last) out.failShort("the OBJ writer stopped before the last face");
+}
+
+// Runs a VTK writer on its file. On a full disk VTK's XML writer may stop with no error of its
+// own, only its executive's "returned failure for request", and still return success: the
+// executive is watched too (and kept from printing). A failure on a full file system is
+// reported as the system would, like every other full disk; the writer's own message is kept
+// otherwise.
+// (vtkWriter and vtkXMLWriter share no base with Write().)
+template <typename Writer>
+void runWriter(Writer* writer, const AtomicFile& file, const std::string& what) {
+  bool writerFailed = false;
+  try {
+    runCatchingVtkErrors(writer->GetExecutive(), what, [&] {
+      try {
+        runCatchingVtkErrors(writer, what, [&] { return writer->Write() == 1; });
+      } catch (const IoError&) {
+        writerFailed = true;
+        throw;
+      }
+      return true;
+    });
+  } catch (const IoError&) {
+    if (writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError)
+      file.fail(std::strerror(ENOSPC));
+    if (writerFailed && !file.onFullFileSystem()) throw;
+    file.failShort("the VTK writer's pipeline reported a failure");
+  }
 }
 
 } // namespace
@@ -101,50 +191,6 @@ void runCatchingVtkErrors(vtkObject* object, const std::string& what,
   object->RemoveObserver(warningTag);
   if (!collector->error.empty()) throw IoError(what + ": " + collector->error);
   if (!ok) throw IoError(what + ": VTK reported a failure");
-}
-
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(const std::string&)>& write) {
-  const std::filesystem::path target(path);
-  if (target.filename().empty()) throw IoError("cannot write " + path + ": not a file name");
-  const std::filesystem::path folder =
-      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    throw IoError("cannot write " + path + ": folder " + folder.string() + " does not exist");
-  }
-
-  // A hidden name beside the target, so the rename stays within one file system, ending in
-  // the target's extension, because some writers (PLY) append theirs to any other name.
-  const std::string extension = target.extension().string();
-  std::string pattern =
-      (folder / ("." + target.filename().string() + ".tmp-XXXXXX" + extension)).string();
-  const int fd = ::mkstemps(pattern.data(), static_cast<int>(extension.size()));
-  if (fd < 0) throw IoError("cannot write " + path + ": " + systemError(errno));
-  // mkstemps creates the file 0600; give it the mode any new file would have.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
-  ::close(fd);
-  const std::string temporary = pattern;
-
-  try {
-    write(temporary);
-    struct stat info {};
-    if (::stat(temporary.c_str(), &info) != 0 || info.st_size == 0) {
-      throw IoError("cannot write " + path + ": nothing was written");
-    }
-    syncFile(temporary);
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-      throw IoError("cannot write " + path + ": " + systemError(errno));
-    }
-  } catch (const Error&) {
-    std::remove(temporary.c_str());
-    throw;
-  } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
-    throw IoError("cannot write " + path + ": " + e.what());
-  }
 }
 
 std::vector<std::string> hairFormats() {
@@ -234,41 +280,46 @@ void writeHair(const HairMesh& hair, const std::string& path, const HairFileOpti
   vtkSmartPointer<vtkPolyData> polyData = hairToPolyData(mesh, projectName);
   const std::string what = "cannot write " + path;
 
-  writeFileAtomically(path, [&](const std::string& temporary) {
-    if (ext == ".vtp") {
-      polyData->GetPointData()->AddArray(tuftColors(mesh));
-      auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-      writer->SetInputData(polyData);
-      writer->SetFileName(temporary.c_str());
-      writer->SetDataModeToAppended();
-      writer->EncodeAppendedDataOff(); // raw binary, not base64
-      writer->SetCompressorTypeToZLib();
-      runCatchingVtkErrors(writer, what, [&] { return writer->Write() == 1; });
-    } else if (ext == ".ply") {
-      polyData->GetPointData()->AddArray(tuftColors(mesh));
-      auto writer = vtkSmartPointer<vtkPLYWriter>::New();
-      writer->SetInputData(polyData);
-      writer->SetFileName(temporary.c_str());
-      writer->SetFileTypeToBinary();
-      writer->SetArrayName(arrays::kColors);
-      writer->SetColorModeToDefault();
-      runCatchingVtkErrors(writer, what, [&] { return writer->Write() == 1; });
-    } else if (ext == ".obj") {
-      auto writer = vtkSmartPointer<vtkOBJWriter>::New();
-      writer->SetInputData(polyData);
-      writer->SetFileName(temporary.c_str());
-      runCatchingVtkErrors(writer, what, [&] { return writer->Write() == 1; });
-    } else {
-      auto writer = vtkSmartPointer<vtkSTLWriter>::New();
-      writer->SetInputData(polyData);
-      writer->SetFileName(temporary.c_str());
-      writer->SetFileTypeToBinary();
-      // A binary STL header must not start with "solid" (readers would take it for ASCII).
-      const std::string header = "tuft hairstyle " + projectName;
-      writer->SetHeader(header.substr(0, 80).c_str());
-      runCatchingVtkErrors(writer, what, [&] { return writer->Write() == 1; });
-    }
-  });
+  AtomicFile file(path);
+  const std::string& temporary = file.temporaryPath();
+  if (ext == ".vtp") {
+    polyData->GetPointData()->AddArray(tuftColors(mesh));
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetInputData(polyData);
+    writer->SetFileName(temporary.c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff(); // raw binary, not base64
+    writer->SetCompressorTypeToZLib();
+    runWriter(writer.Get(), file, what);
+    file.commit();
+  } else if (ext == ".ply") {
+    polyData->GetPointData()->AddArray(tuftColors(mesh));
+    auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+    writer->SetInputData(polyData);
+    writer->SetFileName(temporary.c_str());
+    writer->SetFileTypeToBinary();
+    writer->SetArrayName(arrays::kColors);
+    writer->SetColorModeToDefault();
+    runWriter(writer.Get(), file, what);
+    file.commit(binaryPlySize(temporary));
+  } else if (ext == ".obj") {
+    auto writer = vtkSmartPointer<vtkOBJWriter>::New();
+    writer->SetInputData(polyData);
+    writer->SetFileName(temporary.c_str());
+    runWriter(writer.Get(), file, what);
+    checkObjEnd(temporary, polyData, file);
+    file.commit();
+  } else {
+    auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+    writer->SetInputData(polyData);
+    writer->SetFileName(temporary.c_str());
+    writer->SetFileTypeToBinary();
+    // A binary STL header must not start with "solid" (readers would take it for ASCII).
+    const std::string header = "tuft hairstyle " + projectName;
+    writer->SetHeader(header.substr(0, 80).c_str());
+    runWriter(writer.Get(), file, what);
+    file.commit(binaryStlSize(polyData));
+  }
 }
 
 } // namespace tuft::vtk

@@ -35,7 +35,7 @@ namespace tuft::vtk {
 
 //! The formats written through Assimp.
 enum class SceneFormat {
-  Gltf, //!< .gltf (JSON) with the buffer in <stem>.bin beside it
+  Gltf, //!< .gltf (JSON) with its buffer in "<stem>.<hash>.bin" beside it (writeHairScene)
   Glb,  //!< .glb (binary glTF, one file)
   Fbx   //!< .fbx (binary FBX)
 };
@@ -50,8 +50,16 @@ std::optional<SceneFormat> sceneFormatFor(const std::string& path);
 std::size_t sceneVertexCount(const tuft::HairMesh& mesh);
 
 //! Writes `mesh` (every triangle must lie in a tuft range and use only that tuft's vertices)
-//! and options.head as a scene in `format`. Atomic: everything is written into a temporary
-//! folder beside `path` first, then moved into place, a .gltf's .bin before the .gltf itself.
+//! and options.head as a scene in `format`, through the atomic writer (tuft/atomic_file.h):
+//! Assimp writes a .gltf with its .bin, or a .glb, into temporary files beside the target,
+//! which are then renamed into place; an FBX into memory (Assimp 5.2's FBX writer aborts on a
+//! write that fails), whose bytes the atomic writer writes.
+//! A .gltf's buffer goes into "<stem>.<hash>.bin" beside it: the stem with every character
+//! outside A-Z, a-z, 0-9, "-._~" replaced by "_", and 16 hex digits of a hash of the .bin's
+//! bytes (a file of that name with other bytes: "-2", "-3" ... after them). The .bin is renamed
+//! into place first, the .gltf second, then the .bin the old .gltf named (under this naming, or
+//! the "<stem>.bin" of earlier versions) is removed, so that the .gltf on disk always names a
+//! complete .bin that holds its buffer, whenever the program is stopped.
 //! Throws InvalidInput for a mesh that cannot be split into tufts (validateHairMesh, a
 //! triangle outside every range), IoError when Assimp or the file system fails; the
 //! targets are then left as they were.

@@ -10,9 +10,11 @@
 //! - .stl: binary STL (facet normals only, every vertex repeated per facet);
 //! - .gltf (with its .bin beside it), .glb, .fbx: through Assimp, one node per tuft (see
 //!   scene_export.h and docs/interop.md).
-//! Every write is atomic: the data goes to a temporary file in the target's folder that is
-//! renamed over the target, so a failure never leaves a partial file behind.
+//! Every write goes through the atomic writer (tuft/atomic_file.h): the data goes to a
+//! temporary file in the target's folder that is renamed over the target, so a failure never
+//! leaves a partial file behind, and the file keeps its mode and stays behind its symbolic link.
 
+#include "tuft/atomic_file.h"
 #include "tuft/head.h"
 #include "tuft/mesh.h"
 
@@ -62,13 +64,9 @@ tuft::HairMesh headAsHairMesh(const tuft::HeadMesh& head);
 //! `hair` followed by `part` (vertex indices of `part` shifted), ranges and all.
 tuft::HairMesh appendMesh(const tuft::HairMesh& hair, const tuft::HairMesh& part);
 
-//! Runs `write(temporaryPath)` to produce the file, then renames the temporary file over
-//! `path`. The temporary file lies in the folder of `path` (so the rename is atomic) and gets
-//! the permissions a new file would get. When `write` throws, or leaves no file, the temporary
-//! file is removed and an IoError naming `path` is thrown (a tuft::Error from `write` is
-//! passed on as it is).
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(const std::string& temporaryPath)>& write);
+//! The atomic writer of tuft/atomic_file.h, under the name the bridge's writers (writePng)
+//! have always called it by.
+using tuft::writeFileAtomically;
 
 //! Runs `run` (a VTK reader's or writer's Update/Write) with `object`'s error and warning
 //! events caught instead of printed. Throws IoError "<what>: <VTK's message>" when `object`

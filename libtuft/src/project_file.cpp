@@ -1,0 +1,83 @@
+#include "tuft/atomic_file.h"
+#include "tuft/error.h"
+#include "tuft/project.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+// Project files on disk: reading one whole (with the checks a file from anywhere needs) and
+// saving through the atomic writer (tuft/atomic_file.h, docs/project-format.md "Saving").
+
+namespace tuft {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A project file of the largest allowed size (kMaxTufts tufts of many points) stays far below
+// this; anything larger is not a project file.
+constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
+
+std::string errorText(int error) {
+  return std::strerror(error);
+}
+
+} // namespace
+
+Project loadProject(const std::string& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) throw InvalidInput(path + ": no such file");
+  if (error) throw InvalidInput(path + ": cannot read: " + error.message());
+  if (fs::is_directory(status)) throw InvalidInput(path + ": is a directory");
+  // A FIFO or a device would block or never end.
+  if (!fs::is_regular_file(status)) throw InvalidInput(path + ": not a regular file");
+
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InvalidInput(path + ": cannot read: " + errorText(errno));
+  std::string text;
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes) {
+    ::close(fd);
+    throw InvalidInput(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                       " MiB, too large for a project file");
+  }
+  text.reserve(static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)));
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int readError = errno;
+      ::close(fd);
+      throw InvalidInput(path + ": cannot read: " + errorText(readError));
+    }
+    if (got == 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+    if (text.size() > kMaxFileBytes) {
+      ::close(fd);
+      throw InvalidInput(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                         " MiB, too large for a project file");
+    }
+  }
+  ::close(fd);
+  fs::path baseDir = fs::path(path).parent_path();
+  if (baseDir.empty()) baseDir = ".";
+  return parseProject(text, path, baseDir.string());
+}
+
+void saveProject(const Project& project, const std::string& path) {
+  if (path.empty()) throw IoError("cannot save a project to an empty path");
+  // Never write a file that would not load again.
+  validateProject(project, path);
+  writeFileAtomically(path, serializeProject(project), path + ": cannot save");
+}
+
+} // namespace tuft

@@ -1,0 +1,516 @@
+#include "json_io.h"
+#include "project_validation.h"
+#include "tuft/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <optional>
+
+// The project file's JSON (docs/project-format.md): types and structure are read here, every
+// value is judged by the shared rules (project_validation.h) as soon as its part is read.
+
+namespace tuft {
+
+namespace {
+
+using json_io::Json;
+using namespace project_rules;
+
+std::string colorText(const Color& color) {
+  static const char* const digits = "0123456789abcdef";
+  std::string text = "#";
+  for (const std::uint8_t channel : {color.r, color.g, color.b}) {
+    text += digits[channel >> 4];
+    text += digits[channel & 0xF];
+  }
+  return text;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+std::optional<Color> parseColor(const std::string& text) {
+  if (text.size() != 7 || text[0] != '#') return std::nullopt;
+  std::array<std::uint8_t, 3> channels{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int high = hexDigit(text[1 + 2 * i]);
+    const int low = hexDigit(text[2 + 2 * i]);
+    if (high < 0 || low < 0) return std::nullopt;
+    channels[i] = static_cast<std::uint8_t>(high * 16 + low);
+  }
+  return Color{channels[0], channels[1], channels[2]};
+}
+
+// ASCII only: <cctype> follows the C locale, which a GUI may set from the environment.
+char asciiLower(char c) {
+  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+// Edit distance (case-insensitive), to suggest the key a typo meant.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const bool same = asciiLower(a[i - 1]) == asciiLower(b[j - 1]);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON to structs: types and structure here, values through Rules.
+
+class Reader {
+public:
+  explicit Reader(Rules& rules) : rules_(rules) {}
+
+  Project project(const Json& root) {
+    object(root, "");
+    Project project;
+    const Json* format = find(root, "format");
+    if (!format) rules_.fail("format", "required key is missing (is this a tuft project?)");
+    if (!format->is_string() || format->get_ref<const std::string&>() != kFormatName)
+      rules_.fail("format", "expected " + quoted(kFormatName) + ", got " + describe(*format));
+    const Json* version = find(root, "version");
+    if (!version) rules_.fail("version", "required key is missing");
+    project.version = static_cast<int>(
+        integer(*version, "version", kIntRange,
+                [](const std::string& value, IntRange) { return versionReason(value); }));
+    rules_.version(project.version);
+    keys(root, "", {"format", "version", "name", "head", "settings", "tufts", "fills"});
+
+    if (const Json* name = find(root, "name")) project.name = string(*name, "name");
+    rules_.projectName(project.name);
+    if (const Json* head = find(root, "head")) project.head = readHead(*head);
+    rules_.head(project.head);
+    if (const Json* settings = find(root, "settings")) project.settings = readSettings(*settings);
+    rules_.settings(project.settings);
+
+    if (const Json* tufts = find(root, "tufts")) {
+      array(*tufts, "tufts");
+      rules_.tuftCount(tufts->size());
+      project.tufts.reserve(tufts->size());
+      for (std::size_t i = 0; i < tufts->size(); ++i) {
+        project.tufts.push_back(readTuft((*tufts)[i], element("tufts", i)));
+        rules_.tuft(project.tufts.back(), i);
+      }
+    }
+    if (const Json* fills = find(root, "fills")) {
+      array(*fills, "fills");
+      project.fills.reserve(fills->size());
+      for (std::size_t i = 0; i < fills->size(); ++i) {
+        project.fills.push_back(readFill((*fills)[i], element("fills", i)));
+        rules_.fill(project.fills.back(), i);
+      }
+    }
+    return project;
+  }
+
+private:
+  static std::string describe(const Json& value) { return json_io::describe(value); }
+
+  static std::string describeSized(const Json& value) {
+    if (value.is_array()) return "an array of length " + std::to_string(value.size());
+    return describe(value);
+  }
+
+  static const Json* find(const Json& object, const char* key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  const Json& required(const Json& object, const std::string& path, const char* key) const {
+    const Json* value = find(object, key);
+    if (!value) rules_.fail(member(path, key), "required key is missing");
+    return *value;
+  }
+
+  void object(const Json& value, const std::string& path) const {
+    if (!value.is_object()) rules_.fail(path, "expected an object, got " + describe(value));
+  }
+
+  void array(const Json& value, const std::string& path) const {
+    if (!value.is_array()) rules_.fail(path, "expected an array, got " + describe(value));
+  }
+
+  // Unknown keys are errors, not ignored: a misspelt optional key would otherwise silently
+  // fall back to its default.
+  void keys(const Json& object, const std::string& path,
+            std::initializer_list<const char*> known) const {
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      const std::string& key = it.key();
+      if (std::any_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
+        continue;
+      const char* closest = nullptr;
+      std::size_t best = 3; // suggest only near misses
+      for (const char* k : known) {
+        const std::size_t distance = editDistance(key, k);
+        if (distance < best) best = distance, closest = k;
+      }
+      std::string reason = "unknown key";
+      if (closest) {
+        reason += " (did you mean " + quoted(closest) + "?)";
+      } else {
+        reason += " (expected one of:";
+        bool first = true;
+        for (const char* k : known) reason += (first ? " " : ", ") + std::string(k), first = false;
+        reason += ")";
+      }
+      // The key may be long or odd; the path shows it as written, cut to a readable length.
+      rules_.fail(member(path, key.size() > 40 ? key.substr(0, 40) + "..." : key), reason);
+    }
+  }
+
+  std::int64_t integer(const Json& value, const std::string& path, IntRange range,
+                       const RangeReason& reason = outsideReason) const {
+    const auto expected = [&] { rules_.fail(path, "expected an integer, got " + describe(value)); };
+    if (value.is_number_unsigned()) {
+      const std::uint64_t u = value.get<std::uint64_t>();
+      if (u > static_cast<std::uint64_t>(range.hi))
+        rules_.fail(path, reason(std::to_string(u), range));
+      return static_cast<std::int64_t>(u);
+    }
+    if (value.is_number_integer()) {
+      const std::int64_t i = value.get<std::int64_t>();
+      if (i < range.lo || i > range.hi) rules_.fail(path, reason(std::to_string(i), range));
+      return i;
+    }
+    if (!value.is_number_float()) expected();
+    // 50.0 is the integer 50: JSON does not tell integers from reals.
+    const double d = value.get<double>();
+    if (!std::isfinite(d) || std::floor(d) != d) expected();
+    if (d < static_cast<double>(range.lo) || d > static_cast<double>(range.hi))
+      rules_.fail(path, reason(json_io::formatNumber(d), range));
+    return static_cast<std::int64_t>(d);
+  }
+
+  double number(const Json& value, const std::string& path) const {
+    if (!value.is_number()) rules_.fail(path, "expected a finite number");
+    const double d = value.get<double>();
+    rules_.finite(d, path);
+    return d;
+  }
+
+  Vec3 vec3(const Json& value, const std::string& path) const {
+    if (!value.is_array() || value.size() != 3)
+      rules_.fail(path, "expected [x, y, z], got " + describeSized(value));
+    return Vec3(number(value[0], element(path, 0)), number(value[1], element(path, 1)),
+                number(value[2], element(path, 2)));
+  }
+
+  std::string string(const Json& value, const std::string& path) const {
+    if (!value.is_string()) rules_.fail(path, "expected a string, got " + describe(value));
+    return value.get<std::string>();
+  }
+
+  bool boolean(const Json& value, const std::string& path) const {
+    if (!value.is_boolean()) rules_.fail(path, "expected true or false, got " + describe(value));
+    return value.get<bool>();
+  }
+
+  HeadReference readHead(const Json& value) const {
+    const std::string path = "head";
+    object(value, path);
+    keys(value, path, {"builtin", "path", "up", "front", "transform", "center"});
+    HeadReference head;
+    const Json* builtin = find(value, "builtin");
+    const Json* file = find(value, "path");
+    if (builtin && file) rules_.fail(path, "give either builtin or path, not both");
+    if (!builtin && !file) rules_.fail(path, "give either builtin or path");
+    if (builtin) {
+      head.builtin = string(*builtin, "head.builtin");
+    } else {
+      head.builtin.clear();
+      head.path = string(*file, "head.path");
+    }
+    if (const Json* up = find(value, "up")) head.up = string(*up, "head.up");
+    if (const Json* front = find(value, "front")) head.front = string(*front, "head.front");
+    if (const Json* transform = find(value, "transform")) {
+      if (!transform->is_array() || transform->size() != 16)
+        rules_.fail("head.transform", "expected 16 numbers (a row-major 4x4 matrix), got " +
+                                          describeSized(*transform));
+      for (std::size_t i = 0; i < 16; ++i)
+        head.transform[i] = number((*transform)[i], element("head.transform", i));
+    }
+    if (const Json* center = find(value, "center")) head.center = vec3(*center, "head.center");
+    return head;
+  }
+
+  ProjectSettings readSettings(const Json& value) const {
+    const std::string path = "settings";
+    object(value, path);
+    keys(value, path, {"f", "diameterScale", "k", "sides", "sampling"});
+    ProjectSettings settings;
+    if (const Json* f = find(value, "f")) settings.f = number(*f, "settings.f");
+    if (const Json* scale = find(value, "diameterScale"))
+      settings.diameterScale = number(*scale, "settings.diameterScale");
+    if (const Json* k = find(value, "k")) settings.k = number(*k, "settings.k");
+    if (const Json* sides = find(value, "sides"))
+      settings.sweep.sides = static_cast<int>(integer(*sides, "settings.sides", kSidesRange));
+    if (const Json* sampling = find(value, "sampling")) {
+      const std::string at = "settings.sampling";
+      object(*sampling, at);
+      keys(*sampling, at,
+           {"maxAngleDegrees", "radiusTolerance", "minSamplesPerSegment", "maxDepth"});
+      SweepOptions& sweep = settings.sweep;
+      if (const Json* angle = find(*sampling, "maxAngleDegrees"))
+        sweep.maxAngleDegrees = number(*angle, member(at, "maxAngleDegrees"));
+      if (const Json* tolerance = find(*sampling, "radiusTolerance"))
+        sweep.radiusTolerance = number(*tolerance, member(at, "radiusTolerance"));
+      if (const Json* samples = find(*sampling, "minSamplesPerSegment"))
+        sweep.minSamplesPerSegment = static_cast<int>(
+            integer(*samples, member(at, "minSamplesPerSegment"), kMinSamplesRange));
+      if (const Json* depth = find(*sampling, "maxDepth"))
+        sweep.maxDepth = static_cast<int>(integer(*depth, member(at, "maxDepth"), kMaxDepthRange));
+    }
+    return settings;
+  }
+
+  Tuft readTuft(const Json& value, const std::string& path) const {
+    object(value, path);
+    keys(value, path,
+         {"id", "name", "points", "d", "p", "profile", "color", "fill", "profileCurve", "shape",
+          "flatness", "twist", "curl"});
+    Tuft tuft;
+    tuft.id = static_cast<std::int32_t>(
+        integer(required(value, path, "id"), member(path, "id"), kIdRange));
+    if (const Json* name = find(value, "name")) tuft.name = string(*name, member(path, "name"));
+    const std::string pointsPath = member(path, "points");
+    const Json& points = required(value, path, "points");
+    if (!points.is_array())
+      rules_.fail(pointsPath, "expected an array of points, got " + describe(points));
+    // The count first: a huge array is refused before its points are read.
+    rules_.pointCount(points.size(), pointsPath);
+    tuft.points.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      tuft.points.push_back(vec3(points[i], element(pointsPath, i)));
+    if (const Json* d = find(value, "d"))
+      tuft.d = static_cast<int>(integer(*d, member(path, "d"), kParameterRange));
+    if (const Json* p = find(value, "p"))
+      tuft.p = static_cast<int>(integer(*p, member(path, "p"), kParameterRange));
+    if (const Json* profile = find(value, "profile")) {
+      if (profile->is_string() && *profile == "smooth") {
+        tuft.profile = ProfileShape::Smooth;
+      } else if (profile->is_string() && *profile == "linear") {
+        tuft.profile = ProfileShape::Linear;
+      } else if (profile->is_string() && *profile == "curve") {
+        tuft.profile = ProfileShape::Curve;
+      } else {
+        rules_.fail(member(path, "profile"),
+                    "expected \"smooth\", \"linear\" or \"curve\", got " + describe(*profile));
+      }
+    }
+    if (const Json* color = find(value, "color")) {
+      const std::optional<Color> parsed =
+          color->is_string() ? parseColor(color->get<std::string>()) : std::nullopt;
+      if (!parsed)
+        rules_.fail(member(path, "color"), "expected \"#rrggbb\", got " + describe(*color));
+      tuft.color = *parsed;
+    }
+    if (const Json* fill = find(value, "fill"))
+      tuft.fill = static_cast<std::int32_t>(integer(*fill, member(path, "fill"), kIdRange));
+    readStyle(value, path, tuft);
+    return tuft;
+  }
+
+  // The keys of docs/styles.md; each is optional and defaults to the paper's round tube.
+  void readStyle(const Json& value, const std::string& path, Tuft& tuft) const {
+    if (const Json* curve = find(value, "profileCurve")) {
+      const std::string at = member(path, "profileCurve");
+      array(*curve, at);
+      if (curve->empty()) rules_.fail(at, "a profile curve needs at least 1 value");
+      // The count first: a huge array is refused before its values are read.
+      if (curve->size() > kMaxProfileCurveValues)
+        rules_.fail(at, std::to_string(curve->size()) + " values, at most " +
+                            std::to_string(kMaxProfileCurveValues) + " are allowed");
+      for (std::size_t i = 0; i < curve->size(); ++i)
+        tuft.profileCurve.push_back(number((*curve)[i], element(at, i)));
+    }
+    if (const Json* shape = find(value, "shape")) {
+      const std::optional<CrossSectionShape> known =
+          shape->is_string() ? crossSectionFromName(shape->get<std::string>()) : std::nullopt;
+      if (!known)
+        rules_.fail(member(path, "shape"), "expected \"round\", \"ellipse\", \"triangle\", "
+                                           "\"diamond\" or \"crescent\", got " +
+                                               describe(*shape));
+      tuft.style.shape = *known;
+    }
+    if (const Json* flatness = find(value, "flatness"))
+      tuft.style.flatness = number(*flatness, member(path, "flatness"));
+    if (const Json* twist = find(value, "twist"))
+      tuft.style.twist = number(*twist, member(path, "twist"));
+    if (const Json* curl = find(value, "curl")) {
+      const std::string at = member(path, "curl");
+      object(*curl, at);
+      keys(*curl, at, {"kind", "amplitude", "turns", "start"});
+      const Json& kind = required(*curl, at, "kind");
+      const std::optional<CurlKind> known =
+          kind.is_string() ? curlFromName(kind.get<std::string>()) : std::nullopt;
+      if (!known)
+        rules_.fail(member(at, "kind"),
+                    "expected \"none\", \"wave\" or \"spiral\", got " + describe(kind));
+      tuft.style.curl.kind = *known;
+      if (const Json* amplitude = find(*curl, "amplitude"))
+        tuft.style.curl.amplitude = number(*amplitude, member(at, "amplitude"));
+      if (const Json* turns = find(*curl, "turns"))
+        tuft.style.curl.turns = number(*turns, member(at, "turns"));
+      if (const Json* start = find(*curl, "start"))
+        tuft.style.curl.start = number(*start, member(at, "start"));
+    }
+  }
+
+  Fill readFill(const Json& value, const std::string& path) const {
+    object(value, path);
+    keys(value, path,
+         {"id", "name", "start", "end", "mW", "mU", "mD", "random", "seed", "resample",
+          "followScalp"});
+    Fill fill;
+    const auto id = [&](const char* key) {
+      return static_cast<std::int32_t>(
+          integer(required(value, path, key), member(path, key), kIdRange));
+    };
+    const auto density = [&](const char* key, int& out) {
+      if (const Json* v = find(value, key))
+        out = static_cast<int>(integer(*v, member(path, key), kParameterRange));
+    };
+    fill.id = id("id");
+    if (const Json* name = find(value, "name")) fill.name = string(*name, member(path, "name"));
+    fill.start = id("start");
+    fill.end = id("end");
+    density("mW", fill.mW);
+    density("mU", fill.mU);
+    density("mD", fill.mD);
+    if (const Json* random = find(value, "random"))
+      fill.random = boolean(*random, member(path, "random"));
+    if (const Json* seed = find(value, "seed"))
+      fill.seed = static_cast<std::uint32_t>(integer(*seed, member(path, "seed"), kSeedRange));
+    if (const Json* resample = find(value, "resample"))
+      fill.resample = boolean(*resample, member(path, "resample"));
+    if (const Json* follow = find(value, "followScalp"))
+      fill.followScalp = boolean(*follow, member(path, "followScalp"));
+    return fill;
+  }
+
+  Rules& rules_;
+};
+
+} // namespace
+
+Project parseProject(const std::string& json, const std::string& source,
+                     const std::string& baseDir) {
+  const Json document = json_io::parseText(json, source);
+  Rules rules(source, baseDir);
+  return Reader(rules).project(document);
+}
+
+namespace {
+
+// Whether a style number differs from its default 0 (-0.0 too, so that it reads back bit for
+// bit).
+bool written(double value) {
+  return value != 0.0 || std::signbit(value);
+}
+
+// The style keys (docs/styles.md), each only when it differs from its default: a file of
+// round, straight tufts reads exactly as it did before styles existed.
+void writeStyle(const Tuft& t, Json& tuft) {
+  if (!t.profileCurve.empty()) tuft["profileCurve"] = t.profileCurve;
+  const TuftStyle& style = t.style;
+  if (style.shape != CrossSectionShape::Round) tuft["shape"] = crossSectionName(style.shape);
+  if (written(style.flatness)) tuft["flatness"] = style.flatness;
+  if (written(style.twist)) tuft["twist"] = style.twist;
+  const Curl& c = style.curl;
+  if (c.kind != CurlKind::None || written(c.amplitude) || written(c.turns) || written(c.start)) {
+    Json curl = Json::object();
+    curl["kind"] = curlName(c.kind);
+    curl["amplitude"] = c.amplitude;
+    curl["turns"] = c.turns;
+    curl["start"] = c.start;
+    tuft["curl"] = std::move(curl);
+  }
+}
+
+} // namespace
+
+std::string serializeProject(const Project& project) {
+  Json root = Json::object();
+  root["format"] = kFormatName;
+  root["version"] = project.version;
+  root["name"] = project.name;
+
+  const HeadReference& h = project.head;
+  Json head = Json::object();
+  if (!h.builtin.empty() || h.path.empty()) head["builtin"] = h.builtin;
+  if (!h.path.empty()) head["path"] = h.path;
+  head["up"] = h.up;
+  head["front"] = h.front;
+  head["transform"] = h.transform;
+  if (h.center) head["center"] = {h.center->x, h.center->y, h.center->z};
+  root["head"] = std::move(head);
+
+  const ProjectSettings& s = project.settings;
+  Json settings = Json::object();
+  settings["f"] = s.f;
+  settings["diameterScale"] = s.diameterScale;
+  if (s.k) settings["k"] = *s.k;
+  settings["sides"] = s.sweep.sides;
+  Json sampling = Json::object();
+  sampling["maxAngleDegrees"] = s.sweep.maxAngleDegrees;
+  sampling["radiusTolerance"] = s.sweep.radiusTolerance;
+  sampling["minSamplesPerSegment"] = s.sweep.minSamplesPerSegment;
+  sampling["maxDepth"] = s.sweep.maxDepth;
+  settings["sampling"] = std::move(sampling);
+  root["settings"] = std::move(settings);
+
+  Json tufts = Json::array();
+  for (const Tuft& t : project.tufts) {
+    Json tuft = Json::object();
+    tuft["id"] = t.id;
+    tuft["name"] = t.name;
+    Json points = Json::array();
+    for (const Vec3& p : t.points) points.push_back({p.x, p.y, p.z});
+    tuft["points"] = std::move(points);
+    tuft["d"] = t.d;
+    tuft["p"] = t.p;
+    tuft["profile"] = t.profile == ProfileShape::Linear  ? "linear"
+                      : t.profile == ProfileShape::Curve ? "curve"
+                                                         : "smooth";
+    tuft["color"] = colorText(t.color);
+    if (t.fill) tuft["fill"] = *t.fill;
+    writeStyle(t, tuft);
+    tufts.push_back(std::move(tuft));
+  }
+  root["tufts"] = std::move(tufts);
+
+  Json fills = Json::array();
+  for (const Fill& f : project.fills) {
+    Json fill = Json::object();
+    fill["id"] = f.id;
+    fill["name"] = f.name;
+    fill["start"] = f.start;
+    fill["end"] = f.end;
+    fill["mW"] = f.mW;
+    fill["mU"] = f.mU;
+    fill["mD"] = f.mD;
+    fill["random"] = f.random;
+    fill["seed"] = f.seed;
+    fill["resample"] = f.resample;
+    if (f.followScalp) fill["followScalp"] = true;
+    fills.push_back(std::move(fill));
+  }
+  root["fills"] = std::move(fills);
+  return json_io::writeText(root);
+}
+
+} // namespace tuft

@@ -1,0 +1,358 @@
+#include "project_validation.h"
+
+#include "json_io.h"
+#include "tuft/error.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+namespace tuft {
+
+namespace project_rules {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMaxAngleDegrees = 90.0;
+constexpr double kMaxRadiusTolerance = 1.0;
+// Coordinates are bounded so that differences and squared lengths of any two points stay far
+// from overflow; 1e9 is a kilometre even in micrometres.
+constexpr double kMaxCoordinate = 1e9;
+constexpr const char* kMaxCoordinateText = "-1e9..1e9";
+// The distance under which makeCurve and buriedRoot (stroke.cpp) call two points the same.
+constexpr double kCoincidence = 1e-12;
+constexpr std::array<const char*, 6> kAxes{"+x", "-x", "+y", "-y", "+z", "-z"};
+
+bool validUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = s[i];
+    std::size_t length = 0;
+    unsigned lowest = 0; // the smallest code point of that length: anything less is overlong
+    unsigned code = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      length = 2, lowest = 0x80, code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      length = 3, lowest = 0x800, code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      length = 4, lowest = 0x10000, code = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + length > n) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((s[i + k] & 0xC0) != 0x80) return false;
+      code = (code << 6) | (s[i + k] & 0x3F);
+    }
+    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += length;
+  }
+  return true;
+}
+
+int axisIndex(const std::string& text) {
+  for (std::size_t i = 0; i < kAxes.size(); ++i)
+    if (text == kAxes[i]) return static_cast<int>(i);
+  return -1;
+}
+
+// ASCII only: <cctype> follows the C locale, which a GUI may set from the environment.
+bool asciiAlnum(char c) {
+  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+// Is `inner` (canonical) `outer` (canonical) or inside it?
+bool isWithin(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue; // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+std::string member(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string element(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+std::string quoted(const std::string& text) {
+  return json_io::describe(json_io::Json(text));
+}
+
+std::string outsideReason(const std::string& value, IntRange range) {
+  return value + " is outside " + std::to_string(range.lo) + ".." + std::to_string(range.hi);
+}
+
+std::string versionReason(const std::string& value) {
+  return "unknown format version " + value + " (this program reads " +
+         std::to_string(kProjectFormatVersion) + ")";
+}
+
+Rules::Rules(std::string source, std::string baseDir)
+    : source_(std::move(source)), baseDir_(std::move(baseDir)) {}
+
+void Rules::fail(const std::string& path, const std::string& reason) const {
+  throw InvalidInput(source_ + ": " + (path.empty() ? "top level" : path) + ": " + reason);
+}
+
+void Rules::integer(std::int64_t value, IntRange range, const std::string& path,
+                    const RangeReason& reason) const {
+  if (value < range.lo || value > range.hi) fail(path, reason(std::to_string(value), range));
+}
+
+void Rules::finite(double value, const std::string& path) const {
+  if (!std::isfinite(value)) fail(path, "expected a finite number");
+}
+
+void Rules::positive(double value, const std::string& path) const {
+  finite(value, path);
+  if (!(value > 0.0)) fail(path, json_io::formatNumber(value) + " is not greater than 0");
+}
+
+// (0, high]
+void Rules::positiveUpTo(double value, double high, const std::string& path) const {
+  finite(value, path);
+  if (!(value > 0.0 && value <= high))
+    fail(path,
+         json_io::formatNumber(value) + " is outside (0, " + json_io::formatNumber(high) + "]");
+}
+
+// [lo, hi], or [lo, hi) with openHigh; the range as the message shows it.
+void Rules::realRange(double value, double lo, double hi, const char* range,
+                      const std::string& path, bool openHigh) const {
+  finite(value, path);
+  if (value < lo || value > hi || (openHigh && !(value < hi)))
+    fail(path, json_io::formatNumber(value) + " is outside " + range);
+}
+
+void Rules::point(const Vec3& p, const std::string& path) const {
+  for (int i = 0; i < 3; ++i) {
+    const std::string where = element(path, static_cast<std::size_t>(i));
+    finite(p[i], where);
+    if (std::abs(p[i]) > kMaxCoordinate)
+      fail(where, json_io::formatNumber(p[i]) + " is outside " + kMaxCoordinateText);
+  }
+}
+
+void Rules::text(const std::string& value, const std::string& path) const {
+  if (!validUtf8(value)) fail(path, "not valid UTF-8");
+}
+
+void Rules::version(int value) const {
+  if (value != kProjectFormatVersion) fail("version", versionReason(std::to_string(value)));
+}
+
+void Rules::projectName(const std::string& name) const {
+  text(name, "name");
+}
+
+void Rules::head(const HeadReference& head) {
+  text(head.builtin, "head.builtin");
+  text(head.path, "head.path");
+  const bool hasBuiltin = !head.builtin.empty();
+  const bool hasPath = !head.path.empty();
+  if (hasBuiltin && hasPath) fail("head", "give either builtin or path, not both");
+  if (!hasBuiltin && !hasPath) fail("head", "give either builtin or path");
+  if (hasBuiltin) builtinName(head.builtin);
+  if (hasPath) headPath(head.path);
+  orientation(head.up, head.front);
+  transform(head.transform);
+  if (head.center) point(*head.center, "head.center");
+  center_ = head.center;
+}
+
+void Rules::settings(const ProjectSettings& settings) const {
+  positive(settings.f, "settings.f");
+  positive(settings.diameterScale, "settings.diameterScale");
+  if (settings.k) positive(*settings.k, "settings.k");
+  const SweepOptions& sweep = settings.sweep;
+  integer(sweep.sides, kSidesRange, "settings.sides");
+  positiveUpTo(sweep.maxAngleDegrees, kMaxAngleDegrees, "settings.sampling.maxAngleDegrees");
+  positiveUpTo(sweep.radiusTolerance, kMaxRadiusTolerance, "settings.sampling.radiusTolerance");
+  integer(sweep.minSamplesPerSegment, kMinSamplesRange, "settings.sampling.minSamplesPerSegment");
+  integer(sweep.maxDepth, kMaxDepthRange, "settings.sampling.maxDepth");
+}
+
+void Rules::tuftCount(std::size_t count) const {
+  if (count > kMaxTufts)
+    fail("tufts",
+         std::to_string(count) + " tufts, at most " + std::to_string(kMaxTufts) + " are allowed");
+}
+
+void Rules::pointCount(std::size_t count, const std::string& path) const {
+  if (count < 2) fail(path, "a tuft needs at least 2 control points");
+  if (count > kMaxControlPoints)
+    fail(path, std::to_string(count) + " control points, at most " +
+                   std::to_string(kMaxControlPoints) + " are allowed");
+}
+
+void Rules::tuft(const Tuft& tuft, std::size_t index) {
+  const std::string path = element("tufts", index);
+  identity(tuft.id, index, "tufts", tuftIndex_, member(path, "id"));
+  text(tuft.name, member(path, "name"));
+  const std::string pointsPath = member(path, "points");
+  pointCount(tuft.points.size(), pointsPath);
+  for (std::size_t i = 0; i < tuft.points.size(); ++i) {
+    const std::string where = element(pointsPath, i);
+    point(tuft.points[i], where);
+    // The same tolerance as the stroke: a point the curve would refuse is refused here.
+    if (i > 0 && !(glm::length(tuft.points[i] - tuft.points[i - 1]) > kCoincidence))
+      fail(where, "coincides with the previous point");
+    // P_0 is S_1 moved towards H (paper section 3.1): there is no direction when S_1 is H.
+    if (i == 0 && center_ && !(glm::length(tuft.points[0] - *center_) > kCoincidence))
+      fail(where, "coincides with head.center");
+  }
+  integer(tuft.d, kParameterRange, member(path, "d"));
+  integer(tuft.p, kParameterRange, member(path, "p"));
+  if (tuft.profile != ProfileShape::Smooth && tuft.profile != ProfileShape::Linear &&
+      tuft.profile != ProfileShape::Curve)
+    fail(member(path, "profile"), "not a known profile shape");
+  if (tuft.fill) integer(*tuft.fill, kIdRange, member(path, "fill"));
+  profileCurve(tuft, path);
+  style(tuft.style, path);
+}
+
+// The profile curve (docs/styles.md): kept while another profile is chosen, so that an editor
+// can switch back, and checked whenever it is there.
+void Rules::profileCurve(const Tuft& tuft, const std::string& path) const {
+  const std::string where = member(path, "profileCurve");
+  if (tuft.profileCurve.empty()) {
+    if (tuft.profile == ProfileShape::Curve) fail(where, "required when profile is \"curve\"");
+    return;
+  }
+  if (tuft.profileCurve.size() > kMaxProfileCurveValues)
+    fail(where, std::to_string(tuft.profileCurve.size()) + " values, at most " +
+                    std::to_string(kMaxProfileCurveValues) + " are allowed");
+  for (std::size_t i = 0; i < tuft.profileCurve.size(); ++i) {
+    const double v = tuft.profileCurve[i];
+    finite(v, element(where, i));
+    // 0 inside the tuft would cut it in two; the curve is relative to D, which is the widest.
+    if (!(v > 0.0 && v <= 1.0))
+      fail(element(where, i), json_io::formatNumber(v) + " is outside (0, 1]");
+  }
+}
+
+// The ranges of tuft/style.h (checkStyle), with JSON paths.
+void Rules::style(const TuftStyle& style, const std::string& path) const {
+  if (!crossSectionFromName(crossSectionName(style.shape)))
+    fail(member(path, "shape"), "not a known cross-section shape");
+  realRange(style.flatness, 0.0, 1.0, "0..1", member(path, "flatness"));
+  realRange(style.twist, -kMaxTwistDegrees, kMaxTwistDegrees, "-3600..3600", member(path, "twist"));
+  const std::string curl = member(path, "curl");
+  if (!curlFromName(curlName(style.curl.kind))) fail(member(curl, "kind"), "not a known curl kind");
+  realRange(style.curl.amplitude, 0.0, kMaxCurlAmplitude, "0..10", member(curl, "amplitude"));
+  realRange(style.curl.turns, -kMaxCurlTurns, kMaxCurlTurns, "-20..20", member(curl, "turns"));
+  realRange(style.curl.start, 0.0, 1.0, "[0, 1)", member(curl, "start"), true);
+}
+
+void Rules::fill(const Fill& fill, std::size_t index) {
+  const std::string path = element("fills", index);
+  identity(fill.id, index, "fills", fillIndex_, member(path, "id"));
+  text(fill.name, member(path, "name"));
+  tuftReference(fill.start, member(path, "start"));
+  tuftReference(fill.end, member(path, "end"));
+  integer(fill.mW, kParameterRange, member(path, "mW"));
+  integer(fill.mU, kParameterRange, member(path, "mU"));
+  integer(fill.mD, kParameterRange, member(path, "mD"));
+}
+
+void Rules::identity(std::int32_t id, std::size_t index, const char* list,
+                     std::unordered_map<std::int32_t, std::size_t>& seen, const std::string& path) {
+  integer(id, kIdRange, path);
+  const auto [it, inserted] = seen.emplace(id, index);
+  if (!inserted)
+    fail(path, "duplicate id " + std::to_string(id) + " (also " + element(list, it->second) + ")");
+}
+
+void Rules::tuftReference(std::int32_t id, const std::string& path) const {
+  integer(id, kIdRange, path);
+  if (tuftIndex_.count(id) == 0) fail(path, "no tuft with id " + std::to_string(id));
+}
+
+void Rules::builtinName(const std::string& name) const {
+  // Builtin names become file names under the data folder: keep them plain.
+  for (const char c : name)
+    if (!asciiAlnum(c) && c != '-' && c != '_')
+      fail("head.builtin",
+           quoted(name) + " is not a builtin head name (letters, digits, '-' and '_')");
+}
+
+void Rules::headPath(const std::string& text) const {
+  const std::string where = "head.path";
+  const std::string shown = "'" + text + "'";
+  if (text.find('\0') != std::string::npos) fail(where, "contains a NUL character");
+  const fs::path path(text);
+  // A project folder must stay movable: the head goes with it, so it must be inside it.
+  if (path.is_absolute() || text.front() == '/')
+    fail(where, shown + " is absolute (give it relative to the project folder)");
+  for (const fs::path& part : path)
+    if (part == "..") fail(where, shown + " leaves the project folder ('..' is not allowed)");
+  if (baseDir_.empty()) return;
+
+  const fs::path full = fs::path(baseDir_) / path;
+  std::error_code error;
+  const fs::file_status status = fs::status(full, error);
+  if (status.type() == fs::file_type::not_found) fail(where, "no such file " + shown);
+  if (error) fail(where, "cannot check " + shown + ": " + error.message());
+  // Lexically inside, but a symbolic link may still lead out of the folder.
+  const fs::path resolved = fs::canonical(full, error);
+  const fs::path base = error ? fs::path() : fs::canonical(baseDir_, error);
+  if (error) fail(where, "cannot check " + shown + ": " + error.message());
+  if (!isWithin(resolved, base)) fail(where, shown + " points outside the project folder");
+  if (fs::is_directory(status)) fail(where, shown + " is a directory");
+}
+
+void Rules::orientation(const std::string& up, const std::string& front) const {
+  const int upAxis = axisIndex(up);
+  if (upAxis < 0) fail("head.up", "expected one of +x, -x, +y, -y, +z, -z, got " + quoted(up));
+  const int frontAxis = axisIndex(front);
+  if (frontAxis < 0)
+    fail("head.front", "expected one of +x, -x, +y, -y, +z, -z, got " + quoted(front));
+  if (upAxis / 2 == frontAxis / 2)
+    fail("head.front", quoted(front) + " is parallel to head.up " + quoted(up));
+}
+
+void Rules::transform(const std::array<double, 16>& m) const {
+  for (std::size_t i = 0; i < m.size(); ++i) finite(m[i], element("head.transform", i));
+  if (m[12] != 0.0 || m[13] != 0.0 || m[14] != 0.0 || m[15] != 1.0)
+    fail("head.transform", "the last row must be 0, 0, 0, 1 (an affine transform)");
+  // Row-major: the linear part is m[0..2], m[4..6], m[8..10].
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+                     m[2] * (m[4] * m[9] - m[5] * m[8]);
+  double scale = 0.0;
+  for (const int i : {0, 1, 2, 4, 5, 6, 8, 9, 10}) scale = std::max(scale, std::abs(m[i]));
+  // Relative to the matrix's size, so that a uniformly small or large scale is still fine.
+  if (!(std::abs(det) > 1e-12 * scale * scale * scale))
+    fail("head.transform", "the linear part is singular (it flattens the head)");
+}
+
+} // namespace project_rules
+
+void validateProject(const Project& project, const std::string& source,
+                     const std::string& baseDir) {
+  project_rules::Rules rules(source, baseDir);
+  rules.version(project.version);
+  rules.projectName(project.name);
+  rules.head(project.head);
+  rules.settings(project.settings);
+  rules.tuftCount(project.tufts.size());
+  for (std::size_t i = 0; i < project.tufts.size(); ++i) rules.tuft(project.tufts[i], i);
+  for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
+}
+
+} // namespace tuft
