@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "tuft/atomic_file.h"
 #include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
@@ -23,17 +24,6 @@
 namespace tuft::cli {
 
 namespace {
-
-// Fails before any work is done when the output could not be written anyway.
-void checkOutputFolder(const std::string& path) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder =
-      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    throw IoError("cannot write " + path + ": folder " + folder.string() + " does not exist");
-  }
-}
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -107,7 +97,7 @@ ExitStatus runExport(const ExportOptions& options) {
     throw InvalidInput(options.output + ": unknown file type \"" + lowerExtension(options.output) +
                        "\"; supported: " + list);
   }
-  checkOutputFolder(options.output);
+  checkOutputPath(options.output); // before any work, what could not be written anyway
   vtk::Scene scene = vtk::loadSceneUnswept(options.project);
   vtk::sweepScene(scene, exportSweep(scene, options));
   if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
@@ -141,7 +131,7 @@ ExitStatus runRender(const RenderCommandOptions& options) {
   render.view = options.view;
   render.style = options.style;
   render.showHead = !options.noHead;
-  checkOutputFolder(options.output);
+  checkOutputPath(options.output); // before any work, what could not be written anyway
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
   std::string why;
@@ -252,7 +242,7 @@ ExitStatus runInfo(const InfoOptions& options) {
 }
 
 ExitStatus runBake(const BakeOptions& options) {
-  checkOutputFolder(options.output);
+  checkOutputPath(options.output); // before any work, what could not be written anyway
   const Project project = loadProject(options.project);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 
