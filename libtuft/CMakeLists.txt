@@ -13,5 +13,6 @@ set_target_properties(tuft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The sweep is the hot loop of every edit: optimised fully whatever the build type's level
 # (GCC's -O2 leaves its short fixed loops scalar; errno is never read).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/sweep.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+  set_source_files_properties(src/sweep.cpp src/sweep_sampler.cpp src/sweep_tube.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 endif()

@@ -1,6 +1,6 @@
 #pragma once
 // Evaluation of one cubic Bezier segment, shared by stroke.cpp (the public curve queries) and
-// sweep.cpp (which knows the segment of every sample and skips the search). One definition,
+// sweep_sampler.cpp (which knows the segment of every sample and skips the search). One definition,
 // so both give bit-identical values.
 
 #include "tuft/types.h"

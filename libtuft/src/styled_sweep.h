@@ -1,8 +1,8 @@
 #pragma once
 // Internal to libtuft: what the sweep does for a tuft whose style is not the plain round,
-// straight tube (docs/styles.md). sweep.cpp samples the stroke as always, hands the samples
-// here, and writes the rings of a styled tuft with writeStyledRing; a plain tuft never comes
-// here, so its mesh stays exactly what it was.
+// straight tube (docs/styles.md). The sweep samples the stroke as always, hands the samples
+// here (sweep.cpp), and writes the rings of a styled tuft with writeStyledRing
+// (sweep_tube.cpp); a plain tuft never comes here, so its mesh stays exactly what it was.
 
 #include "tuft/cross_section.h"
 #include "tuft/profile.h"
