@@ -1,8 +1,9 @@
 #pragma once
 //! \file fill.h
-//! The tuft generator (paper section 4, spec 2): fills the gap between a start tuft T_A and
-//! an end tuft T_B with interpolated tufts around the head (4.1), towards the crown and
-//! towards the neck (4.2), optionally with random jitter of the roots (4.3).
+//! The tuft generator (paper section 4): fills the gap between a start tuft T_A and an end
+//! tuft T_B with interpolated tufts around the head (4.1), towards the crown and towards the
+//! neck (4.2), optionally with random jitter of the roots (4.3). Equation numbers are the
+//! paper's; the decisions taken where it is ambiguous are in docs/generator.md.
 //! All angles are in radians, all positions relative to H unless said otherwise.
 
 #include "tuft/head.h"
@@ -25,15 +26,16 @@ double elevation(const Vec3& v);
 struct FillSpan {
   double alpha = 0; //!< azimuth from a to b, counter-clockwise seen from +Z, in [0, 2 pi]
   double beta = 0;  //!< elevation of b minus elevation of a
-  double gamma = 0; //!< angle between the roots (eq. 1)
-  double e = 0;     //!< arc length between the roots (eq. 2)
+  double gamma = 0; //!< angle between the roots (eq. 2)
+  double e = 0;     //!< arc length between the roots, (|A_1| + |B_1|)/2 gamma (eq. 1)
   int count = 0;    //!< N = floor(mW/100 * k * e) (eq. 3)
 };
 //! Eq. 1-3. `sameTuft` gives the full circle (alpha = gamma = 2 pi).
 FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, double k);
 
-//! Root fractions t_1..t_N (eq. 5 as decided in spec 2.1): gaps follow the mean diameter of
-//! each neighbouring pair; `diameters` holds d_A, d_1..d_N, d_B (N + 2 values).
+//! Root fractions t_1..t_N (eq. 5, as docs/generator.md decides: taken literally it puts W_N
+//! on T_B): gaps follow the mean diameter of each neighbouring pair; `diameters` holds d_A,
+//! d_1..d_N, d_B (N + 2 values).
 std::vector<double> rootFractions(const std::vector<double>& diameters);
 
 //! Eq. 7: the elevation step towards the crown (delta_U) for density mU, and towards the
