@@ -172,13 +172,13 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   state->timing.reused = static_cast<int>(rebuilt.reused);
   state->sweep = std::move(rebuilt.cache);
 
-  // The same layout as the current hair: only the changed tufts' ranges need writing, which
-  // install does in place (a slider step on one tuft of a thousand copies one tuft, not the
-  // whole hair, twice).
-  if (previous && rebuilt.sameLayout && !tufts.empty()) {
-    state->patchOf = previous;
-    state->changedTufts = std::move(rebuilt.changed);
-    state->timing.patched = true;
+  // After a previous state, install makes the mesh in the current one's arrays: the same
+  // layout writes only the changed tufts' ranges (a slider step on one tuft of a thousand
+  // copies one tuft, not the whole hair, twice), a new one is merged without new memory.
+  if (previous) {
+    state->mergeAt = previous;
+    state->timing.patched = rebuilt.sameLayout && !tufts.empty();
+    if (state->timing.patched) state->changedTufts = std::move(rebuilt.changed);
     return state;
   }
   start = Clock::now();
@@ -195,26 +195,26 @@ std::unique_ptr<DocumentState> Document::read(const std::string& path, int threa
 void Document::install(std::unique_ptr<DocumentState> state) {
   const bool headChanged = state->head != state_->head;
   bool patched = false;
-  if (state->patchOf) {
+  if (state->mergeAt) {
     auto start = Clock::now();
-    if (state->patchOf == state_.get()) {
-      // Take the current mesh over and rewrite the changed tufts' ranges; the patch checks
-      // that the mesh has the layout, and leaves it as it was when not.
+    if (state->mergeAt == state_.get()) {
+      // Take the current mesh's arrays over; the patch checks that they have the layout, and
+      // leaves them as they were when not.
       state->mesh = std::move(state_->mesh);
-      try {
-        patchSweepCache(state->sweep, state->changedTufts, state->mesh);
-        patched = true;
-      } catch (const InvalidInput&) {
+      if (state->timing.patched) {
+        try {
+          patchSweepCache(state->sweep, state->changedTufts, state->mesh);
+          patched = true;
+        } catch (const InvalidInput&) {
+        }
       }
     }
-    if (!patched) {
-      // Built against a state that is no longer current: merged in full from its own cache
-      // after all (nothing is swept again).
-      mergeSweepCache(state->sweep, state->mesh);
-      state->timing.patched = false;
-    }
+    // A new layout, or built against a state that is no longer current: merged in full from
+    // its own cache (nothing is swept again). The size was checked by the build.
+    if (!patched) mergeSweepCache(state->sweep, state->mesh);
+    state->timing.patched = patched;
     state->timing.merge = millisecondsSince(start);
-    state->patchOf = nullptr;
+    state->mergeAt = nullptr;
   }
   // The same polydata object for the document's life: the mappers that show it follow.
   const auto start = Clock::now();

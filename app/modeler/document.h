@@ -56,14 +56,16 @@ struct DocumentState {
   tuft::Hairstyle hairstyle;            //!< user tufts then generated ones
   std::vector<std::int32_t> owner;      //!< per hairstyle tuft: its fill id, 0 = user tuft
   tuft::SweepCache sweep;               //!< every hairstyle tuft swept alone (sweep_cache.h)
-  tuft::HairMesh mesh;                  //!< the merged hair (see patchOf)
+  tuft::HairMesh mesh;                  //!< the merged hair (see mergeAt)
   RebuildTiming timing;                 //!< how long the build took
   std::vector<std::shared_ptr<const HeadData>> recentHeads; //!< heads kept for undo, newest first
-  //! Set when the hair keeps the layout of this (the current) state's: `mesh` is then still
-  //! to be taken over from it and only the `changedTufts` (hairstyle indices) written into it
-  //! and into the hair polydata, which Document::install does.
-  const DocumentState* patchOf = nullptr;
-  std::vector<std::size_t> changedTufts; //!< see patchOf
+  //! Set by a build against a previous state, the current one: `mesh` is then still to be made
+  //! at install, in that state's mesh arrays (its ranges of `changedTufts`, hairstyle indices,
+  //! rewritten when timing.patched says the layout is the same; merged anew into its arrays
+  //! otherwise, which spares new memory), and the hair polydata updated to it the same way.
+  //! Document::install does it.
+  const DocumentState* mergeAt = nullptr;
+  std::vector<std::size_t> changedTufts; //!< see mergeAt
 };
 
 //! The project being edited, and what it makes.
@@ -154,7 +156,7 @@ signals:
   void failed(const QString& message);
 
 private:
-  //! Makes `state` the current one: its mesh merged or patched (patchOf), the hair polydata
+  //! Makes `state` the current one: its mesh merged or patched (mergeAt), the hair polydata
   //! updated to it.
   void install(std::unique_ptr<DocumentState> state);
 

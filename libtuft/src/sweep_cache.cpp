@@ -131,6 +131,30 @@ std::string generatedMessage(const char* what) {
   return message.rfind("tuft ", 0) == 0 ? "generated " + message : message;
 }
 
+// Resizes an array whose every element is about to be overwritten: growing past the capacity
+// drops the old content first (so that it is not copied) and takes an eighth more room than
+// needed, so that a mesh merged again into the same arrays after a few tufts were added still
+// fits (new pages cost more than writing them, docs/performance.md), with huge pages advised
+// for a large allocation (tuft/memory.h); nothing is initialised (MeshArray).
+template <class T> void resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
+  if (n > v.capacity()) {
+    v.clear();
+    const std::size_t room = n + n / 8;
+    v.reserve(room);
+    if (room * sizeof(T) >= kHugePageBytes) adviseHugePages(v.data(), room * sizeof(T));
+  }
+  v.resize(n);
+}
+
+// Throws LimitExceeded when a merged mesh of `triangles` would be larger than a sweep may
+// make (sweep.h), with sweepHairstyle's message.
+void checkTriangles(std::size_t triangles) {
+  if (triangles > kMaxHairTriangles)
+    throw LimitExceeded("the hairstyle would have " + std::to_string(triangles) +
+                        " triangles (settings.sides, settings.sampling), at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed");
+}
+
 // rebuildSweepCache; tufts from `firstGenerated` on are a fill's (their errors say so).
 SweepRebuild rebuild(const SweepCache* previous, const std::vector<TuftGeometry>& tufts,
                      const SweepContext& context, std::size_t firstGenerated) {
@@ -180,6 +204,9 @@ SweepRebuild rebuild(const SweepCache* previous, const std::vector<TuftGeometry>
     out.cache.tufts[i].sweep = std::move(swept);
   });
 
+  // Before anything is merged (the merge would throw the same, later).
+  checkTriangles(out.cache.triangleCount());
+
   // The same layout: every tuft keeps the previous one's counts at its index.
   if (!previous || previous->tufts.size() != tufts.size()) return out;
   for (std::size_t i = 0; i < tufts.size(); ++i) {
@@ -195,18 +222,6 @@ SweepRebuild rebuild(const SweepCache* previous, const std::vector<TuftGeometry>
   }
   out.sameLayout = true;
   return out;
-}
-
-// Resizes an array whose every element is about to be overwritten: growing past the capacity
-// drops the old content first (so that it is not copied) and advises huge pages for a large
-// new allocation (tuft/memory.h); nothing is initialised (MeshArray).
-template <class T> void resizeForOverwrite(MeshArray<T>& v, std::size_t n) {
-  if (n > v.capacity()) {
-    v.clear();
-    v.reserve(n);
-    if (n * sizeof(T) >= kHugePageBytes) adviseHugePages(v.data(), n * sizeof(T));
-  }
-  v.resize(n);
 }
 
 } // namespace
@@ -306,11 +321,11 @@ void mergeSweepCache(const SweepCache& cache, HairMesh& out) {
     vertices += piece.vertexCount();
     triangles += piece.triangleCount();
   }
-  if (triangles > kMaxHairTriangles) {
+  try {
+    checkTriangles(triangles);
+  } catch (...) {
     out.clear();
-    throw LimitExceeded("the hairstyle would have " + std::to_string(triangles) +
-                        " triangles (settings.sides, settings.sampling), at most " +
-                        std::to_string(kMaxHairTriangles) + " are allowed");
+    throw;
   }
   resizeForOverwrite(out.positions, vertices);
   resizeForOverwrite(out.normals, vertices);

@@ -89,7 +89,9 @@ struct SweepRebuild {
 //! whose sweep input (sameSweepInput) is that of one of its tufts, at any index, when the two
 //! contexts are the same (sameSweepContext); the others are swept in parallel on
 //! context.options.threads. `previous` is only read, so it may be merged or shown meanwhile.
-//! Throws what sweepTuft throws for a tuft that cannot be swept (InvalidInput naming it).
+//! Throws what sweepTuft throws for a tuft that cannot be swept (InvalidInput naming it), and
+//! LimitExceeded when the merged mesh would have more than kMaxHairTriangles (sweep.h), so
+//! that neither merge nor patch of what it returns throws for its size.
 SweepRebuild rebuildSweepCache(const SweepCache* previous, const std::vector<TuftGeometry>& tufts,
                                const SweepContext& context);
 
@@ -99,10 +101,12 @@ SweepRebuild rebuildSweepCache(const SweepCache* previous, const std::vector<Tuf
 SweepRebuild rebuildSweepCache(const SweepCache* previous, const Hairstyle& hairstyle,
                                const ProjectSettings& settings, const Vec3& headCenter);
 
-//! Merges the tufts of `cache` into `out` (its content replaced, its allocations reused): the
-//! mesh sweepHairstyle makes of the same tufts in the same context, to the bit, tuft ranges,
-//! ids and colours included. Copies in parallel on cache.context.options.threads. Throws
-//! LimitExceeded, `out` then empty, beyond kMaxHairTriangles, like sweepHairstyle.
+//! Merges the tufts of `cache` into `out` (its content replaced, its allocations reused; an
+//! array that must grow gets an eighth more room, so that a merge after a few tufts were added
+//! fits into it again): the mesh sweepHairstyle makes of the same tufts in the same context,
+//! to the bit, tuft ranges, ids and colours included. Copies in parallel on
+//! cache.context.options.threads. Throws LimitExceeded, `out` then empty, beyond
+//! kMaxHairTriangles, like sweepHairstyle.
 void mergeSweepCache(const SweepCache& cache, HairMesh& out);
 
 //! Convenience: mergeSweepCache into a new mesh.
