@@ -5,22 +5,7 @@ find_package(GTest REQUIRED)
 set(TUFT_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 set(TUFT_TEST_SOURCE_DIR "${PROJECT_SOURCE_DIR}/tests")
 
-# tuft_add_gtest(<target> <sources>... LIBS <libs>... [LABELS <labels>...])
-# A GoogleTest executable; every TEST becomes its own ctest entry.
-function(tuft_add_gtest target)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
-  add_executable(${target} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tuft_warnings)
-  target_include_directories(${target} PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
-  target_compile_definitions(${target} PRIVATE
-    TUFT_TEST_DATA_DIR="${TUFT_TEST_DATA_DIR}"
-    TUFT_TEST_SOURCE_DIR="${TUFT_TEST_SOURCE_DIR}")
-  gtest_discover_tests(${target}
-    PROPERTIES LABELS "${ARG_LABELS}"
-    DISCOVERY_TIMEOUT 60)
-endfunction()
-
-# --- Tests that run the `tuft` program, and the private X server the rendering ones need ---
+# --- The private X server of the tests that render ---
 
 set(TUFT_XVFB_DIR "${TUFT_TEST_SOURCE_DIR}/xvfb")
 # Where the fixture keeps the display number, the server's pid and its log.
@@ -52,6 +37,36 @@ function(tuft_require_display)
   set_property(TEST ${ARGN} APPEND PROPERTY FIXTURES_REQUIRED xvfb)
   set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT "TUFT_TEST_XVFB_STATE=${TUFT_XVFB_STATE}")
 endfunction()
+
+# --- GoogleTest executables ---
+
+# tuft_add_gtest(<target> <sources>... LIBS <libs>... [LABELS <labels>...] [DISPLAY])
+# A GoogleTest executable; every TEST becomes its own ctest entry with LABELS. Without DISPLAY
+# the executable lists its tests after each build (gtest_discover_tests). With DISPLAY, for
+# tests that open a render window, every entry requires the "xvfb" fixture and finds its
+# display through $TUFT_TEST_XVFB_STATE (tuft_require_display); these tests are found in the
+# sources at configure time (gtest_add_tests), so that the properties, a list of labels
+# among them, can be set on them like on any other test.
+function(tuft_add_gtest target)
+  cmake_parse_arguments(ARG "DISPLAY" "" "LIBS;LABELS" ${ARGN})
+  add_executable(${target} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tuft_warnings)
+  target_include_directories(${target} PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
+  target_compile_definitions(${target} PRIVATE
+    TUFT_TEST_DATA_DIR="${TUFT_TEST_DATA_DIR}"
+    TUFT_TEST_SOURCE_DIR="${TUFT_TEST_SOURCE_DIR}")
+  if(ARG_DISPLAY)
+    gtest_add_tests(TARGET ${target} SOURCES ${ARG_UNPARSED_ARGUMENTS} TEST_LIST tests)
+    set_tests_properties(${tests} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 120)
+    tuft_require_display(${tests})
+  else()
+    gtest_discover_tests(${target}
+      PROPERTIES LABELS "${ARG_LABELS}"
+      DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# --- Tests that run the `tuft` program ---
 
 # tuft_add_cli_test(NAME <name> ARGS <arg>... [EXPECT_EXIT <code>] [EXPECT_STDERR <regex>]
 #                   [EXPECT_STDOUT <regex>] [NO_FILE <path>...] [EXPECT_FILE <path>...]
@@ -99,6 +114,8 @@ function(tuft_add_cli_test)
   endif()
 endfunction()
 
+# --- Screenshot tests ---
+
 # tuft_add_screenshot_test(NAME <name> PROJECT <file> [VIEW <view>] [SIZE <WxH>]
 #                          [THRESHOLD <t>] [STYLE <style>])
 # Renders PROJECT with `tuft render` (--style STYLE when given) to
@@ -136,20 +153,28 @@ function(tuft_add_screenshot_test)
   tuft_require_display(screenshot.${ARG_NAME})
 endfunction()
 
-# tuft_add_render_gtest(<target> <sources>... LIBS <libs>... [LABELS <labels>...])
-# tuft_add_gtest for tests that open a render window: every TEST becomes its own ctest entry
-# that requires the "xvfb" fixture and finds its display through $TUFT_TEST_XVFB_STATE.
-# The tests are found in the sources at configure time (gtest_add_tests), so that the
-# properties, a list of labels among them, can be set on them like on any other test.
-function(tuft_add_render_gtest target)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
-  add_executable(${target} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tuft_warnings)
-  target_include_directories(${target} PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
-  target_compile_definitions(${target} PRIVATE
-    TUFT_TEST_DATA_DIR="${TUFT_TEST_DATA_DIR}"
-    TUFT_TEST_SOURCE_DIR="${TUFT_TEST_SOURCE_DIR}")
-  gtest_add_tests(TARGET ${target} SOURCES ${ARG_UNPARSED_ARGUMENTS} TEST_LIST tests)
-  set_tests_properties(${tests} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 120)
-  tuft_require_display(${tests})
+# --- Tests that committed files are what their tools make now ---
+
+# tuft_add_is_current_test(NAME <name> FIXTURE <fixture> [LABELS <label>...]
+#                          {COMMITTED <file> REMADE <file> | COMMAND <command>...})
+# Checks that a file committed to the repository is what its tool makes now. The fixture
+# FIXTURE (defined by the caller) runs the tool into the build tree. COMMITTED and REMADE are
+# compared byte for byte (cmake -E compare_files); COMMAND is a comparison of its own
+# (exit status 0 when the committed data is current), for data that is not compared byte
+# for byte. A failure means that the tool makes something else now: where that is meant,
+# remake the committed file with the tool and look at the change before committing it.
+function(tuft_add_is_current_test)
+  cmake_parse_arguments(ARG "" "NAME;FIXTURE;COMMITTED;REMADE" "LABELS;COMMAND" ${ARGN})
+  if(NOT ARG_NAME OR NOT ARG_FIXTURE)
+    message(FATAL_ERROR "tuft_add_is_current_test: NAME and FIXTURE are required")
+  endif()
+  if(ARG_COMMAND AND NOT ARG_COMMITTED AND NOT ARG_REMADE)
+    set(command ${ARG_COMMAND})
+  elseif(ARG_COMMITTED AND ARG_REMADE AND NOT ARG_COMMAND)
+    set(command ${CMAKE_COMMAND} -E compare_files ${ARG_COMMITTED} ${ARG_REMADE})
+  else()
+    message(FATAL_ERROR "tuft_add_is_current_test(${ARG_NAME}): give COMMITTED and REMADE, or COMMAND")
+  endif()
+  add_test(NAME ${ARG_NAME} COMMAND ${command})
+  set_tests_properties(${ARG_NAME} PROPERTIES FIXTURES_REQUIRED ${ARG_FIXTURE} LABELS "${ARG_LABELS}")
 endfunction()

@@ -9,7 +9,7 @@ if(TUFT_BUILD_VTK)
   # Tests that open a render window get their own binary with the Xvfb fixture.
   list(FILTER TUFT_VTK_TESTS EXCLUDE REGEX "/test_render\\.cpp$")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_render.cpp)
-    tuft_add_render_gtest(tuft_render_tests vtk/test_render.cpp LIBS tuft::vtk LABELS vtk render)
+    tuft_add_gtest(tuft_render_tests vtk/test_render.cpp LIBS tuft::vtk LABELS vtk render DISPLAY)
     vtk_module_autoinit(TARGETS tuft_render_tests MODULES ${VTK_LIBRARIES})
   endif()
   if(TUFT_VTK_TESTS)

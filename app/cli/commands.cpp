@@ -135,7 +135,15 @@ ExitStatus runRender(const RenderCommandOptions& options) {
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
   std::string why;
-  if (!vtk::displayAvailable(&why)) throw IoError("cannot render " + options.project + ": " + why);
+  if (!vtk::displayAvailable(&why)) {
+    // The library says what is wrong; what to do about it is the command line's to say.
+    throw IoError("cannot render " + options.project + ": " + why +
+                  "; VTK 9.1 from Debian renders through X11/GLX only; run under a virtual X "
+                  "server (xvfb-run -a tuft render ...), or export the hair (tuft export "
+                  "PROJECT -o hair.vtp --with-head) and render the .vtp with "
+                  "app/cli/osmesa_render.py and VTK's Python wheel through OSMesa "
+                  "(docs/interop.md)");
+  }
   vtkSmartPointer<vtkImageData> image = vtk::renderHairstyle(scene.head, scene.mesh, render);
   vtk::writePng(image, options.output);
   std::cout << "wrote " << options.output << " (" << render.width << "x" << render.height << ", "

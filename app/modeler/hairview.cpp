@@ -1,5 +1,6 @@
 #include "hairview.h"
 
+#include "tuft/vtk/look.h"
 #include "tuft/vtk/polydata.h"
 
 #include <QElapsedTimer>
@@ -19,7 +20,6 @@
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImplicitPlaneWidget2.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkLightKit.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -45,16 +45,14 @@ namespace {
 // A press and release closer than this (in pixels) is a click, not a drag.
 constexpr int kClickSlop = 3;
 
-constexpr std::array<double, 3> kSkinColor{1.0, 0.89, 0.80};
-constexpr std::array<double, 3> kHairColor{0x4a / 255.0, 0x3b / 255.0, 0x8c / 255.0};
-constexpr std::array<double, 3> kHighlightColor{1.0, 0.62, 0.15};
-constexpr std::array<double, 3> kPreviewColor{0.45, 0.75, 1.0};
+// The look of head and hair, background and lights is tuft/vtk/look.h, shared with
+// `tuft render`; these are the modeler's own overlays.
+constexpr tuft::vtk::Rgb kHighlightColor{1.0, 0.62, 0.15};
+constexpr tuft::vtk::Rgb kPreviewColor{0.45, 0.75, 1.0};
 constexpr std::array<unsigned char, 3> kRootHandle{230, 50, 50};
 constexpr std::array<unsigned char, 3> kPointHandle{255, 215, 60};
 constexpr std::array<unsigned char, 3> kActiveHandle{255, 255, 255};
 constexpr std::array<unsigned char, 3> kDraftPoint{60, 200, 255};
-constexpr std::array<double, 3> kBackgroundTop{1.0, 1.0, 1.0};
-constexpr std::array<double, 3> kBackgroundBottom{0.84, 0.86, 0.89};
 
 // The trackball camera without VTK's one-letter keys ('e' and 'q' would quit the whole
 // application, 'w' and 's' would change every actor, 'p' would pick): the modeler's keys
@@ -68,28 +66,17 @@ public:
 };
 vtkStandardNewMacro(CameraStyle);
 
-struct ViewDirection {
-  std::array<double, 3> towardsCamera;
-  std::array<double, 3> up;
-};
-
-// The same camera directions as `tuft render --view` (libtuft/vtk/src/render.cpp).
-std::optional<ViewDirection> viewDirection(const std::string& view) {
-  if (view == "front") return ViewDirection{{0, -1, 0}, {0, 0, 1}};
-  if (view == "back") return ViewDirection{{0, 1, 0}, {0, 0, 1}};
-  if (view == "left") return ViewDirection{{1, 0, 0}, {0, 0, 1}};
-  if (view == "right") return ViewDirection{{-1, 0, 0}, {0, 0, 1}};
-  if (view == "top") return ViewDirection{{0, 0, 1}, {0, 1, 0}};
-  if (view == "three-quarter") return ViewDirection{{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
-  return std::nullopt;
-}
-
-vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const std::array<double, 3>& color) {
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(data);
   mapper->ScalarVisibilityOff();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const tuft::vtk::Rgb& color) {
+  vtkSmartPointer<vtkActor> actor = makeActor(data);
   actor->GetProperty()->SetColor(color[0], color[1], color[2]);
   return actor;
 }
@@ -188,14 +175,9 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   setRenderWindow(window);
 
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(kBackgroundBottom[0], kBackgroundBottom[1], kBackgroundBottom[2]);
-  renderer_->SetBackground2(kBackgroundTop[0], kBackgroundTop[1], kBackgroundTop[2]);
-  // The light kit of `tuft render`, moving with the camera: the view looks like the CLI's
-  // pictures.
-  renderer_->AutomaticLightCreationOff();
-  auto lights = vtkSmartPointer<vtkLightKit>::New();
-  lights->AddLightsToRenderer(renderer_);
+  // The background and the lights of `tuft render`: the view looks like the CLI's pictures.
+  tuft::vtk::applyBackground(renderer_);
+  tuft::vtk::applyLights(renderer_);
   window->AddRenderer(renderer_);
 
   // Handles and the control polygon are drawn over everything, so that they can be grabbed
@@ -204,9 +186,7 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   overlay_->SetLayer(1);
   overlay_->InteractiveOff();
   overlay_->SetActiveCamera(renderer_->GetActiveCamera());
-  overlay_->AutomaticLightCreationOff();
-  auto overlayLights = vtkSmartPointer<vtkLightKit>::New();
-  overlayLights->AddLightsToRenderer(overlay_);
+  tuft::vtk::applyLights(overlay_);
   window->AddRenderer(overlay_);
 
   auto style = vtkSmartPointer<CameraStyle>::New();
@@ -214,26 +194,15 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   interactor()->SetInteractorStyle(style);
 
   headData_ = vtkSmartPointer<vtkPolyData>::New();
-  headActor_ = makeActor(headData_, kSkinColor);
-  headActor_->GetProperty()->SetAmbient(0.1);
-  headActor_->GetProperty()->SetDiffuse(0.9);
-  headActor_->GetProperty()->SetSpecular(0.05);
+  headActor_ = makeActor(headData_);
+  tuft::vtk::applyHeadMaterial(headActor_->GetProperty());
   renderer_->AddActor(headActor_);
 
   hairData_ = vtkSmartPointer<vtkPolyData>::New();
-  hairActor_ = makeActor(hairData_, kHairColor);
-  {
-    auto* mapper = static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper());
-    mapper->ScalarVisibilityOn();
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray(tuft::vtk::arrays::kColors);
-    mapper->SetColorModeToDirectScalars();
-    vtkProperty* property = hairActor_->GetProperty();
-    property->SetAmbient(0.15);
-    property->SetDiffuse(0.8);
-    property->SetSpecular(0.25);
-    property->SetSpecularPower(30);
-  }
+  hairActor_ = makeActor(hairData_);
+  // The document's hair carries its tufts' colours (Document adds tuftColors).
+  tuft::vtk::useTuftColors(static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper()));
+  tuft::vtk::applyHairMaterial(hairActor_->GetProperty());
   renderer_->AddActor(hairActor_);
 
   highlightActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kHighlightColor);
@@ -497,8 +466,8 @@ void HairView::updateToonViewport() {
 }
 
 void HairView::setStandardView(const std::string& view) {
-  const std::optional<ViewDirection> direction = viewDirection(view);
-  if (!direction) return;
+  const tuft::vtk::StandardView* standard = tuft::vtk::findStandardView(view);
+  if (!standard) return;
   double bounds[6] = {-1, 1, -1, 1, -1, 1};
   bool any = false;
   for (vtkPolyData* shown : {headData_.Get(), hairData_.Get()}) {
@@ -511,17 +480,7 @@ void HairView::setStandardView(const std::string& view) {
     }
     any = true;
   }
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
-                            (bounds[4] + bounds[5]) / 2};
-  camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + direction->towardsCamera[0],
-                      center[1] + direction->towardsCamera[1],
-                      center[2] + direction->towardsCamera[2]);
-  camera->SetViewUp(direction->up.data());
-  camera->SetViewAngle(30);
-  renderer_->ResetCamera(bounds);
-  camera->Zoom(1.15);
+  tuft::vtk::aimCamera(renderer_, *standard, bounds);
   renderer_->ResetCameraClippingRange();
 }
 

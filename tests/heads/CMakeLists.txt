@@ -8,7 +8,5 @@ set(TUFT_MADE_HEADS_DIR ${CMAKE_CURRENT_BINARY_DIR}/made)
 add_test(NAME heads.mannequin.make COMMAND tuft-make-head ${TUFT_MADE_HEADS_DIR})
 set_tests_properties(heads.mannequin.make PROPERTIES
   FIXTURES_SETUP tuft_made_mannequin LABELS heads)
-add_test(NAME heads.mannequin.current
+tuft_add_is_current_test(NAME heads.mannequin.current FIXTURE tuft_made_mannequin LABELS heads
   COMMAND tuft_compare_heads ${TUFT_TEST_DATA_DIR}/heads ${TUFT_MADE_HEADS_DIR} mannequin)
-set_tests_properties(heads.mannequin.current PROPERTIES
-  FIXTURES_REQUIRED tuft_made_mannequin LABELS heads)

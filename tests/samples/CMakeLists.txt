@@ -12,9 +12,7 @@ set_tests_properties(samples.run-tool samples.run-fill-tool PROPERTIES FIXTURES_
   ENVIRONMENT "TUFT_DATA_DIR=${TUFT_TEST_DATA_DIR}")
 foreach(sample fig9 anime-bob fig10-base fig11a fig11b fig11c fig11d fig11e fig11f fig11g
     fig11h anime-fill)
-  add_test(NAME samples.${sample}-is-current
-    COMMAND ${CMAKE_COMMAND} -E compare_files
-      ${TUFT_TEST_DATA_DIR}/samples/${sample}.tuft.json ${out}/${sample}.tuft.json)
-  set_tests_properties(samples.${sample}-is-current PROPERTIES
-    FIXTURES_REQUIRED samples-remade LABELS samples)
+  tuft_add_is_current_test(NAME samples.${sample}-is-current FIXTURE samples-remade
+    LABELS samples
+    COMMITTED ${TUFT_TEST_DATA_DIR}/samples/${sample}.tuft.json REMADE ${out}/${sample}.tuft.json)
 endforeach()

@@ -33,9 +33,7 @@ set_tests_properties(styles.run-tool PROPERTIES FIXTURES_REQUIRED styles-samples
   FIXTURES_SETUP styles-samples-remade LABELS "samples;styles"
   ENVIRONMENT "TUFT_DATA_DIR=${TUFT_TEST_DATA_DIR}")
 foreach(sample styles-shapes styles-twists styles-curls styles-hairstyle)
-  add_test(NAME styles.${sample}-is-current
-    COMMAND ${CMAKE_COMMAND} -E compare_files
-      ${samples}/${sample}.tuft.json ${out}/${sample}.tuft.json)
-  set_tests_properties(styles.${sample}-is-current PROPERTIES
-    FIXTURES_REQUIRED styles-samples-remade LABELS "samples;styles")
+  tuft_add_is_current_test(NAME styles.${sample}-is-current FIXTURE styles-samples-remade
+    LABELS samples styles
+    COMMITTED ${samples}/${sample}.tuft.json REMADE ${out}/${sample}.tuft.json)
 endforeach()

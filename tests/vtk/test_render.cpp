@@ -11,6 +11,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <glm/gtc/constants.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -234,15 +235,15 @@ TEST(DisplayAvailable, NoDisplayExplainsWhatToDo) {
   ::unsetenv("DISPLAY");
   std::string why;
   EXPECT_FALSE(tuft::vtk::displayAvailable(&why));
-  EXPECT_NE(why.find("DISPLAY is not set"), std::string::npos) << why;
-  EXPECT_NE(why.find("xvfb-run -a tuft render"), std::string::npos) << why;
-  EXPECT_NE(why.find("OSMesa"), std::string::npos) << why;
+  // What is wrong, and nothing more: what to do about it is the front end's to say (the CLI's
+  // advice is checked by cli.error.no-display).
+  EXPECT_EQ(why, "no X display (DISPLAY is not set)");
   // Rendering throws instead of letting VTK abort the process.
   try {
     tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), {});
     FAIL() << "no IoError";
   } catch (const tuft::IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("xvfb-run"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "cannot render: no X display (DISPLAY is not set)");
   }
 }
 
@@ -251,13 +252,42 @@ TEST(DisplayAvailable, UnreachableDisplayIsReported) {
   ::setenv("DISPLAY", ":4095", 1);
   std::string why;
   EXPECT_FALSE(tuft::vtk::displayAvailable(&why));
-  EXPECT_NE(why.find("cannot open the X display \":4095\""), std::string::npos) << why;
+  EXPECT_EQ(why, "cannot open the X display \":4095\"");
 }
 
 TEST(RenderOptionsCheck, UnknownViewStyleOrSizeIsInvalidInput) {
   tuft::vtk::RenderOptions options;
   options.view = "sideways";
-  EXPECT_THROW(tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), options), tuft::InvalidInput);
+  try {
+    tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), options);
+    FAIL() << "no InvalidInput";
+  } catch (const tuft::InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "render view \"sideways\" is unknown; use one of front, back, left, "
+                           "right, top, three-quarter");
+  }
+  // The views of look.h, shared with the modeler: looked up by name, unknown names found
+  // nowhere, each direction and up vector of unit length, the up vector well away from the
+  // direction (VTK makes it perpendicular; three-quarter's (0, 0, 1) is 75 degrees from it).
+  EXPECT_EQ(tuft::vtk::findStandardView("sideways"), nullptr);
+  ASSERT_EQ(tuft::vtk::standardViews().size(), tuft::vtk::renderViews().size());
+  for (const std::string& name : tuft::vtk::renderViews()) {
+    const tuft::vtk::StandardView* view = tuft::vtk::findStandardView(name);
+    ASSERT_NE(view, nullptr) << name;
+    EXPECT_EQ(view->name, name);
+    const auto& d = view->towardsCamera;
+    const auto& u = view->up;
+    EXPECT_NEAR(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], 1.0, 1e-7) << name;
+    EXPECT_EQ(u[0] * u[0] + u[1] * u[1] + u[2] * u[2], 1.0) << name;
+    EXPECT_LE(std::abs(d[0] * u[0] + d[1] * u[1] + d[2] * u[2]),
+              std::sin(glm::radians(15.0)) + 1e-7)
+        << name;
+  }
+  // 45 degrees round from the front (-Y) towards +X, 15 degrees up: (cos 15 sin 45,
+  // -cos 15 cos 45, sin 15).
+  const tuft::vtk::StandardView& threeQuarter = tuft::vtk::standardView("three-quarter");
+  EXPECT_NEAR(threeQuarter.towardsCamera[0], std::cos(glm::radians(15.0)) * std::sqrt(0.5), 1e-7);
+  EXPECT_NEAR(threeQuarter.towardsCamera[1], -std::cos(glm::radians(15.0)) * std::sqrt(0.5), 1e-7);
+  EXPECT_NEAR(threeQuarter.towardsCamera[2], std::sin(glm::radians(15.0)), 1e-7);
   options = {};
   options.style = "watercolour"; // not one of renderStyles()
   EXPECT_THROW(tuft::vtk::renderHairstyle(sphereHead(), twoTufts(), options), tuft::InvalidInput);

@@ -2,15 +2,14 @@
 
 #include "tuft/error.h"
 #include "tuft/vtk/head_io.h"
+#include "tuft/vtk/look.h"
 #include "tuft/vtk/polydata.h"
 #include "tuft/vtk/toon.h"
 #include "tuft/vtk/writers.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkImageDifference.h>
 #include <vtkImageExtractComponents.h>
-#include <vtkLightKit.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -39,39 +38,6 @@ namespace {
 
 constexpr int kMaxPictureSide = 8192;
 
-struct Rgb {
-  double r, g, b;
-};
-// The hair colour when the polydata carries no per-tuft colours (the default tuft colour).
-constexpr Rgb kDefaultHairColor{0x4a / 255.0, 0x3b / 255.0, 0x8c / 255.0};
-constexpr Rgb kSkinColor{1.0, 0.89, 0.80};
-constexpr Rgb kBackgroundTop{1.0, 1.0, 1.0};
-constexpr Rgb kBackgroundBottom{0.84, 0.86, 0.89};
-
-const char* const kNoDisplayAdvice =
-    "VTK 9.1 from Debian renders through X11/GLX only; run under a virtual X server "
-    "(xvfb-run -a tuft render ...), or export the hair (tuft export PROJECT -o hair.vtp "
-    "--with-head) and render the .vtp with app/cli/osmesa_render.py and VTK's Python wheel "
-    "through OSMesa (docs/interop.md)";
-
-struct ViewDirection {
-  std::array<double, 3> towardsCamera; // from the focal point to the camera
-  std::array<double, 3> up;            // view up
-};
-
-ViewDirection viewDirection(const std::string& view) {
-  if (view == "front") return {{0, -1, 0}, {0, 0, 1}};
-  if (view == "back") return {{0, 1, 0}, {0, 0, 1}};
-  if (view == "left") return {{1, 0, 0}, {0, 0, 1}};
-  if (view == "right") return {{-1, 0, 0}, {0, 0, 1}};
-  if (view == "top") return {{0, 0, 1}, {0, 1, 0}};
-  // 45 degrees round from the front towards the head's left (+X), 15 degrees above.
-  if (view == "three-quarter") return {{0.6830127, -0.6830127, 0.2588190}, {0, 0, 1}};
-  std::string names;
-  for (const std::string& v : renderViews()) names += (names.empty() ? "" : ", ") + v;
-  throw InvalidInput("render view \"" + view + "\" is unknown; use one of " + names);
-}
-
 void checkOptions(const RenderOptions& options) {
   if (options.width < 1 || options.width > kMaxPictureSide || options.height < 1 ||
       options.height > kMaxPictureSide) {
@@ -85,7 +51,7 @@ void checkOptions(const RenderOptions& options) {
     for (const std::string& s : styles) names += (names.empty() ? "" : ", ") + s;
     throw InvalidInput("render style \"" + options.style + "\" is unknown; use one of " + names);
   }
-  viewDirection(options.view);
+  standardView(options.view);
 }
 
 void extendBounds(std::array<double, 6>& total, const double* b) {
@@ -112,10 +78,6 @@ vtkSmartPointer<vtkImageData> rgbOf(vtkImageData* image, const std::string& what
 
 } // namespace
 
-std::vector<std::string> renderViews() {
-  return {"front", "back", "left", "right", "top", "three-quarter"};
-}
-
 std::vector<std::string> renderStyles() {
   return {"shaded", "flat", "wireframe", "toon"};
 }
@@ -128,7 +90,7 @@ namespace {
 Display* openDisplay(std::string* why) {
   const char* name = std::getenv("DISPLAY");
   if (!name || !*name) {
-    if (why) *why = std::string("no X display (DISPLAY is not set); ") + kNoDisplayAdvice;
+    if (why) *why = "no X display (DISPLAY is not set)";
     return nullptr;
   }
   for (int attempt = 0;; ++attempt) {
@@ -136,7 +98,7 @@ Display* openDisplay(std::string* why) {
     if (attempt == 4) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50 << attempt)); // 0.75 s in all
   }
-  if (why) *why = std::string("cannot open the X display \"") + name + "\"; " + kNoDisplayAdvice;
+  if (why) *why = std::string("cannot open the X display \"") + name + "\"";
   return nullptr;
 }
 
@@ -160,7 +122,7 @@ bool displayAvailable(std::string* why) {
 vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hair,
                                           const RenderOptions& options) {
   checkOptions(options);
-  const ViewDirection direction = viewDirection(options.view);
+  const StandardView& view = standardView(options.view);
 
   const double inf = std::numeric_limits<double>::infinity();
   std::array<double, 6> bounds{inf, -inf, inf, -inf, inf, -inf};
@@ -177,10 +139,7 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
     mapper->ScalarVisibilityOff();
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(kSkinColor.r, kSkinColor.g, kSkinColor.b);
-    actor->GetProperty()->SetAmbient(0.1);
-    actor->GetProperty()->SetDiffuse(0.9);
-    actor->GetProperty()->SetSpecular(0.05);
+    applyHeadMaterial(actor->GetProperty());
     renderer->AddActor(actor);
     if (toon) {
       applyToonShading(actor, toonOptions);
@@ -204,21 +163,14 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
     vtkDataArray* colors = hair->GetPointData()->GetArray(arrays::kColors);
     if (colors && colors->GetDataType() == VTK_UNSIGNED_CHAR &&
         colors->GetNumberOfComponents() == 3) {
-      mapper->ScalarVisibilityOn();
-      mapper->SetScalarModeToUsePointFieldData();
-      mapper->SelectColorArray(arrays::kColors);
-      mapper->SetColorModeToDirectScalars();
+      useTuftColors(mapper);
     } else {
       mapper->ScalarVisibilityOff();
     }
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     vtkProperty* property = actor->GetProperty();
-    property->SetColor(kDefaultHairColor.r, kDefaultHairColor.g, kDefaultHairColor.b);
-    property->SetAmbient(0.15);
-    property->SetDiffuse(0.8);
-    property->SetSpecular(0.25);
-    property->SetSpecularPower(30);
+    applyHairMaterial(property);
     if (options.style == "flat") property->SetInterpolationToFlat();
     if (options.style == "wireframe") property->SetRepresentationToWireframe();
     renderer->AddActor(actor);
@@ -241,27 +193,9 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
   DisplayConnection connection{openDisplay(&why)};
   if (!connection.display) throw IoError("cannot render: " + why);
 
-  renderer->GradientBackgroundOn();
-  renderer->SetBackground(kBackgroundBottom.r, kBackgroundBottom.g, kBackgroundBottom.b);
-  renderer->SetBackground2(kBackgroundTop.r, kBackgroundTop.g, kBackgroundTop.b);
-  // A fixed light kit that moves with the camera: every view is lit the same way.
-  renderer->AutomaticLightCreationOff();
-  renderer->RemoveAllLights();
-  auto lights = vtkSmartPointer<vtkLightKit>::New();
-  lights->AddLightsToRenderer(renderer);
-
-  vtkCamera* camera = renderer->GetActiveCamera();
-  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
-                            (bounds[4] + bounds[5]) / 2};
-  camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + direction.towardsCamera[0],
-                      center[1] + direction.towardsCamera[1],
-                      center[2] + direction.towardsCamera[2]);
-  camera->SetViewUp(direction.up.data());
-  camera->SetViewAngle(30);
-  // Fits the bounding sphere of head and hair, whatever the view.
-  renderer->ResetCamera(bounds.data());
-  camera->Zoom(1.15);
+  applyBackground(renderer);
+  applyLights(renderer);
+  aimCamera(renderer, view, bounds.data());
   renderer->ResetCameraClippingRange(bounds.data());
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();

@@ -3,15 +3,18 @@
 //! Offscreen pictures of a hairstyle on its head, and their comparison with baseline
 //! pictures the way vtkTesting compares them (vtkImageDifference, thresholded error).
 //!
+//! The views, lights and materials are those of look.h, shared with the modeler's view.
+//!
 //! Debian's VTK 9.1 renders through X11/GLX only and aborts the whole process when there is
-//! no X server, so renderScene checks displayAvailable() first and throws instead. Without a
-//! display, run under a virtual X server (`xvfb-run -a tuft render ...`), or export the hair
-//! to .vtp and render it with VTK's Python wheel through OSMesa (app/cli/osmesa_render.py,
-//! docs/interop.md). `tuft render` does not switch to OSMesa by itself: that renderer is
-//! another VTK with other pictures, which a --baseline comparison must not be fed silently.
+//! no X server, so renderScene checks displayAvailable() first and throws instead, saying
+//! what is wrong; what to do about it is the front end's to say (`tuft render` names a
+//! virtual X server and the OSMesa route of docs/interop.md). Rendering never switches to
+//! OSMesa by itself: that renderer is another VTK with other pictures, which a baseline
+//! comparison must not be fed silently.
 
 #include "tuft/head.h"
 #include "tuft/mesh.h"
+#include "tuft/vtk/look.h"
 
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
@@ -26,16 +29,10 @@ namespace tuft::vtk {
 struct RenderOptions {
   int width = 800;                    //!< picture width in pixels (1..8192)
   int height = 800;                   //!< picture height in pixels (1..8192)
-  std::string view = "three-quarter"; //!< one of renderViews()
+  std::string view = "three-quarter"; //!< one of renderViews() (look.h)
   bool showHead = true;               //!< draw the head under the hair
   std::string style = "shaded";       //!< one of renderStyles()
 };
-
-//! The camera positions, named as seen from the head: "front" looks at the face (the camera
-//! on -Y), "back" from +Y, "left" at the head's left side (camera on +X), "right" at its
-//! right side (camera on -X), "top" down from +Z (face at the bottom of the picture),
-//! "three-quarter" from the front-left and a little above.
-std::vector<std::string> renderViews();
 
 //! The hair drawing styles: "shaded" (smooth, from the sweep's normals), "flat" (one
 //! shade per triangle), "wireframe" (the triangle edges), "toon" (hair and head in flat
@@ -44,13 +41,14 @@ std::vector<std::string> renderViews();
 std::vector<std::string> renderStyles();
 
 //! Whether an X display can be opened ($DISPLAY set and XOpenDisplay succeeding). When not,
-//! `why` (if given) receives what is wrong and what to do instead.
+//! `why` (if given) receives what is wrong: "no X display (DISPLAY is not set)" or "cannot
+//! open the X display \"NAME\"".
 bool displayAvailable(std::string* why = nullptr);
 
-//! Renders `head` (in a light skin colour, when options.showHead) and `hair` (may be null or
+//! Renders `head` (in kSkinColor, when options.showHead) and `hair` (may be null or
 //! empty) offscreen and returns the picture (RGB, unsigned char). The hair is one actor; its
 //! point array "Colors" (3 x unsigned char, see tuftColors) gives the per-tuft colours, else
-//! one default hair colour is used. For the style "toon", hair without point normals gets
+//! kDefaultHairColor is used. For the style "toon", hair without point normals gets
 //! them computed (the outline is pushed out along them). Camera, lights and background are
 //! fixed for each view so that the same scene gives the same picture. Throws InvalidInput for
 //! unknown options or nothing to show, IoError when no display is available (see displayAvailable).
