@@ -4,8 +4,8 @@ of docs/performance.md: medians of the repetitions, the fastest repetition besid
 ratios, and each target of issue 6 with whether it was met.
 
 Usage: report.py results.json [results.md]
-render.json (tuft_bench_render) and modeler.json (modeler_timing.py) beside results.json are
-read too when they are there.
+render.json (tuft_bench_render), document.json (tuft_bench_modeler) and modeler.json
+(modeler_timing.py) beside results.json are read too when they are there.
 """
 import json
 import os
@@ -94,7 +94,7 @@ def verdict(ok):
     return "-" if ok is None else ("met" if ok else "**missed**")
 
 
-def build(context, stats, render=None, modeler=None):
+def build(context, stats, render=None, modeler=None, document=None):
     r = Report(stats)
     r.add("Machine: %s, %s logical CPUs (nproc), %s; load average at the start %s."
           % (cpu_model(), context.get("num_cpus"), platform.platform(),
@@ -241,6 +241,28 @@ def build(context, stats, render=None, modeler=None):
                                      r.counter(name, "peak_over_output")))
     r.add("")
 
+    if document:
+        r.add("### The modeler's rebuild after an edit (Document::change, 1000 tufts)")
+        r.add("")
+        r.add("`tuft_bench_modeler`: everything `Document::change` does before the view renders "
+              "again (the fills, the sweep of what changed, the merged mesh, the hair "
+              "vtkPolyData with its colours), on the project of the modeler test "
+              "editOneTuftOfThousand. The parts are the document's own `RebuildTiming` of each "
+              "repetition's last edit, medians over the repetitions.")
+        r.add("")
+        r.add("| edit | time | swept / cached | patched in place | sweep | merge | polydata |")
+        r.add("|---|---|---|---|---|---|---|")
+        for name, label in (("Modeler_EditOneTuft", "d of one tuft, a slider step (same layout)"),
+                            ("Modeler_AddTuft", "a tuft added (new layout)")):
+            if not document.has(name):
+                continue
+            c = lambda key: document.counter(name, key) or 0
+            r.add("| %s | %s | %.0f / %.0f | %s | %s | %s | %s |" % (
+                label, document.cell(name), c("swept"), c("reused"),
+                "yes" if c("patched") else "no", fmt(c("sweep_ms")), fmt(c("merge_ms")),
+                fmt(c("convert_ms"))))
+        r.add("")
+
     if render or modeler:
         r.add("### The modeler's scene under Mesa llvmpipe (Xvfb)")
         r.add("")
@@ -362,13 +384,15 @@ def main():
         sys.exit(__doc__)
     context, stats = load(sys.argv[1])
     folder = os.path.dirname(os.path.abspath(sys.argv[1]))
-    render = modeler = None
+    render = modeler = document = None
     if os.path.exists(os.path.join(folder, "render.json")):
         render = Report(load(os.path.join(folder, "render.json"))[1])
+    if os.path.exists(os.path.join(folder, "document.json")):
+        document = Report(load(os.path.join(folder, "document.json"))[1])
     if os.path.exists(os.path.join(folder, "modeler.json")):
         with open(os.path.join(folder, "modeler.json")) as f:
             modeler = json.load(f)
-    text = build(context, stats, render, modeler)
+    text = build(context, stats, render, modeler, document)
     if len(sys.argv) > 2:
         with open(sys.argv[2], "w") as f:
             f.write(text)
