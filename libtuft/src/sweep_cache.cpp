@@ -2,15 +2,12 @@
 
 #include "tuft/error.h"
 #include "tuft/memory.h"
+#include "tuft/parallel.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
-#include <exception>
 #include <functional>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -18,81 +15,9 @@ namespace tuft {
 
 namespace {
 
-// --- threads ---------------------------------------------------------------------------------
-
-unsigned workerCount(int threads, std::size_t jobs) {
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned wanted = threads > 0 ? static_cast<unsigned>(threads) : hardware;
-  return static_cast<unsigned>(std::min<std::size_t>(wanted, jobs));
-}
-
-// Runs work(i) for i in [0, count) on up to `threads` threads (0 = all hardware threads), each
-// taking the next index when it is done with one: the tufts that are missing from a cache
-// take very different times to sweep. The first exception is passed on once every thread
-// has stopped.
-void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& work) {
-  const unsigned workers = workerCount(threads, count);
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) work(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  std::mutex errorMutex;
-  auto run = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= count || stop) return;
-      try {
-        work(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(errorMutex);
-        if (!error) error = std::current_exception();
-        stop = true;
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(workers - 1);
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(run);
-  run();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
-// Runs body(begin, end) over [0, count) split into contiguous chunks, one per thread; fewer
-// than 32 items per thread stay on the calling thread (copying a small tuft costs less than
-// starting a thread).
-void parallelChunks(std::size_t count, int threads,
-                    const std::function<void(std::size_t, std::size_t)>& body) {
-  const unsigned workers = std::max(1u, workerCount(threads, count / 32));
-  if (workers <= 1) {
-    body(0, count);
-    return;
-  }
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(workers);
-  for (unsigned w = 1; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        body(count * w / workers, count * (w + 1) / workers);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  try {
-    body(0, count / workers);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-// --- keys ------------------------------------------------------------------------------------
+// Tufts per thread below which a merge or patch stays on fewer threads: copying a small tuft
+// costs less than starting a thread.
+constexpr std::size_t kMinChunk = 32;
 
 // A double's bits: the cache compares values to the bit, since a sweep of -0.0 need not be
 // the sweep of 0.0 to the bit (and a NaN, which the sweep refuses, equals nothing).
@@ -336,12 +261,15 @@ void mergeSweepCache(const SweepCache& cache, HairMesh& out) {
   resizeForOverwrite(out.triangles, 3 * triangles);
   resizeForOverwrite(out.triangleTuft, triangles);
   // Each thread writes its own tufts' ranges, which do not overlap.
-  parallelChunks(count, cache.context.options.threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const CachedTuft& t = cache.tufts[i];
-      writeTuftRange(out, i, t.sweep->mesh, t.id, t.color);
-    }
-  });
+  parallelChunks(
+      count, cache.context.options.threads,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const CachedTuft& t = cache.tufts[i];
+          writeTuftRange(out, i, t.sweep->mesh, t.id, t.color);
+        }
+      },
+      kMinChunk);
 }
 
 HairMesh mergeSweepCache(const SweepCache& cache) {
@@ -384,13 +312,15 @@ void patchSweepCache(const SweepCache& cache, const std::vector<std::size_t>& ch
     std::sort(tufts.begin(), tufts.end());
     tufts.erase(std::unique(tufts.begin(), tufts.end()), tufts.end());
   }
-  parallelChunks(tufts.size(), cache.context.options.threads,
-                 [&](std::size_t begin, std::size_t end) {
-                   for (std::size_t k = begin; k < end; ++k) {
-                     const CachedTuft& t = cache.tufts[tufts[k]];
-                     writeTuftRange(mesh, tufts[k], t.sweep->mesh, t.id, t.color);
-                   }
-                 });
+  parallelChunks(
+      tufts.size(), cache.context.options.threads,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+          const CachedTuft& t = cache.tufts[tufts[k]];
+          writeTuftRange(mesh, tufts[k], t.sweep->mesh, t.id, t.color);
+        }
+      },
+      kMinChunk);
 }
 
 } // namespace tuft
