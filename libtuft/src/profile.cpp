@@ -57,7 +57,7 @@ double peakFraction(int p) {
   return std::clamp(p / 100.0, 0.01, 0.99);
 }
 
-// Spec 1.2: 0 at s = 0, D at s = p', 0 at s = 1.
+// Paper 3.2: 0 at s = 0, D at s = p', 0 at s = 1 (the smooth shape: docs/method.md).
 double profileDiameter(ProfileShape shape, double s, double maxDiameter, double peak) {
   if (!(s > 0.0) || !(s < 1.0)) return 0.0;
   if (s <= peak) {

@@ -66,8 +66,8 @@ Stroke makeCurve(const std::vector<Vec3>& points) {
     tangent[n - 1] = chordSlope(n - 2) + g1 * (chordSlope(n - 2) - chordSlope(n - 3)) / (g0 + g1);
   }
 
-  // Spec 1.1: Bezier inner points P_i + T_i/3 and P_{i+1} - T_{i+1}/3, scaled by the segment's
-  // parameter span h, so that d/dt matches at every joint (C1).
+  // docs/method.md, "The stroke": Bezier inner points P_i + T_i/3 and P_{i+1} - T_{i+1}/3,
+  // scaled by the segment's parameter span h, so that d/dt matches at every joint (C1).
   s.segments.resize(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double h = t[i + 1] - t[i];

@@ -1,4 +1,4 @@
-// The diameter profile (spec 1.2).
+// The diameter profile (paper 3.2, docs/method.md).
 #include "tuft/profile.h"
 
 #include <gtest/gtest.h>

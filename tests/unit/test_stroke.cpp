@@ -1,4 +1,4 @@
-// The stroke (spec 1.1): P_0, interpolation of every point, C1 joints, arc length.
+// The stroke (paper 3.1, docs/method.md): P_0, interpolation of every point, C1 joints, arc length.
 #include "tuft/error.h"
 #include "tuft/stroke.h"
 
@@ -109,7 +109,8 @@ TEST(Stroke, ArcLengthMatchesAFinePolyline) {
   const int n = 200000;
   Vec3 previous = strokePoint(s, s.parameterBegin());
   for (int i = 1; i <= n; ++i) {
-    const Vec3 p = strokePoint(s, s.parameterBegin() + (s.parameterEnd() - s.parameterBegin()) * i / n);
+    const Vec3 p =
+        strokePoint(s, s.parameterBegin() + (s.parameterEnd() - s.parameterBegin()) * i / n);
     polyline += glm::length(p - previous);
     previous = p;
   }

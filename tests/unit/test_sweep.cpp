@@ -1,4 +1,5 @@
-// The sweep (spec 1.3): adaptive samples, rotation-minimising frames, closed tuft meshes.
+// The sweep (docs/method.md, docs/architecture.md): adaptive samples, rotation-minimising frames,
+// closed tuft meshes.
 #include "mesh_checks.h"
 #include "tuft/error.h"
 #include "tuft/sweep.h"

@@ -1,8 +1,8 @@
 #pragma once
 //! \file head.h
-//! The head model that tufts grow on (spec 0): a triangle mesh in the modelling frame
-//! (Z up, face towards -Y) with its reference point H, and the queries the generator needs
-//! (rays from H to the scalp). Reading head files is the VTK bridge's job
+//! The head model that tufts grow on: a triangle mesh in the modelling frame (Z up, face
+//! towards -Y: docs/method.md, "Frame and units") with its reference point H, and the queries
+//! the generator needs (rays from H to the scalp). Reading head files is the VTK bridge's job
 //! (tuft/vtk/head_io.h); this file is VTK-free.
 
 #include "tuft/types.h"
@@ -17,10 +17,10 @@ namespace tuft {
 
 //! A triangle mesh with its reference point.
 struct HeadMesh {
-  std::string name;                               //!< where it came from (builtin name or file)
-  std::vector<Vec3> vertices;                     //!< positions
+  std::string name;           //!< where it came from (builtin name or file)
+  std::vector<Vec3> vertices; //!< positions
   std::vector<std::array<std::uint32_t, 3>> triangles; //!< vertex indices
-  Vec3 center{0.0};                               //!< H, the head reference point
+  Vec3 center{0.0};                                    //!< H, the head reference point
 };
 
 //! Throws InvalidInput (naming `source`) when the mesh has no triangles, a non-finite vertex,
@@ -48,8 +48,9 @@ Vec3 fitCraniumCenter(const HeadMesh& head);
 
 //! A ray hit on the head surface.
 struct SurfaceHit {
-  Vec3 point{0.0};            //!< where the ray meets the surface
-  Vec3 normal{0.0};           //!< unit normal of the triangle hit (facing the ray's origin side is not implied)
+  Vec3 point{0.0}; //!< where the ray meets the surface
+  Vec3 normal{
+      0.0}; //!< unit normal of the triangle hit (facing the ray's origin side is not implied)
   double distance = 0;        //!< ray parameter (the direction is unit)
   std::uint32_t triangle = 0; //!< index of the triangle hit
 };

@@ -1,6 +1,6 @@
 #pragma once
 //! \file profile.h
-//! The diameter profile of a tuft (paper section 3.2, spec 1.2): 0 at the root, the maximum
+//! The diameter profile of a tuft (paper section 3.2, docs/method.md): 0 at the root, the maximum
 //! diameter D at the arc-length fraction p', 0 again at the tip; or an editable profile curve
 //! (docs/styles.md), a handful of values along the tuft joined smoothly, 0 at both ends.
 

@@ -1,6 +1,6 @@
 #pragma once
 //! \file stroke.h
-//! The stroke of a tuft (paper section 3.1, spec 1.1): the buried root P_0 followed by the
+//! The stroke of a tuft (paper section 3.1, docs/method.md): the buried root P_0 followed by the
 //! user's control points S_1..S_n, joined by C1 cubic Bezier segments whose tangents come from
 //! centripetal Catmull-Rom.
 //!
@@ -16,9 +16,9 @@ namespace tuft {
 
 //! A composite cubic Bezier curve through a list of points.
 struct Stroke {
-  std::vector<Vec3> points;                   //!< the interpolated points, P_0 first
-  std::vector<double> knots;                  //!< centripetal parameter of each point
-  std::vector<std::array<Vec3, 4>> segments;  //!< Bezier control polygons, one per segment
+  std::vector<Vec3> points;                  //!< the interpolated points, P_0 first
+  std::vector<double> knots;                 //!< centripetal parameter of each point
+  std::vector<std::array<Vec3, 4>> segments; //!< Bezier control polygons, one per segment
   double parameterBegin() const { return knots.front(); }
   double parameterEnd() const { return knots.back(); }
 };

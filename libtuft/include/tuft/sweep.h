@@ -1,6 +1,6 @@
 #pragma once
 //! \file sweep.h
-//! The tuft's surface (spec 1.3): the stroke swept into a variable-radius tube. Samples are
+//! The tuft's surface (docs/method.md): the stroke swept into a variable-radius tube. Samples are
 //! placed adaptively along the stroke (more where it bends or where the radius changes fast),
 //! each sample carries a ring of `sides` vertices oriented by a rotation-minimising frame
 //! (double reflection, Wang et al. 2008), and both ends close on single apex vertices.
