@@ -112,11 +112,13 @@ ExitStatus runExport(const ExportOptions& options) {
   std::map<std::int32_t, std::string> names;
   for (const Tuft& tuft : scene.hairstyle.tufts) names[tuft.id] = tuft.name;
   for (const TuftRange& range : scene.mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
-  vtk::writeHair(scene.mesh, options.output, file);
+  const std::vector<std::string> written = vtk::writeHair(scene.mesh, options.output, file);
 
-  std::cout << "wrote " << options.output << ": " << scene.hairstyle.tufts.size() << " tufts, "
-            << scene.mesh.vertexCount() << " points, " << scene.mesh.triangleCount()
-            << " triangles";
+  std::cout << "wrote " << options.output;
+  // A .gltf's buffer goes beside it under a name of its own: say which, so that it is copied too.
+  for (std::size_t i = 1; i < written.size(); ++i) std::cout << " and " << written[i];
+  std::cout << ": " << scene.hairstyle.tufts.size() << " tufts, " << scene.mesh.vertexCount()
+            << " points, " << scene.mesh.triangleCount() << " triangles";
   if (options.withHead) {
     std::cout << ", and the head: " << scene.head.vertices.size() << " points, "
               << scene.head.triangles.size() << " triangles";

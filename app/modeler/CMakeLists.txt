@@ -11,7 +11,8 @@ add_library(tuft_modeler STATIC
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h
-  tools.cpp tools.h)
+  tools.cpp tools.h
+  tufttree.cpp tufttree.h)
 target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tuft_modeler
   PUBLIC tuft::vtk Qt5::Widgets VTK::GUISupportQt Threads::Threads

@@ -5,7 +5,9 @@
 #include "panels.h"
 #include "progress.h"
 #include "recovery.h"
+#include "tufttree.h"
 
+#include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
@@ -54,41 +56,6 @@ constexpr int kAutosaveIntervalMs = 30000;
 constexpr int kBurstDelayMs = 2000;
 constexpr int kMaxRecentFiles = 8;
 constexpr const char* kRecentKey = "recentFiles";
-// A duplicate is turned this far about the vertical axis through H, so that it shows.
-constexpr double kDuplicateTurnDegrees = 10.0;
-
-enum TreeKind { kTreeTuft = 0, kTreeFill = 1, kTreeGenerated = 2 };
-constexpr int kKindRole = Qt::UserRole;
-constexpr int kIdRole = Qt::UserRole + 1;
-
-QString tuftLabel(const Tuft& tuft) {
-  const QString name = QString::fromStdString(tuft.name);
-  return name.isEmpty() ? QObject::tr("Tuft %1").arg(tuft.id)
-                        : QObject::tr("%1 (%2)").arg(name).arg(tuft.id);
-}
-
-QString fillLabel(const Project& project, const Fill& fill) {
-  auto name = [&](std::int32_t id) {
-    const Tuft* t = project.findTuft(id);
-    return t ? tuftLabel(*t) : QObject::tr("missing %1").arg(id);
-  };
-  const QString title =
-      fill.name.empty() ? QObject::tr("Fill %1").arg(fill.id) : QString::fromStdString(fill.name);
-  if (fill.start == fill.end) return QObject::tr("%1: around %2").arg(title, name(fill.start));
-  return QObject::tr("%1: %2 to %3").arg(title, name(fill.start), name(fill.end));
-}
-
-// The stroke moved rigidly so that its root lies on the scalp along the ray from H (the
-// spec's rule for generated roots, used for mirrored and duplicated tufts).
-void snapRootToScalp(Tuft& tuft, const HeadSurface& surface) {
-  if (tuft.points.empty()) return;
-  const Vec3 direction = tuft.points.front() - surface.center();
-  if (glm::length(direction) == 0) return;
-  const std::optional<SurfaceHit> hit = surface.scalpPoint(direction);
-  if (!hit) return;
-  const Vec3 shift = hit->point - tuft.points.front();
-  for (Vec3& p : tuft.points) p += shift;
-}
 
 QString formatFilter() {
   QStringList filters;
@@ -104,7 +71,7 @@ QString formatFilter() {
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options), document_(new Document(this)),
       view_(new HairView(this)), tools_(new ToolController(document_, view_, this)),
-      tree_(new QTreeWidget), defaultsPanel_(new DefaultsPanel), tuftPanel_(new TuftPanel),
+      tree_(new TuftTree), defaultsPanel_(new DefaultsPanel), tuftPanel_(new TuftPanel),
       fillPanel_(new FillPanel), statusLabel_(new QLabel), countLabel_(new QLabel) {
   setObjectName("mainWindow");
   setCentralWidget(view_);
@@ -307,20 +274,12 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildDocks() {
-  tree_->setObjectName("tuftTree");
-  tree_->setColumnCount(2);
-  tree_->setHeaderLabels({tr("Tuft"), tr("Info")});
-  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-  tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-  tree_->header()->setStretchLastSection(false);
-  tree_->setUniformRowHeights(true);
-  tree_->setSelectionMode(QAbstractItemView::SingleSelection);
   auto* left = new QDockWidget(tr("Tufts and fills"), this);
   left->setObjectName("tuftDock");
   left->setWidget(tree_);
   left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, left);
-  connect(tree_, &QTreeWidget::itemSelectionChanged, this, &MainWindow::treeSelectionChanged);
+  connect(tree_, &TuftTree::selected, tools_, &ToolController::select);
 
   auto* panels = new QWidget;
   auto* column = new QVBoxLayout(panels);
@@ -354,12 +313,7 @@ void MainWindow::buildDocks() {
   connect(tuftPanel_, &TuftPanel::pChanged, this,
           [this](int p) { editSelectedTuft(tr("Change p"), "p", [p](Tuft& t) { t.p = p; }); });
   connect(tuftPanel_, &TuftPanel::profileChanged, this, [this](ProfileShape profile) {
-    editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) {
-      // The first time a tuft gets the Curve profile, its curve starts as the profile it had.
-      if (profile == ProfileShape::Curve && t.profileCurve.empty())
-        t.profileCurve = startingProfileCurve(t);
-      t.profile = profile;
-    });
+    editSelectedTuft(tr("Change profile"), "", [profile](Tuft& t) { setProfileShape(t, profile); });
   });
   connect(tuftPanel_, &TuftPanel::profileCurveChanged, this,
           [this](const std::vector<double>& values, bool resized) {
@@ -442,7 +396,7 @@ void MainWindow::projectChanged() {
   clock.start();
   view_->hairChanged();
   tools_->refresh();
-  rebuildTree();
+  if (tree_->rebuild(*document_)) tree_->showSelection(tools_->selection());
   updatePanels();
   updateCounts();
   updateTitle();
@@ -471,100 +425,8 @@ void MainWindow::projectChanged() {
 }
 
 void MainWindow::selectionChanged() {
-  const Selection& s = tools_->selection();
-  {
-    const QSignalBlocker block(tree_);
-    tree_->clearSelection();
-    for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
-      const int kind = (*it)->data(0, kKindRole).toInt();
-      const std::int32_t id = (*it)->data(0, kIdRole).toInt();
-      const bool match = (s.kind == Selection::Kind::Fill && kind == kTreeFill && id == s.id) ||
-                         (s.kind == Selection::Kind::Tuft && kind != kTreeFill && id == s.id);
-      if (match) {
-        (*it)->setSelected(true);
-        tree_->setCurrentItem(*it);
-        tree_->scrollToItem(*it);
-        break;
-      }
-    }
-  }
+  tree_->showSelection(tools_->selection());
   updatePanels();
-}
-
-void MainWindow::treeSelectionChanged() {
-  const QList<QTreeWidgetItem*> items = tree_->selectedItems();
-  if (items.isEmpty()) {
-    tools_->select({});
-    return;
-  }
-  const int kind = items.front()->data(0, kKindRole).toInt();
-  const std::int32_t id = items.front()->data(0, kIdRole).toInt();
-  tools_->select({kind == kTreeFill ? Selection::Kind::Fill : Selection::Kind::Tuft, id});
-}
-
-void MainWindow::rebuildTree() {
-  const Project& project = document_->project();
-  const Hairstyle& hairstyle = document_->hairstyle();
-  // The structure as (kind, id) rows; the tree is rebuilt only when it changed, so that a
-  // slider drag does not reset the list's scrolling and expansion.
-  std::vector<std::pair<int, std::int32_t>> rows;
-  rows.reserve(hairstyle.tufts.size() + project.fills.size());
-  for (const Tuft& t : project.tufts) rows.emplace_back(kTreeTuft, t.id);
-  for (const Fill& f : project.fills) {
-    rows.emplace_back(kTreeFill, f.id);
-    for (std::int32_t id : document_->generatedTufts(f.id)) rows.emplace_back(kTreeGenerated, id);
-  }
-  const bool sameStructure = rows == treeRows_;
-  treeRows_ = std::move(rows);
-
-  const QSignalBlocker block(tree_);
-  std::set<std::int32_t> expanded;
-  if (!sameStructure) {
-    for (int i = 0; i < tree_->topLevelItemCount(); ++i) {
-      QTreeWidgetItem* item = tree_->topLevelItem(i);
-      if (item->data(0, kKindRole).toInt() == kTreeFill && item->isExpanded())
-        expanded.insert(item->data(0, kIdRole).toInt());
-    }
-    tree_->clear();
-  }
-  int top = 0;
-  for (const Tuft& t : project.tufts) {
-    QTreeWidgetItem* item = sameStructure ? tree_->topLevelItem(top) : new QTreeWidgetItem(tree_);
-    ++top;
-    item->setText(0, tuftLabel(t));
-    QString info = tr("%1 pts  d %2  p %3").arg(t.points.size()).arg(t.d).arg(t.p);
-    if (t.fill) info += tr(", baked from fill %1").arg(*t.fill);
-    item->setText(1, info);
-    item->setData(0, kKindRole, kTreeTuft);
-    item->setData(0, kIdRole, t.id);
-    const QColor swatch(t.color.r, t.color.g, t.color.b);
-    item->setData(0, Qt::DecorationRole, swatch);
-  }
-  for (std::size_t f = 0; f < project.fills.size(); ++f) {
-    const Fill& fill = project.fills[f];
-    QTreeWidgetItem* item = sameStructure ? tree_->topLevelItem(top) : new QTreeWidgetItem(tree_);
-    ++top;
-    item->setText(0, fillLabel(project, fill));
-    const std::vector<std::int32_t> ids = document_->generatedTufts(fill.id);
-    item->setText(1, tr("%1 tufts").arg(ids.size()));
-    item->setData(0, kKindRole, kTreeFill);
-    item->setData(0, kIdRole, fill.id);
-    if (!sameStructure) {
-      QList<QTreeWidgetItem*> children;
-      children.reserve(static_cast<int>(ids.size()));
-      for (std::int32_t id : ids) {
-        auto* child = new QTreeWidgetItem;
-        child->setText(0, tr("Generated %1").arg(id));
-        child->setText(1, tr("fill %1").arg(fill.id));
-        child->setData(0, kKindRole, kTreeGenerated);
-        child->setData(0, kIdRole, id);
-        children.push_back(child);
-      }
-      item->addChildren(children);
-      item->setExpanded(expanded.count(fill.id) > 0);
-    }
-  }
-  if (!sameStructure) selectionChanged();
 }
 
 std::int32_t MainWindow::selectedFillId() const {
@@ -641,8 +503,11 @@ void MainWindow::reportError(const QString& title, const QString& message) {
   if (options_.interactive) QMessageBox::warning(this, title, message);
 }
 
-bool MainWindow::applyChange(const QString& text, const Project& after, const QString& mergeKey) {
+bool MainWindow::applyChange(const QString& text, const std::function<Project()>& edit,
+                             const QString& mergeKey) {
   try {
+    const Project after = edit();
+    if (after == document_->project()) return true;
     document_->change(text, after, mergeKey);
     return true;
   } catch (const tuft::Error& e) {
@@ -655,30 +520,22 @@ bool MainWindow::applyChange(const QString& text, const Project& after, const QS
 
 void MainWindow::editSelectedTuft(const QString& text, const QString& property,
                                   const std::function<void(Tuft&)>& edit) {
-  const Selection& s = tools_->selection();
-  if (s.kind != Selection::Kind::Tuft) return;
-  Project project = document_->project();
-  auto it = std::find_if(project.tufts.begin(), project.tufts.end(),
-                         [&](const Tuft& t) { return t.id == s.id; });
-  if (it == project.tufts.end()) return;
-  edit(*it);
-  if (project == document_->project()) return;
+  const Selection s = tools_->selection();
+  if (s.kind != Selection::Kind::Tuft || !document_->project().findTuft(s.id)) return;
   // The steps of one slider drag (or one spin box edit) are one undo step.
   const QString key = property.isEmpty()
                           ? QString()
                           : QString("tuft:%1:%2:%3").arg(s.id).arg(property).arg(editSession_);
-  applyChange(text, project, key);
+  applyChange(
+      text, [&] { return editTuft(document_->project(), s.id, edit); }, key);
 }
 
-void MainWindow::editSelectedFill() {
+void MainWindow::editSelectedFill(const QString& control) {
   const std::int32_t id = selectedFillId();
-  if (id == 0) return;
-  Project project = document_->project();
-  auto it = std::find_if(project.fills.begin(), project.fills.end(),
-                         [&](const Fill& f) { return f.id == id; });
-  if (it == project.fills.end()) return;
+  const Fill* current = id ? document_->project().findFill(id) : nullptr;
+  if (!current) return;
   const Fill values = fillPanel_->values();
-  Fill edited = *it;
+  Fill edited = *current;
   edited.start = values.start;
   edited.end = values.end;
   edited.mW = values.mW;
@@ -688,57 +545,57 @@ void MainWindow::editSelectedFill() {
   edited.seed = values.seed;
   edited.resample = values.resample;
   edited.followScalp = values.followScalp;
-  if (edited == *it) return;
-  *it = edited;
-  applyChange(tr("Change fill"), project, QString("fill:%1:%2").arg(id).arg(editSession_));
+  // Only the steps of one slider drag or spin box edit merge into one undo step; a tick or a
+  // choice is a step of its own.
+  const QString key = control.isEmpty()
+                          ? QString()
+                          : QString("fill:%1:%2:%3").arg(id).arg(control).arg(editSession_);
+  applyChange(
+      tr("Change fill"), [&] { return updateFill(document_->project(), edited); }, key);
 }
 
 bool MainWindow::createFill(const Fill& values) {
-  Project project = document_->project();
+  const Project& project = document_->project();
   if (!project.findTuft(values.start) || !project.findTuft(values.end)) {
     reportError(tr("New fill"), tr("Choose a start and an end tuft for the fill first"));
     return false;
   }
-  Fill fill = values;
-  fill.id = project.nextFillId();
-  fill.name = tr("Fill %1").arg(fill.id).toStdString();
-  project.fills.push_back(fill);
-  if (!applyChange(tr("New fill"), project)) return false;
-  tools_->select({Selection::Kind::Fill, fill.id});
+  EditResult made;
+  if (!applyChange(tr("New fill"), [&] {
+        made = addFill(project, values);
+        return made.project;
+      }))
+    return false;
+  tools_->select({Selection::Kind::Fill, made.id});
   statusLabel_->setText(
-      tr("Fill %1 made %2 tufts").arg(fill.id).arg(document_->generatedTufts(fill.id).size()));
+      tr("Fill %1 made %2 tufts").arg(made.id).arg(document_->generatedTufts(made.id).size()));
   return true;
 }
 
 bool MainWindow::deleteSelection() {
   const Selection s = tools_->selection();
-  Project project = document_->project();
-  if (s.kind == Selection::Kind::Fill) {
-    project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
-                                       [&](const Fill& f) { return f.id == s.id; }),
-                        project.fills.end());
-    if (!applyChange(tr("Delete fill"), project)) return false;
+  const Project& project = document_->project();
+  if (s.kind == Selection::Kind::Fill && project.findFill(s.id)) {
+    if (!applyChange(tr("Delete fill"), [&] { return deleteFill(project, s.id); })) return false;
     tools_->select({});
+    statusLabel_->setText(tr("Fill %1 deleted").arg(s.id));
     return true;
   }
   if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) {
-    if (s.kind == Selection::Kind::Tuft)
-      reportError(tr("Delete"),
-                  tr("Generated tufts belong to their fill: delete or bake the fill"));
+    reportError(tr("Delete"),
+                s.kind == Selection::Kind::Tuft
+                    ? tr("Generated tufts belong to their fill: delete or bake the fill")
+                    : tr("Select a tuft or a fill to delete"));
     return false;
   }
-  project.tufts.erase(std::remove_if(project.tufts.begin(), project.tufts.end(),
-                                     [&](const Tuft& t) { return t.id == s.id; }),
-                      project.tufts.end());
-  // Fills cannot outlive their tufts.
-  const std::size_t fills = project.fills.size();
-  project.fills.erase(
-      std::remove_if(project.fills.begin(), project.fills.end(),
-                     [&](const Fill& f) { return f.start == s.id || f.end == s.id; }),
-      project.fills.end());
-  const std::size_t removedFills = fills - project.fills.size();
-  if (!applyChange(tr("Delete tuft"), project)) return false;
+  EditResult deleted;
+  if (!applyChange(tr("Delete tuft"), [&] {
+        deleted = deleteTuft(project, s.id);
+        return deleted.project;
+      }))
+    return false;
   tools_->select({});
+  const auto removedFills = static_cast<int>(deleted.removedFills.size());
   statusLabel_->setText(
       removedFills
           ? tr("Tuft %1 deleted, with the %2 fill(s) that used it").arg(s.id).arg(removedFills)
@@ -747,50 +604,28 @@ bool MainWindow::deleteSelection() {
 }
 
 bool MainWindow::duplicateSelection() {
-  const Selection s = tools_->selection();
-  Project project = document_->project();
-  const Tuft* source = s.kind == Selection::Kind::Tuft ? project.findTuft(s.id) : nullptr;
-  if (!source) {
-    reportError(tr("Duplicate"), tr("Select a drawn tuft to duplicate"));
-    return false;
-  }
-  Tuft copy = *source;
-  copy.id = project.nextTuftId();
-  copy.name = source->name + " copy";
-  copy.fill.reset();
-  const Vec3 h = document_->head().surface->center();
-  const double angle = kDuplicateTurnDegrees * M_PI / 180.0;
-  const double c = std::cos(angle), sn = std::sin(angle);
-  for (Vec3& p : copy.points) {
-    const Vec3 r = p - h;
-    p = h + Vec3(c * r.x - sn * r.y, sn * r.x + c * r.y, r.z);
-  }
-  snapRootToScalp(copy, *document_->head().surface);
-  project.tufts.push_back(copy);
-  if (!applyChange(tr("Duplicate tuft"), project)) return false;
-  tools_->select({Selection::Kind::Tuft, copy.id});
-  return true;
+  return addDerivedTuft(tr("Duplicate"), tr("Duplicate tuft"), duplicateTuft);
 }
 
 bool MainWindow::mirrorSelection() {
+  return addDerivedTuft(tr("Mirror"), tr("Mirror tuft"), mirrorTuft);
+}
+
+bool MainWindow::addDerivedTuft(const QString& title, const QString& text,
+                                EditResult (*edit)(const Project&, std::int32_t,
+                                                   const HeadSurface&)) {
   const Selection s = tools_->selection();
-  Project project = document_->project();
-  const Tuft* source = s.kind == Selection::Kind::Tuft ? project.findTuft(s.id) : nullptr;
-  if (!source) {
-    reportError(tr("Mirror"), tr("Select a drawn tuft to mirror"));
+  if (s.kind != Selection::Kind::Tuft || !document_->project().findTuft(s.id)) {
+    reportError(title, tr("Select a drawn tuft first"));
     return false;
   }
-  Tuft mirror = *source;
-  mirror.id = project.nextTuftId();
-  mirror.name = source->name + " mirrored";
-  mirror.fill.reset();
-  // The plane x = H.x: the head's plane of symmetry.
-  const double hx = document_->head().surface->center().x;
-  for (Vec3& p : mirror.points) p.x = 2 * hx - p.x;
-  snapRootToScalp(mirror, *document_->head().surface);
-  project.tufts.push_back(mirror);
-  if (!applyChange(tr("Mirror tuft"), project)) return false;
-  tools_->select({Selection::Kind::Tuft, mirror.id});
+  EditResult made;
+  if (!applyChange(text, [&] {
+        made = edit(document_->project(), s.id, *document_->head().surface);
+        return made.project;
+      }))
+    return false;
+  tools_->select({Selection::Kind::Tuft, made.id});
   return true;
 }
 
@@ -800,37 +635,32 @@ bool MainWindow::bakeSelectedFill() {
     reportError(tr("Bake"), tr("Select a fill to bake"));
     return false;
   }
-  Project project = document_->project();
-  std::int32_t next = 1;
-  for (const Tuft& t : project.tufts) next = std::max(next, t.id + 1);
-  for (std::int32_t generated : document_->generatedTufts(id)) {
-    Tuft tuft = *document_->findTuft(generated);
-    tuft.id = next++;
-    tuft.fill = id;
-    tuft.name = tr("Fill %1 tuft %2").arg(id).arg(tuft.id).toStdString();
-    project.tufts.push_back(tuft);
-  }
-  project.fills.erase(std::remove_if(project.fills.begin(), project.fills.end(),
-                                     [&](const Fill& f) { return f.id == id; }),
-                      project.fills.end());
-  if (!applyChange(tr("Bake fill"), project)) return false;
-  tools_->select({});
-  return true;
+  return bakeWithProgress(tr("Bake fill"), [this, id] {
+    return bakeFill(document_->project(), id, *document_->head().surface);
+  });
 }
 
 bool MainWindow::bakeAllFills() {
-  if (document_->project().fills.empty()) return false;
-  std::unique_ptr<DocumentState> built;
-  try {
-    runWithProgress(this, tr("Baking the fills..."), [&] {
-      const Project baked = bakeFills(document_->project(), *document_->head().surface);
-      built = Document::build(baked, projectFolder(document_->path()), document_->state());
-    });
-  } catch (const tuft::Error& e) {
-    reportError(tr("Bake"), QString::fromStdString(e.what()));
+  if (document_->project().fills.empty()) {
+    reportError(tr("Bake"), tr("The hairstyle has no fills to bake"));
     return false;
   }
-  document_->change(tr("Bake all fills"), std::move(built));
+  return bakeWithProgress(tr("Bake all fills"), [this] {
+    return tuft::bakeAllFills(document_->project(), *document_->head().surface);
+  });
+}
+
+bool MainWindow::bakeWithProgress(const QString& text, const std::function<Project()>& bake) {
+  std::unique_ptr<DocumentState> built;
+  try {
+    runWithProgress(this, tr("Baking..."), [&] {
+      built = Document::build(bake(), projectFolder(document_->path()), document_->state());
+    });
+  } catch (const tuft::Error& e) {
+    reportError(text, QString::fromStdString(e.what()));
+    return false;
+  }
+  document_->change(text, std::move(built));
   tools_->select({});
   return true;
 }
@@ -918,15 +748,19 @@ bool MainWindow::importHead(const QString& path, const QString& up, const QStrin
 }
 
 bool MainWindow::exportHair(const QString& path) {
+  std::vector<std::string> written;
   try {
     runWithProgress(this, tr("Exporting %1...").arg(QFileInfo(path).fileName()), [&] {
-      vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
+      written = vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
     });
   } catch (const tuft::Error& e) {
     reportError(tr("Export hair"), QString::fromStdString(e.what()));
     return false;
   }
-  statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+  QStringList names;
+  for (const std::string& file : written)
+    names << QFileInfo(QString::fromStdString(file)).fileName();
+  statusBar()->showMessage(tr("Exported %1").arg(names.join(tr(" and "))), 5000);
   return true;
 }
 

@@ -6,6 +6,7 @@
 
 #include "tools.h"
 
+#include "tuft/edits.h"
 #include "tuft/project.h"
 
 #include <QMainWindow>
@@ -30,6 +31,7 @@ class FillPanel;
 class HairView;
 class Recovery;
 class TuftPanel;
+class TuftTree;
 
 //! How a main window behaves outside the user's control.
 struct MainWindowOptions {
@@ -53,7 +55,7 @@ public:
   TuftPanel* tuftPanel() const { return tuftPanel_; }
   FillPanel* fillPanel() const { return fillPanel_; }
   DefaultsPanel* defaultsPanel() const { return defaultsPanel_; }
-  QTreeWidget* tuftTree() const { return tree_; }
+  TuftTree* tuftTree() const { return tree_; }
   //! A menu action by its object name (e.g. "undo", "draw", "view-front").
   QAction* action(const QString& name) const;
   //! What the status bar says about the current tool.
@@ -102,17 +104,27 @@ private:
   void connectDocument();
   void projectChanged();
   void selectionChanged();
-  void rebuildTree();
   void updatePanels();
   void updateTitle();
   void updateCounts();
-  void treeSelectionChanged();
   bool maybeDiscard();
   void reportError(const QString& title, const QString& message);
-  bool applyChange(const QString& text, const tuft::Project& after, const QString& mergeKey = {});
+  //! Makes the project `edit` returns the current one as one undo step named `text` (none when
+  //! it changes nothing); reports a refused edit (a tuft::Error from `edit` or from building
+  //! its result) and returns false.
+  bool applyChange(const QString& text, const std::function<tuft::Project()>& edit,
+                   const QString& mergeKey = {});
+  //! Duplicate and Mirror: a new tuft made from the selected one by `edit`, then selected.
+  bool addDerivedTuft(const QString& title, const QString& text,
+                      tuft::EditResult (*edit)(const tuft::Project&, std::int32_t,
+                                               const tuft::HeadSurface&));
+  //! Builds the project `bake` returns off the GUI thread and makes it one undo step.
+  bool bakeWithProgress(const QString& text, const std::function<tuft::Project()>& bake);
   void editSelectedTuft(const QString& text, const QString& property,
                         const std::function<void(tuft::Tuft&)>& edit);
-  void editSelectedFill();
+  //! `control`: the slider or spin box being dragged (its steps merge), empty for a one-shot
+  //! change.
+  void editSelectedFill(const QString& control);
   std::int32_t selectedFillId() const;
   void addRecent(const QString& path);
   void updateRecentMenu();
@@ -126,7 +138,7 @@ private:
   Document* document_;
   HairView* view_;
   ToolController* tools_;
-  QTreeWidget* tree_;
+  TuftTree* tree_;
   DefaultsPanel* defaultsPanel_;
   TuftPanel* tuftPanel_;
   FillPanel* fillPanel_;
@@ -140,7 +152,6 @@ private:
   bool recoveryDirty_ = false;
   int editSession_ = 0;
   QString lastError_;
-  std::vector<std::pair<int, std::int32_t>> treeRows_;
 };
 
 } // namespace tuft::modeler

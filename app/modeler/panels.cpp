@@ -1,5 +1,7 @@
 #include "panels.h"
 
+#include "tuft/edits.h"
+
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
@@ -137,18 +139,6 @@ int DefaultsPanel::p() const {
 }
 Color DefaultsPanel::color() const {
   return color_->color();
-}
-
-std::vector<double> startingProfileCurve(const Tuft& tuft) {
-  const ProfileShape shape =
-      tuft.profile == ProfileShape::Curve ? ProfileShape::Smooth : tuft.profile;
-  std::vector<double> values(kStartingProfileCurveValues);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double s = curvePosition(i, values.size());
-    const double v = profileDiameter(shape, s, 1.0, peakFraction(tuft.p));
-    values[i] = std::clamp(v, kMinProfileCurveValue, 1.0);
-  }
-  return values;
 }
 
 namespace {
@@ -361,26 +351,28 @@ void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
   const QSignalBlocker blockTurns(curlTurns_);
   const QSignalBlocker blockStart(curlStart_);
   editable_ = tuft && editable;
-  if (!tuft) {
+  // Without a tuft the (disabled) fields show a new tuft's values, never those of the last
+  // tuft shown, which may be gone.
+  static const Tuft kNone;
+  const Tuft& shown = tuft ? *tuft : kNone;
+  if (tuft) {
+    QString text = tr("Tuft %1: %2 control points").arg(tuft->id).arg(tuft->points.size());
+    if (!note.isEmpty()) text += "\n" + note;
+    info_->setText(text);
+    if (!name_->hasFocus() || !editable) name_->setText(QString::fromStdString(tuft->name));
+  } else {
     info_->setText(tr("No tuft selected. Click a tuft in the view or the list."));
     name_->clear();
-    showProfileCurve({});
-    updateEnabled();
-    return;
   }
-  QString text = tr("Tuft %1: %2 control points").arg(tuft->id).arg(tuft->points.size());
-  if (!note.isEmpty()) text += "\n" + note;
-  info_->setText(text);
-  if (!name_->hasFocus() || !editable) name_->setText(QString::fromStdString(tuft->name));
   name_->setModified(false);
-  d_->setValue(tuft->d);
-  p_->setValue(tuft->p);
-  selectData(profile_, static_cast<int>(tuft->profile));
+  d_->setValue(shown.d);
+  p_->setValue(shown.p);
+  selectData(profile_, static_cast<int>(shown.profile));
   // Kept under the other profiles too (docs/styles.md); a tuft without one gets its
   // starting curve when Curve is chosen.
-  showProfileCurve(tuft->profileCurve);
-  color_->setColor(tuft->color);
-  const TuftStyle& style = tuft->style;
+  showProfileCurve(shown.profileCurve);
+  color_->setColor(shown.color);
+  const TuftStyle& style = shown.style;
   selectData(shape_, static_cast<int>(style.shape));
   flatness_->setValue(style.flatness);
   twist_->setValue(style.twist);
@@ -435,16 +427,18 @@ FillPanel::FillPanel(QWidget* parent)
   buttons->addWidget(bake_);
   form->addRow(buttons);
 
-  for (SliderSpin* s : {mW_, mU_, mD_}) {
-    connect(s, &SliderSpin::valueChanged, this, &FillPanel::edited);
-    connect(s, &SliderSpin::editingFinished, this, &FillPanel::editingFinished);
+  const std::pair<SliderSpin*, QString> densities[] = {{mW_, "mW"}, {mU_, "mU"}, {mD_, "mD"}};
+  for (const auto& [control, name] : densities) {
+    connect(control, &SliderSpin::valueChanged, this, [this, name = name] { emit edited(name); });
+    connect(control, &SliderSpin::editingFinished, this, &FillPanel::editingFinished);
   }
-  connect(start_, qOverload<int>(&QComboBox::activated), this, &FillPanel::edited);
-  connect(end_, qOverload<int>(&QComboBox::activated), this, &FillPanel::edited);
-  connect(random_, &QCheckBox::toggled, this, &FillPanel::edited);
-  connect(resample_, &QCheckBox::toggled, this, &FillPanel::edited);
-  connect(followScalp_, &QCheckBox::toggled, this, &FillPanel::edited);
-  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &FillPanel::edited);
+  const auto oneShot = [this] { emit edited(QString()); };
+  connect(start_, qOverload<int>(&QComboBox::activated), this, oneShot);
+  connect(end_, qOverload<int>(&QComboBox::activated), this, oneShot);
+  connect(random_, &QCheckBox::toggled, this, oneShot);
+  connect(resample_, &QCheckBox::toggled, this, oneShot);
+  connect(followScalp_, &QCheckBox::toggled, this, oneShot);
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { emit edited("seed"); });
   connect(seed_, &QSpinBox::editingFinished, this, &FillPanel::editingFinished);
   connect(create_, &QPushButton::clicked, this, &FillPanel::createRequested);
   connect(delete_, &QPushButton::clicked, this, &FillPanel::deleteRequested);

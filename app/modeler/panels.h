@@ -89,18 +89,6 @@ private:
   ColorButton* color_;
 };
 
-//! The profile curve a tuft starts with when the Curve profile is first chosen for it: its
-//! current profile (smooth or linear, at its p) sampled at kStartingProfileCurveValues
-//! evenly spaced values, so that switching changes the shape little.
-std::vector<double> startingProfileCurve(const tuft::Tuft& tuft);
-
-//! How many values startingProfileCurve gives.
-constexpr std::size_t kStartingProfileCurveValues = 5;
-
-//! The smallest profile curve value the editor offers: the format wants values above 0
-//! (a 0 inside the tuft would cut it in two, docs/styles.md).
-constexpr double kMinProfileCurveValue = 0.01;
-
 //! The selected tuft: name, d, p, profile and its curve, colour, and its style
 //! (cross-section, flatness, twist, curl; docs/styles.md).
 class TuftPanel : public QGroupBox {
@@ -205,8 +193,9 @@ public:
   QPushButton* bakeButton() const { return bake_; }
 
 signals:
-  //! A value changed (for the selected fill: an edit).
-  void edited();
+  //! A value changed (for the selected fill: an edit). `control` names the slider or spin box
+  //! whose steps these are ("mW", "mU", "mD", "seed"); empty for a tick or a choice.
+  void edited(const QString& control);
   void editingFinished();
   void createRequested();
   void deleteRequested();

@@ -2,6 +2,7 @@
 
 #include "document.h"
 
+#include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/sweep.h"
 
@@ -154,17 +155,15 @@ void ToolController::finishDrawing() {
     emit status(tr("A tuft needs at least 2 points: click on the plane to add one"));
     return;
   }
-  Project project = document_->project();
   Tuft tuft;
-  tuft.id = project.nextTuftId();
-  tuft.name = tr("Tuft %1").arg(tuft.id).toStdString();
   tuft.points = draft_;
   tuft.d = defaultD_;
   tuft.p = defaultP_;
   tuft.color = defaultColor_;
-  project.tufts.push_back(tuft);
+  EditResult added;
   try {
-    document_->change(tr("Draw tuft"), project);
+    added = addTuft(document_->project(), tuft);
+    document_->change(tr("Draw tuft"), added.project);
   } catch (const tuft::Error& e) {
     emit failed(QString::fromStdString(e.what()));
     return;
@@ -172,9 +171,9 @@ void ToolController::finishDrawing() {
   draft_.clear();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
-  select({Selection::Kind::Tuft, tuft.id});
+  select({Selection::Kind::Tuft, added.id});
   emit status(tr("Tuft %1 made with %2 points. Click on the head for the next root")
-                  .arg(tuft.id)
+                  .arg(added.id)
                   .arg(tuft.points.size()));
 }
 
@@ -250,14 +249,11 @@ void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButto
     else
       target = intersectPlane(view_->ray(position), dragPlaneOrigin_, dragPlaneNormal_);
     if (!target) return;
-    Project project = document_->project();
-    for (Tuft& tuft : project.tufts) {
-      if (tuft.id != selection_.id) continue;
-      tuft.points[static_cast<std::size_t>(dragIndex_)] = *target;
-    }
     try {
       // The window shows the change (and the handles through refresh) and renders.
-      document_->setProject(project);
+      document_->setProject(moveControlPoint(document_->project(), selection_.id,
+                                             static_cast<std::size_t>(dragIndex_), *target,
+                                             *document_->head().surface));
       dragMoved_ = true;
     } catch (const tuft::Error&) {
       // A position the stroke cannot take (on top of a neighbour): wait for the next one.

@@ -193,18 +193,20 @@ endif()
 foreach(format gltf glb fbx)
   tuft_add_cli_test(NAME cli.tiny.export.${format}
     ARGS export ${tiny} -o ${out}/tiny.${format}
-    EXPECT_STDOUT "^wrote .*/tiny\\.${format}: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles\n$"
+    EXPECT_STDOUT "^wrote .*/tiny\\.${format}( and [^ ]*\\.bin)?: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles\n$"
     EXPECT_FILE ${out}/tiny.${format})
 endforeach()
-# A .gltf comes with its buffer beside it.
+# A .gltf comes with its buffer beside it, named by its content (docs/interop.md); the tool says
+# which. The name is the same on every run of the same hairstyle.
 tuft_add_cli_test(NAME cli.tiny.export.gltf-and-bin
   ARGS export ${tiny} -o ${out}/tiny-pair.gltf
-  EXPECT_FILE ${out}/tiny-pair.gltf ${out}/tiny-pair.bin)
+  EXPECT_STDOUT "^wrote [^ ]*/tiny-pair\\.gltf and [^ ]*/tiny-pair\\.[0-9a-f]+\\.bin: 8 tufts"
+  EXPECT_FILE ${out}/tiny-pair.gltf)
 # The head: 162 points and 320 triangles of sphere-head.obj, as its own node or TuftId -1.
 foreach(format gltf vtp)
   tuft_add_cli_test(NAME cli.tiny.export.with-head.${format}
     ARGS export ${tiny} -o ${out}/tiny-head.${format} --with-head
-    EXPECT_STDOUT "^wrote .*/tiny-head\\.${format}: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles, and the head: 162 points, 320 triangles\n$"
+    EXPECT_STDOUT "^wrote .*/tiny-head\\.${format}( and [^ ]*\\.bin)?: 8 tufts, [1-9][0-9]* points, [1-9][0-9]* triangles, and the head: 162 points, 320 triangles\n$"
     EXPECT_FILE ${out}/tiny-head.${format})
 endforeach()
 # Eight tufts of 4 control points: 2 uniform samples per segment give 2 * 4 - 1 = 7 rings each,

@@ -9,6 +9,7 @@
 #include "panels.h"
 #include "recovery.h"
 #include "tools.h"
+#include "tufttree.h"
 
 #include "tuft/error.h"
 #include "tuft/fill.h"
@@ -29,6 +30,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QScreen>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSurfaceFormat>
@@ -37,6 +39,7 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <QUndoStack>
+#include <QWindow>
 
 #include <QProcess>
 #include <QVTKOpenGLNativeWidget.h>
@@ -183,6 +186,91 @@ void chooseFillEnds(FillPanel& panel, std::int32_t start, std::int32_t end) {
   panel.endBox()->setCurrentIndex(panel.endBox()->findData(end));
 }
 
+// The rows of the "Tufts and fills" list as (kind, id, label), children after their fill.
+struct TreeRow {
+  int kind;
+  std::int32_t id;
+  QString label;
+  bool operator==(const TreeRow& o) const {
+    return kind == o.kind && id == o.id && label == o.label;
+  }
+};
+
+std::vector<TreeRow> treeRows(QTreeWidget* tree) {
+  std::vector<TreeRow> rows;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    rows.push_back({(*it)->data(0, Qt::UserRole).toInt(), (*it)->data(0, Qt::UserRole + 1).toInt(),
+                    (*it)->text(0)});
+  return rows;
+}
+
+// The rows the list must show for the document: its tufts, then each fill and its tufts.
+std::vector<TreeRow> expectedTreeRows(const Document& document) {
+  std::vector<TreeRow> rows;
+  const Project& project = document.project();
+  for (const Tuft& t : project.tufts)
+    rows.push_back({0, t.id, QString("%1 (%2)").arg(QString::fromStdString(t.name)).arg(t.id)});
+  for (const Fill& f : project.fills) {
+    rows.push_back({1, f.id, QString()});
+    for (std::int32_t id : document.generatedTufts(f.id))
+      rows.push_back({2, id, QString("Generated %1").arg(id)});
+  }
+  return rows;
+}
+
+// Whether the rows match, fill labels aside (their text is checked elsewhere).
+bool sameRows(std::vector<TreeRow> shown, const std::vector<TreeRow>& expected) {
+  for (std::size_t i = 0; i < shown.size() && i < expected.size(); ++i)
+    if (expected[i].kind == 1) shown[i].label.clear();
+  return shown == expected;
+}
+
+// The list as the X server shows it, against the list painted afresh: a list that changed but
+// was not repainted differs.
+bool listOnScreenIsCurrent(QTreeWidget* tree) {
+  QApplication::processEvents();
+  QTest::qWait(200);
+  QWidget* viewport = tree->viewport();
+  const QPoint at = viewport->mapTo(viewport->window(), QPoint(0, 0));
+  const QImage shown = viewport->window()
+                           ->windowHandle()
+                           ->screen()
+                           ->grabWindow(viewport->window()->winId(), at.x(), at.y(),
+                                        viewport->width(), viewport->height())
+                           .toImage()
+                           .convertToFormat(QImage::Format_RGB32);
+  const QImage fresh = viewport->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  if (shown.size() != fresh.size()) return false;
+  if (shown == fresh) return true;
+  shown.save(QString(TUFT_TEST_OUTPUT_DIR) + "/list-on-screen.png");
+  fresh.save(QString(TUFT_TEST_OUTPUT_DIR) + "/list-fresh.png");
+  return false;
+}
+
+// A key pressed as the X server delivers it, to the window (shortcuts included). Shortcuts go
+// to the active window only, and the modeler tests running beside this one have windows on the
+// same display: the window is made active first.
+bool pressKey(QWidget* window, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  window->activateWindow();
+  if (!QTest::qWaitForWindowActive(window)) return false;
+  QTest::keyClick(window->windowHandle(), key, modifiers);
+  return true;
+}
+
+// A copy of a bundled sample in `folder`, opened in a new window.
+std::unique_ptr<MainWindow>
+openSampleCopy(const QTemporaryDir& folder, const QString& sample,
+               const std::function<std::unique_ptr<MainWindow>()>& make) {
+  const QString copy = folder.filePath(sample + ".tuft.json");
+  QFile::remove(copy);
+  if (!QFile::copy(QString(TUFT_TEST_DATA_DIR) + "/samples/" + sample + ".tuft.json", copy))
+    qFatal("cannot copy the sample %s", qPrintable(sample));
+  auto window = make();
+  if (!window->openProject(copy)) qFatal("cannot open %s", qPrintable(window->lastError()));
+  QApplication::processEvents();
+  return window;
+}
+
 } // namespace
 
 class ModelerTest : public QObject {
@@ -239,6 +327,9 @@ private slots:
   void sessionMatchesBaseline();
   void editOneTuftOfThousand();
   void editStartOfLargeFill();
+  void deleteRepaintsTheList();
+  void fillPanelEditsAreSeparateUndoSteps();
+  void bakeFillKeepsTheGeneratorsIdsAndNames();
 };
 
 void ModelerTest::initTestCase() {
@@ -1423,6 +1514,128 @@ void ModelerTest::editStartOfLargeFill() {
         generated, document->mesh().triangleCount(),
         static_cast<long long>(edits[edits.size() / 2]), t.expand, t.sweep, t.merge, t.convert,
         static_cast<long long>(frames[frames.size() / 2]));
+}
+
+void ModelerTest::deleteRepaintsTheList() {
+  auto window = openSampleCopy(temp_, "anime-fill", [this] { return makeWindow(); });
+  Document* document = window->document();
+  QTreeWidget* tree = window->tuftTree();
+  QVERIFY(sameRows(treeRows(tree), expectedTreeRows(*document)));
+  QVERIFY(listOnScreenIsCurrent(tree));
+
+  // Select "fringe left" (4) in the list, as a user does, and press Delete: its fill "fringe"
+  // goes with it.
+  QTreeWidgetItem* fringeLeft = nullptr;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i)
+    if (tree->topLevelItem(i)->text(0) == "fringe left (4)") fringeLeft = tree->topLevelItem(i);
+  QVERIFY(fringeLeft);
+  // Input through the window system, as the X server delivers it (sent straight to the
+  // widgets, the list repaints itself either way).
+  QWindow* handle = window->windowHandle();
+  const QPoint atRow =
+      tree->viewport()->mapTo(window.get(), tree->visualItemRect(fringeLeft).center());
+  QTest::mouseMove(handle, atRow);
+  QTest::mouseClick(handle, Qt::LeftButton, Qt::NoModifier, atRow);
+  QCOMPARE(window->tools()->selection().id, 4);
+  QVERIFY(pressKey(window.get(), Qt::Key_Delete));
+  QVERIFY(!document->project().findTuft(4));
+  QCOMPARE(document->project().fills.size(), std::size_t(2));
+
+  // Every row once, the deleted tuft's and fill's gone, and so on the screen.
+  const std::vector<TreeRow> rows = treeRows(tree);
+  QVERIFY(sameRows(rows, expectedTreeRows(*document)));
+  QCOMPARE(std::count_if(rows.begin(), rows.end(),
+                         [](const TreeRow& r) { return r.label == "crown (5)"; }),
+           std::ptrdiff_t(1));
+  QVERIFY(std::none_of(rows.begin(), rows.end(),
+                       [](const TreeRow& r) { return r.label.startsWith("fringe:"); }));
+  QVERIFY2(listOnScreenIsCurrent(tree), "the list on the screen shows rows it no longer has");
+  // A click on a row selects the tuft the row names.
+  QTreeWidgetItem* crown = tree->topLevelItem(3);
+  QCOMPARE(crown->text(0), QString("crown (5)"));
+  const QPoint atCrown =
+      tree->viewport()->mapTo(window.get(), tree->visualItemRect(crown).center());
+  QTest::mouseMove(handle, atCrown);
+  QTest::mouseClick(handle, Qt::LeftButton, Qt::NoModifier, atCrown);
+  QCOMPARE(window->tools()->selection().id, 5);
+
+  // Undo puts the tuft and its fill back, in the list and on the screen.
+  QVERIFY(pressKey(window.get(), Qt::Key_Z, Qt::ControlModifier));
+  QVERIFY(document->project().findTuft(4));
+  QCOMPARE(document->project().fills.size(), std::size_t(3));
+  QVERIFY(sameRows(treeRows(tree), expectedTreeRows(*document)));
+  QVERIFY2(listOnScreenIsCurrent(tree), "the list on the screen is not the undone one");
+}
+
+void ModelerTest::fillPanelEditsAreSeparateUndoSteps() {
+  auto window = openSampleCopy(temp_, "anime-fill", [this] { return makeWindow(); });
+  Document* document = window->document();
+  QUndoStack* undo = document->undoStack();
+  FillPanel* panel = window->fillPanel();
+  window->tools()->select({Selection::Kind::Fill, 1});
+  const Fill before = *document->project().findFill(1);
+  QVERIFY(before.random && !before.followScalp);
+
+  // Two edits of two controls, a while apart: two undo steps.
+  QTest::mouseClick(panel->followScalpBox(), Qt::LeftButton);
+  QVERIFY(document->project().findFill(1)->followScalp);
+  QTest::qWait(300);
+  QTest::mouseClick(panel->randomBox(), Qt::LeftButton);
+  QVERIFY(!document->project().findFill(1)->random);
+  QCOMPARE(undo->count(), 2);
+
+  undo->undo();
+  Fill expected = before;
+  expected.followScalp = true;
+  QVERIFY(*document->project().findFill(1) == expected);
+  QVERIFY(panel->followScalpBox()->isChecked());
+  QVERIFY(panel->randomBox()->isChecked());
+  undo->undo();
+  QVERIFY(*document->project().findFill(1) == before);
+  QVERIFY(!panel->followScalpBox()->isChecked());
+
+  // The steps of one slider drag stay one step; the next drag is another.
+  QSlider* mW = panel->mWControl()->slider();
+  mW->setSliderDown(true);
+  for (int value : {90, 80, 70}) mW->setValue(value);
+  mW->setSliderDown(false); // released: the drag is over
+  QCOMPARE(document->project().findFill(1)->mW, 70);
+  QCOMPARE(undo->count(), 1);
+  mW->setSliderDown(true);
+  mW->setValue(60);
+  mW->setSliderDown(false);
+  QCOMPARE(undo->count(), 2);
+  undo->undo();
+  QCOMPARE(document->project().findFill(1)->mW, 70);
+  undo->undo();
+  QCOMPARE(document->project().findFill(1)->mW, before.mW);
+}
+
+void ModelerTest::bakeFillKeepsTheGeneratorsIdsAndNames() {
+  auto window = openSampleCopy(temp_, "anime-fill", [this] { return makeWindow(); });
+  Document* document = window->document();
+  const Project project = document->project();
+  // What the fill "fringe" (2) draws, and what Bake all makes of it.
+  std::vector<Tuft> drawn;
+  for (std::int32_t id : document->generatedTufts(2)) drawn.push_back(*document->findTuft(id));
+  QVERIFY(!drawn.empty());
+  const Project bakedAll = bakeAllFills(project, *document->head().surface);
+
+  window->tools()->select({Selection::Kind::Fill, 2});
+  QTest::mouseClick(window->fillPanel()->bakeButton(), Qt::LeftButton);
+  const Project& baked = document->project();
+  QVERIFY(!baked.findFill(2));
+  QCOMPARE(baked.fills.size(), std::size_t(2));
+  QCOMPARE(baked.tufts.size(), project.tufts.size() + drawn.size());
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const Tuft& t = baked.tufts[project.tufts.size() + i];
+    QCOMPARE(t.id, drawn[i].id);
+    QCOMPARE(t.name, drawn[i].name);
+    QVERIFY(t == drawn[i]);
+    // The same tuft as Bake all and `tuft bake` make.
+    const Tuft* same = bakedAll.findTuft(t.id);
+    QVERIFY(same && *same == t);
+  }
 }
 
 int main(int argc, char* argv[]) {

@@ -430,7 +430,8 @@ std::vector<std::string> ownBuffersOf(const std::string& gltf, const std::string
   return names;
 }
 
-void writeGltf(const aiScene& scene, const std::string& path) {
+// Returns the name of the .bin beside it (empty for a scene without a buffer).
+std::string writeGltf(const aiScene& scene, const std::string& path) {
   AtomicFile gltf(path);
   const fs::path target(gltf.target());
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -498,6 +499,7 @@ void writeGltf(const aiScene& scene, const std::string& path) {
     std::error_code ec;
     fs::remove(folder / old, ec);
   }
+  return binName;
 }
 
 } // namespace
@@ -516,17 +518,19 @@ std::size_t sceneVertexCount(const HairMesh& mesh) {
   return count;
 }
 
-void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat format,
-                    const HairFileOptions& options) {
+std::vector<std::string> writeHairScene(const HairMesh& mesh, const std::string& path,
+                                        SceneFormat format, const HairFileOptions& options) {
   validateHairMesh(mesh,
                    options.projectName.empty() ? "hair mesh" : options.projectName + ": hair mesh");
   requireTuftsCoverTriangles(mesh);
   std::unique_ptr<aiScene> scene = buildScene(mesh, format, options);
 
   switch (format) {
-  case SceneFormat::Gltf:
-    writeGltf(*scene, path);
-    break;
+  case SceneFormat::Gltf: {
+    const std::string bin = writeGltf(*scene, path);
+    if (bin.empty()) return {path};
+    return {path, (fs::path(path).parent_path() / bin).string()};
+  }
   case SceneFormat::Glb:
     writeGlb(*scene, path);
     break;
@@ -534,6 +538,7 @@ void writeHairScene(const HairMesh& mesh, const std::string& path, SceneFormat f
     writeFbx(*scene, path);
     break;
   }
+  return {path};
 }
 
 } // namespace tuft::vtk

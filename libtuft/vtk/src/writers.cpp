@@ -256,21 +256,22 @@ HairMesh appendMesh(const HairMesh& hair, const HairMesh& part) {
   return out;
 }
 
-void writeHair(const HairMesh& mesh, const std::string& path, const std::string& projectName) {
+std::vector<std::string> writeHair(const HairMesh& mesh, const std::string& path,
+                                   const std::string& projectName) {
   HairFileOptions options;
   options.projectName = projectName;
-  writeHair(mesh, path, options);
+  return writeHair(mesh, path, options);
 }
 
-void writeHair(const HairMesh& hair, const std::string& path, const HairFileOptions& options) {
+std::vector<std::string> writeHair(const HairMesh& hair, const std::string& path,
+                                   const HairFileOptions& options) {
   const std::string ext = lowerExtension(path);
   const std::vector<std::string> formats = hairFormats();
   if (std::find(formats.begin(), formats.end(), ext) == formats.end()) {
     throw InvalidInput(path + ": unknown file type \"" + ext + "\"; supported: " + joined(formats));
   }
   if (const std::optional<SceneFormat> format = sceneFormatFor(path)) {
-    writeHairScene(hair, path, *format, options);
-    return;
+    return writeHairScene(hair, path, *format, options);
   }
   // The VTK formats hold one mesh: the head joins it after the hair, with TuftId -1.
   HairMesh merged;
@@ -320,6 +321,7 @@ void writeHair(const HairMesh& hair, const std::string& path, const HairFileOpti
     runWriter(writer.Get(), file, what);
     file.commit(binaryStlSize(polyData));
   }
+  return {path};
 }
 
 } // namespace tuft::vtk

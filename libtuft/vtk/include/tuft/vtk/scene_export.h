@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tuft::vtk {
 
@@ -62,8 +63,9 @@ std::size_t sceneVertexCount(const tuft::HairMesh& mesh);
 //! complete .bin that holds its buffer, whenever the program is stopped.
 //! Throws InvalidInput for a mesh that cannot be split into tufts (validateHairMesh, a
 //! triangle outside every range), IoError when Assimp or the file system fails; the
-//! targets are then left as they were.
-void writeHairScene(const tuft::HairMesh& mesh, const std::string& path, SceneFormat format,
-                    const HairFileOptions& options);
+//! targets are then left as they were. Returns the files written: `path`, then the .bin of a
+//! .gltf.
+std::vector<std::string> writeHairScene(const tuft::HairMesh& mesh, const std::string& path,
+                                        SceneFormat format, const HairFileOptions& options);
 
 } // namespace tuft::vtk

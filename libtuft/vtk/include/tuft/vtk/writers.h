@@ -50,11 +50,14 @@ struct HairFileOptions {
 //! and TCoords 0, Colors kHeadColor), so that TuftId >= 0 selects the hair again; in
 //! .gltf/.glb/.fbx as its own node "head". Throws InvalidInput for an unknown extension
 //! (listing the supported ones) or an invalid mesh or head, IoError when the file cannot be
-//! written; the target is then left as it was.
-void writeHair(const tuft::HairMesh& mesh, const std::string& path, const HairFileOptions& options);
+//! written; the target is then left as it was. Returns the files written: `path`, then the
+//! .bin of a .gltf (its name depends on its content, see writeHairScene).
+std::vector<std::string> writeHair(const tuft::HairMesh& mesh, const std::string& path,
+                                   const HairFileOptions& options);
 
 //! writeHair with the project's name only.
-void writeHair(const tuft::HairMesh& mesh, const std::string& path, const std::string& projectName);
+std::vector<std::string> writeHair(const tuft::HairMesh& mesh, const std::string& path,
+                                   const std::string& projectName);
 
 //! The head in the hair mesh layout: one range with id kHeadTuftId and colour kHeadColor,
 //! float positions, area-weighted unit normals ((0, 0, 1) where a vertex touches no triangle
