@@ -7,7 +7,7 @@ add_library(tuft_modeler STATIC
   commands.cpp commands.h
   document.cpp document.h
   hairview.cpp hairview.h
-  mainwindow.cpp mainwindow.h
+  mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_files.cpp mainwindow_menus.cpp
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h

@@ -2,6 +2,7 @@
 
 #include "commands.h"
 
+#include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/sweep_cache.h"
 #include "tuft/vtk/head_io.h"
@@ -26,20 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// Relative head paths become absolute against the project's folder, so that the in-memory
-// project does not depend on where it will be saved.
-Project withAbsoluteHeadPath(Project project, const std::string& projectDir) {
-  if (!project.head.path.empty()) {
-    fs::path head(project.head.path);
-    if (head.is_relative()) {
-      const fs::path base = projectDir.empty() ? fs::current_path() : fs::path(projectDir);
-      head = fs::absolute(base / head);
-    }
-    project.head.path = head.lexically_normal().string();
-  }
-  return project;
 }
 
 std::shared_ptr<const HeadData> loadHeadData(const HeadReference& reference) {
@@ -126,7 +113,7 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   state->project = withAbsoluteHeadPath(input, projectDir);
   const Project& project = state->project;
   // The project file's rules, on the project as it would be saved: a head path is then
-  // relative (in memory it is absolute on purpose, see withAbsoluteHeadPath).
+  // relative (in memory it is absolute on purpose, see tuft/edits.h withAbsoluteHeadPath).
   Project asSaved = project;
   if (!asSaved.head.path.empty())
     asSaved.head.path = fs::path(asSaved.head.path).filename().string();
@@ -265,19 +252,13 @@ void Document::change(const QString& text, const Project& before, const Project&
 }
 
 Project Document::projectForFolder(const std::string& folder) const {
-  Project project = state_->project;
-  if (!project.head.path.empty() && !folder.empty()) {
-    std::error_code error;
-    const fs::path base = fs::absolute(folder, error);
-    const fs::path relative = fs::path(project.head.path).lexically_relative(base);
-    if (!error && !relative.empty()) project.head.path = relative.generic_string();
-  }
-  return project;
+  return withHeadPathRelativeTo(state_->project, folder);
 }
 
 void Document::save(const QString& path) {
   const std::string file = path.toStdString();
-  saveProject(projectForFolder(projectFolder(path)), file);
+  // In memory the head path is absolute: relative to the file's folder it must stay inside it.
+  saveProject(relocateProject(state_->project, "", file), file);
   path_ = path;
   undo_->setClean();
   emit pathChanged();

@@ -138,26 +138,6 @@ vtkSmartPointer<vtkPolyData> polylineData(const std::vector<Vec3>& points) {
   return data;
 }
 
-// Several tufts' meshes as one, for the highlight.
-HairMesh mergeMeshes(const std::vector<const HairMesh*>& tufts) {
-  HairMesh merged;
-  for (const HairMesh* t : tufts) {
-    if (!t) continue;
-    const auto offset = static_cast<std::uint32_t>(merged.positions.size());
-    merged.positions.insert(merged.positions.end(), t->positions.begin(), t->positions.end());
-    merged.normals.insert(merged.normals.end(), t->normals.begin(), t->normals.end());
-    merged.texCoords.insert(merged.texCoords.end(), t->texCoords.begin(), t->texCoords.end());
-    merged.radius.insert(merged.radius.end(), t->radius.begin(), t->radius.end());
-    merged.arcFraction.insert(merged.arcFraction.end(), t->arcFraction.begin(),
-                              t->arcFraction.end());
-    merged.vertexTuft.insert(merged.vertexTuft.end(), t->vertexTuft.begin(), t->vertexTuft.end());
-    for (std::uint32_t index : t->triangles) merged.triangles.push_back(index + offset);
-    merged.triangleTuft.insert(merged.triangleTuft.end(), t->triangleTuft.begin(),
-                               t->triangleTuft.end());
-  }
-  return merged;
-}
-
 } // namespace
 
 HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
@@ -342,7 +322,9 @@ void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
   }
   // Pushed out along the normals by a few percent of each tuft's radius: drawn on the very
   // triangles of the hair it would fight with them for the depth buffer.
-  HairMesh merged = mergeMeshes(tufts);
+  HairMesh merged;
+  for (const HairMesh* t : tufts)
+    if (t) appendTuft(merged, *t, t->tufts.empty() ? 0 : t->tufts.front().tuftId, Color{});
   float largest = 0;
   for (float r : merged.radius) largest = std::max(largest, r);
   const float lift = 0.04f * largest;

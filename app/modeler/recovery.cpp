@@ -1,5 +1,7 @@
 #include "recovery.h"
 
+#include "tuft/atomic_file.h"
+
 #include "tuft/error.h"
 
 #include <QDir>
@@ -7,7 +9,6 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <QUuid>
 
@@ -59,18 +60,19 @@ void Recovery::write(const tuft::Project& project, const QString& originalPath) 
   } catch (const tuft::Error&) {
     return;
   }
-  QSaveFile file(path());
-  if (!file.open(QIODevice::WriteOnly)) return;
-  file.write(text.data(), static_cast<qint64>(text.size()));
-  if (!file.commit()) return;
-
-  QJsonObject info;
-  info["original"] = originalPath;
-  info["written"] = QDateTime::currentDateTime().toString(Qt::ISODate);
-  QSaveFile infoFile(basePath(folder_, session_) + kInfoSuffix);
-  if (!infoFile.open(QIODevice::WriteOnly)) return;
-  infoFile.write(QJsonDocument(info).toJson());
-  infoFile.commit();
+  // Through the one atomic writer: a recovery file is either the old one or the new one,
+  // whenever the modeler is stopped. Writing one is best effort (the work is still in memory).
+  const QByteArray info =
+      QJsonDocument(QJsonObject{{"original", originalPath},
+                                {"written", QDateTime::currentDateTime().toString(Qt::ISODate)}})
+          .toJson();
+  try {
+    tuft::writeFileAtomically(path().toStdString(), text);
+    tuft::writeFileAtomically(
+        (basePath(folder_, session_) + kInfoSuffix).toStdString(),
+        std::string_view(info.constData(), static_cast<std::size_t>(info.size())));
+  } catch (const tuft::Error&) {
+  }
 }
 
 void Recovery::discard() {

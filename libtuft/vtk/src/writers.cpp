@@ -234,28 +234,6 @@ HairMesh headAsHairMesh(const HeadMesh& head) {
   return out;
 }
 
-HairMesh appendMesh(const HairMesh& hair, const HairMesh& part) {
-  HairMesh out = hair;
-  const auto vertexOffset = static_cast<std::uint32_t>(hair.vertexCount());
-  const auto triangleOffset = static_cast<std::uint32_t>(hair.triangleCount());
-  auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-  append(out.positions, part.positions);
-  append(out.normals, part.normals);
-  append(out.texCoords, part.texCoords);
-  append(out.radius, part.radius);
-  append(out.arcFraction, part.arcFraction);
-  append(out.vertexTuft, part.vertexTuft);
-  append(out.triangleTuft, part.triangleTuft);
-  out.triangles.reserve(hair.triangles.size() + part.triangles.size());
-  for (std::uint32_t v : part.triangles) out.triangles.push_back(v + vertexOffset);
-  for (TuftRange range : part.tufts) {
-    range.firstVertex += vertexOffset;
-    range.firstTriangle += triangleOffset;
-    out.tufts.push_back(range);
-  }
-  return out;
-}
-
 std::vector<std::string> writeHair(const HairMesh& mesh, const std::string& path,
                                    const std::string& projectName) {
   HairFileOptions options;
@@ -275,7 +253,10 @@ std::vector<std::string> writeHair(const HairMesh& hair, const std::string& path
   }
   // The VTK formats hold one mesh: the head joins it after the hair, with TuftId -1.
   HairMesh merged;
-  if (options.head) merged = appendMesh(hair, headAsHairMesh(*options.head));
+  if (options.head) {
+    merged = hair;
+    appendTuft(merged, headAsHairMesh(*options.head), kHeadTuftId, kHeadColor);
+  }
   const HairMesh& mesh = options.head ? merged : hair;
   const std::string& projectName = options.projectName;
   vtkSmartPointer<vtkPolyData> polyData = hairToPolyData(mesh, projectName);

@@ -64,9 +64,6 @@ std::vector<std::string> writeHair(const tuft::HairMesh& mesh, const std::string
 //! with an area), texture coordinates, radius and arc fraction 0. Validates the head first.
 tuft::HairMesh headAsHairMesh(const tuft::HeadMesh& head);
 
-//! `hair` followed by `part` (vertex indices of `part` shifted), ranges and all.
-tuft::HairMesh appendMesh(const tuft::HairMesh& hair, const tuft::HairMesh& part);
-
 //! The atomic writer of tuft/atomic_file.h, under the name the bridge's writers (writePng)
 //! have always called it by.
 using tuft::writeFileAtomically;
