@@ -404,4 +404,13 @@ std::string writeText(const Json& document) {
   return out;
 }
 
+bool validUtf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8SequenceLength(text, i);
+    if (length == 0) return false;
+    i += length;
+  }
+  return true;
+}
+
 } // namespace tuft::json_io

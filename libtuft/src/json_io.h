@@ -46,4 +46,7 @@ std::string formatNumber(double value);
 //! thrown on.
 std::string writeText(const Json& document);
 
+//! Whether `text` is valid UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool validUtf8(const std::string& text);
+
 } // namespace tuft::json_io

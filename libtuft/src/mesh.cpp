@@ -90,6 +90,17 @@ void writeTuftRange(HairMesh& mesh, std::size_t index, const HairMesh& piece, st
   range.color = color;
 }
 
+void HairMesh::resize(std::size_t vertices, std::size_t triangleCount) {
+  positions.resize(vertices);
+  normals.resize(vertices);
+  texCoords.resize(vertices);
+  radius.resize(vertices);
+  arcFraction.resize(vertices);
+  vertexTuft.resize(vertices);
+  triangles.resize(3 * triangleCount);
+  triangleTuft.resize(triangleCount);
+}
+
 void appendTuft(HairMesh& out, const HairMesh& piece, std::int32_t id, const Color& color) {
   if (!consistent(piece))
     throw InvalidInput("appendTuft: the tuft's arrays do not have one entry per vertex");
@@ -100,16 +111,7 @@ void appendTuft(HairMesh& out, const HairMesh& piece, std::int32_t id, const Col
   range.firstTriangle = static_cast<std::uint32_t>(out.triangleCount());
   range.triangleCount = static_cast<std::uint32_t>(piece.triangleCount());
   range.color = color;
-  const std::size_t vertices = out.vertexCount() + piece.vertexCount();
-  const std::size_t triangles = out.triangleCount() + piece.triangleCount();
-  out.positions.resize(vertices);
-  out.normals.resize(vertices);
-  out.texCoords.resize(vertices);
-  out.radius.resize(vertices);
-  out.arcFraction.resize(vertices);
-  out.vertexTuft.resize(vertices);
-  out.triangles.resize(3 * triangles);
-  out.triangleTuft.resize(triangles);
+  out.resize(out.vertexCount() + piece.vertexCount(), out.triangleCount() + piece.triangleCount());
   out.tufts.push_back(range);
   writeTuftRange(out, out.tufts.size() - 1, piece, id, color);
 }

@@ -28,37 +28,6 @@ constexpr const char* kMaxCoordinateText = "-1e9..1e9";
 constexpr double kCoincidence = 1e-12;
 constexpr std::array<const char*, 6> kAxes{"+x", "-x", "+y", "-y", "+z", "-z"};
 
-bool validUtf8(const std::string& text) {
-  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
-  const std::size_t n = text.size();
-  for (std::size_t i = 0; i < n;) {
-    const unsigned c = s[i];
-    std::size_t length = 0;
-    unsigned lowest = 0; // the smallest code point of that length: anything less is overlong
-    unsigned code = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      length = 2, lowest = 0x80, code = c & 0x1F;
-    } else if ((c & 0xF0) == 0xE0) {
-      length = 3, lowest = 0x800, code = c & 0x0F;
-    } else if ((c & 0xF8) == 0xF0) {
-      length = 4, lowest = 0x10000, code = c & 0x07;
-    } else {
-      return false;
-    }
-    if (i + length > n) return false;
-    for (std::size_t k = 1; k < length; ++k) {
-      if ((s[i + k] & 0xC0) != 0x80) return false;
-      code = (code << 6) | (s[i + k] & 0x3F);
-    }
-    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-    i += length;
-  }
-  return true;
-}
-
 int axisIndex(const std::string& text) {
   for (std::size_t i = 0; i < kAxes.size(); ++i)
     if (text == kAxes[i]) return static_cast<int>(i);
@@ -150,7 +119,7 @@ void Rules::point(const Vec3& p, const std::string& path) const {
 }
 
 void Rules::text(const std::string& value, const std::string& path) const {
-  if (!validUtf8(value)) fail(path, "not valid UTF-8");
+  if (!json_io::validUtf8(value)) fail(path, "not valid UTF-8");
 }
 
 void Rules::version(int value) const {

@@ -166,16 +166,7 @@ void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
   planTuft(tuft, headCenter, f, options, plan);
   const auto firstVertex = static_cast<std::uint32_t>(out.vertexCount());
   const auto firstTriangle = static_cast<std::uint32_t>(out.triangleCount());
-  const std::size_t vertices = out.vertexCount() + plan.vertexCount;
-  const std::size_t triangles = out.triangleCount() + plan.triangleCount;
-  out.positions.resize(vertices);
-  out.normals.resize(vertices);
-  out.texCoords.resize(vertices);
-  out.radius.resize(vertices);
-  out.arcFraction.resize(vertices);
-  out.vertexTuft.resize(vertices);
-  out.triangles.resize(3 * triangles);
-  out.triangleTuft.resize(triangles);
+  out.resize(out.vertexCount() + plan.vertexCount, out.triangleCount() + plan.triangleCount);
   std::vector<Frame> frames;
   detail::writeTuft(tuft, plan, RingTables(options.sides), firstVertex,
                     detail::arraysAt(out, firstVertex, firstTriangle), frames);

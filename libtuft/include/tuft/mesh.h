@@ -66,6 +66,9 @@ struct HairMesh {
   Bounds bounds() const;
   //! Empties every array, keeping the allocations for reuse.
   void clear();
+  //! Every per-vertex array to `vertices` entries and the triangle arrays to `triangleCount`
+  //! triangles (new entries are not zeroed, see MeshArray); the tuft ranges are left as they are.
+  void resize(std::size_t vertices, std::size_t triangleCount);
 };
 
 //! Writes `piece`, the mesh of one tuft whose triangles index its own vertices from 0 (what

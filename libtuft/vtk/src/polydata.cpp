@@ -378,9 +378,8 @@ void validateTuftRange(const HairMesh& mesh, std::size_t index, const std::strin
   }
 }
 
-} // namespace
-
-void validateHairMesh(const HairMesh& mesh, const std::string& source) {
+// One entry per vertex in every per-vertex array, whole triangles, one tuft id per triangle.
+void requireArraySizes(const HairMesh& mesh, const std::string& source) {
   const std::size_t vertices = mesh.positions.size();
   requireSize(mesh.normals.size(), vertices, "normals", source);
   requireSize(mesh.texCoords.size(), vertices, "texCoords", source);
@@ -392,6 +391,13 @@ void validateHairMesh(const HairMesh& mesh, const std::string& source) {
                        " indices, not a multiple of 3");
   }
   requireSize(mesh.triangleTuft.size(), mesh.triangleCount(), "triangleTuft", source);
+}
+
+} // namespace
+
+void validateHairMesh(const HairMesh& mesh, const std::string& source) {
+  const std::size_t vertices = mesh.positions.size();
+  requireArraySizes(mesh, source);
   // vtkTypeInt32Array offsets reach 3 * triangles; both must stay below 2^31.
   constexpr std::size_t limit = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
   if (vertices > limit || mesh.triangles.size() > limit) {
@@ -546,16 +552,7 @@ void updateHairPolyDataRanges(const HairMesh& mesh, const std::vector<std::size_
   const std::size_t vertices = mesh.vertexCount();
   const std::size_t triangles = mesh.triangleCount();
   // The mesh: its arrays' sizes, then what of it is written.
-  requireSize(mesh.normals.size(), vertices, "normals", source);
-  requireSize(mesh.texCoords.size(), vertices, "texCoords", source);
-  requireSize(mesh.radius.size(), vertices, "radius", source);
-  requireSize(mesh.arcFraction.size(), vertices, "arcFraction", source);
-  requireSize(mesh.vertexTuft.size(), vertices, "vertexTuft", source);
-  if (mesh.triangles.size() % 3 != 0) {
-    throw InvalidInput(source + ": triangles has " + std::to_string(mesh.triangles.size()) +
-                       " indices, not a multiple of 3");
-  }
-  requireSize(mesh.triangleTuft.size(), triangles, "triangleTuft", source);
+  requireArraySizes(mesh, source);
   for (std::size_t index : tufts) {
     if (index >= mesh.tufts.size()) {
       throw InvalidInput(source + ": tuft index " + std::to_string(index) +
