@@ -135,16 +135,8 @@ tuft::Project animeFill(const Placer& at) {
 } // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: tuft-make-fill-samples OUTDIR\n");
-    return 2;
-  }
-  try {
-    const tuft::HeadMesh head = tuft::vtk::loadBuiltinHead("mannequin");
-    const tuft::HeadSurface surface(head);
-    const Placer at(surface);
-    const std::string dir = argv[1];
-    std::vector<std::pair<std::string, tuft::Project>> projects;
+  return tuft::tools::runSampleTool(argc, argv, "tuft-make-fill-samples", [](const Placer& at) {
+    tuft::tools::SampleProjects projects;
     projects.emplace_back("fig10-base.tuft.json", fig10(at));
     const Variant variants[] = {{"fig11a", 33, 1, 1, false},   {"fig11b", 80, 1, 1, false},
                                 {"fig11c", 42, 46, 1, false},  {"fig11d", 42, 90, 1, false},
@@ -153,14 +145,6 @@ int main(int argc, char** argv) {
     for (const Variant& v : variants)
       projects.emplace_back(std::string(v.file) + ".tuft.json", fig11(at, v));
     projects.emplace_back("anime-fill.tuft.json", animeFill(at));
-    for (const auto& [file, project] : projects) {
-      tuft::saveProject(project, dir + "/" + file);
-      std::printf("%s/%s: %zu tufts, %zu fills\n", dir.c_str(), file.c_str(), project.tufts.size(),
-                  project.fills.size());
-    }
-  } catch (const tuft::Error& e) {
-    std::fprintf(stderr, "tuft-make-fill-samples: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return projects;
+  });
 }

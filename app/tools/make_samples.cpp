@@ -135,24 +135,8 @@ tuft::Project animeBob(const Placer& at) {
 } // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: tuft-make-samples OUTDIR\n");
-    return 2;
-  }
-  try {
-    const tuft::HeadMesh head = tuft::vtk::loadBuiltinHead("mannequin");
-    const tuft::HeadSurface surface(head);
-    const Placer placer(surface);
-    const std::string dir = argv[1];
-    for (const auto& [file, project] : {std::pair{"fig9.tuft.json", fig9(placer)},
-                                        std::pair{"anime-bob.tuft.json", animeBob(placer)}}) {
-      tuft::validateProject(project, file);
-      tuft::saveProject(project, dir + "/" + file);
-      std::printf("%s/%s: %zu tufts\n", dir.c_str(), file, project.tufts.size());
-    }
-  } catch (const tuft::Error& e) {
-    std::fprintf(stderr, "tuft-make-samples: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return tuft::tools::runSampleTool(argc, argv, "tuft-make-samples", [](const Placer& at) {
+    return tuft::tools::SampleProjects{{"fig9.tuft.json", fig9(at)},
+                                       {"anime-bob.tuft.json", animeBob(at)}};
+  });
 }

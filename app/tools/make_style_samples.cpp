@@ -251,37 +251,24 @@ tuft::Project styledHairstyle(const Placer& at) {
 } // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: tuft-make-style-samples OUTDIR\n");
-    return 2;
-  }
-  try {
-    const tuft::HeadMesh head = tuft::vtk::loadBuiltinHead("mannequin");
-    const tuft::HeadSurface surface(head);
-    const Placer placer(surface);
-    const std::string dir = argv[1];
-    for (const auto& [file, project] :
-         {std::pair{"styles-shapes.tuft.json", shapesSampler(placer)},
-          std::pair{"styles-twists.tuft.json", twistSampler(placer)},
-          std::pair{"styles-curls.tuft.json", curlsSampler(placer)},
-          std::pair{"styles-hairstyle.tuft.json", styledHairstyle(placer)}}) {
-      tuft::validateProject(project, file);
-      tuft::saveProject(project, dir + "/" + file);
-      std::printf("%s/%s: %zu tufts\n", dir.c_str(), file, project.tufts.size());
-      // Curls the sweep brings down (docs/styles.md), so that a sample shows what it says.
-      for (const tuft::Tuft& t : project.tufts) {
-        if (!t.style.curl.active()) continue;
-        const double used =
-            tuft::sweptCurlAmplitude(tuft::tuftGeometry(t, project.settings), surface.center(),
-                                     project.settings.f, project.settings.sweep);
-        if (used < t.style.curl.amplitude)
-          std::printf("  %s: curl amplitude %.3g is swept as %.3g\n", t.name.c_str(),
-                      t.style.curl.amplitude, used);
-      }
-    }
-  } catch (const tuft::Error& e) {
-    std::fprintf(stderr, "tuft-make-style-samples: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return tuft::tools::runSampleTool(
+      argc, argv, "tuft-make-style-samples",
+      [](const Placer& at) {
+        return tuft::tools::SampleProjects{{"styles-shapes.tuft.json", shapesSampler(at)},
+                                           {"styles-twists.tuft.json", twistSampler(at)},
+                                           {"styles-curls.tuft.json", curlsSampler(at)},
+                                           {"styles-hairstyle.tuft.json", styledHairstyle(at)}};
+      },
+      [](const tuft::Project& project, const tuft::HeadSurface& surface) {
+        // Curls the sweep brings down (docs/styles.md), so that a sample shows what it says.
+        for (const tuft::Tuft& t : project.tufts) {
+          if (!t.style.curl.active()) continue;
+          const double used =
+              tuft::sweptCurlAmplitude(tuft::tuftGeometry(t, project.settings), surface.center(),
+                                       project.settings.f, project.settings.sweep);
+          if (used < t.style.curl.amplitude)
+            std::printf("  %s: curl amplitude %.3g is swept as %.3g\n", t.name.c_str(),
+                        t.style.curl.amplitude, used);
+        }
+      });
 }

@@ -7,10 +7,13 @@
 #include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
+#include "tuft/vtk/head_io.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,6 +84,38 @@ inline Tuft& addTuft(Project& project, const std::string& name, std::vector<Vec3
   t.color = color(rgb);
   project.tufts.push_back(std::move(t));
   return project.tufts.back();
+}
+
+//! The projects a sample tool makes, by file name.
+using SampleProjects = std::vector<std::pair<std::string, Project>>;
+
+//! The whole of a sample tool's main: `<tool> OUTDIR` places the projects `make` returns on the
+//! builtin mannequin head, writes each into OUTDIR (validated, atomically) and says what it
+//! wrote; `report`, when given, may say more about each. Exit status 2 for a wrong command
+//! line, 1 for an error (its message on stderr), 0 otherwise.
+inline int
+runSampleTool(int argc, char** argv, const char* tool,
+              const std::function<SampleProjects(const Placer&)>& make,
+              const std::function<void(const Project&, const HeadSurface&)>& report = {}) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUTDIR\n", tool);
+    return 2;
+  }
+  try {
+    const HeadMesh head = vtk::loadBuiltinHead("mannequin");
+    const HeadSurface surface(head);
+    const std::string dir = argv[1];
+    for (const auto& [file, project] : make(Placer(surface))) {
+      saveProject(project, dir + "/" + file);
+      std::printf("%s/%s: %zu tufts, %zu fills\n", dir.c_str(), file.c_str(), project.tufts.size(),
+                  project.fills.size());
+      if (report) report(project, surface);
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    return 1;
+  }
+  return 0;
 }
 
 } // namespace tuft::tools
