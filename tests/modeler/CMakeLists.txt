@@ -6,30 +6,58 @@ set(CMAKE_AUTOMOC ON)
 set(TUFT_MODELER_TEST_OUTPUT "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY ${TUFT_MODELER_TEST_OUTPUT})
 
-add_executable(tuft_modeler_tests test_modeler.cpp)
-target_link_libraries(tuft_modeler_tests PRIVATE tuft_modeler Qt5::Test tuft_warnings)
-target_include_directories(tuft_modeler_tests PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
-target_compile_definitions(tuft_modeler_tests PRIVATE
-  TUFT_TEST_DATA_DIR="${TUFT_TEST_DATA_DIR}"
-  TUFT_TEST_SOURCE_DIR="${TUFT_TEST_SOURCE_DIR}"
-  TUFT_TEST_OUTPUT_DIR="${TUFT_MODELER_TEST_OUTPUT}")
-vtk_module_autoinit(TARGETS tuft_modeler_tests MODULES ${VTK_LIBRARIES})
+# tuft_add_qtest_suite(<target> PREFIX <prefix> TESTS <source>... [SOURCES <source>...]
+#                      LIBS <lib>... [LABELS <label>...])
+# One QTest executable built from the TESTS files (each with its test classes) and SOURCES
+# (their shared code and a main that runs the class owning the function it is given). Every
+# test function becomes the ctest entry <prefix>.<function>, which runs the executable with
+# that function's name on the fixture's X server (tuft_require_display). The functions are
+# read from the TESTS files: the lines "  void <name>();" of their classes' private slots
+# (initTestCase, cleanupTestCase, init and cleanup aside), so the classes declare nothing
+# else that way; a name in two files is an error, since ctest entries must be unique.
+function(tuft_add_qtest_suite target)
+  cmake_parse_arguments(ARG "" "PREFIX" "TESTS;SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${target} ${ARG_TESTS} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} Qt5::Test tuft_warnings)
+  target_include_directories(${target} PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
+  target_compile_definitions(${target} PRIVATE
+    TUFT_TEST_DATA_DIR="${TUFT_TEST_DATA_DIR}"
+    TUFT_TEST_SOURCE_DIR="${TUFT_TEST_SOURCE_DIR}"
+    TUFT_TEST_OUTPUT_DIR="${TUFT_MODELER_TEST_OUTPUT}")
+  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
 
-# The test functions, read from the private slots of the test class.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/test_modeler.cpp slot_lines REGEX "^  void [a-zA-Z]+\\(\\);$")
-set(functions "")
-foreach(line ${slot_lines})
-  string(REGEX REPLACE "^  void ([a-zA-Z]+)\\(\\);$" "\\1" name "${line}")
-  if(NOT name MATCHES "^(initTestCase|cleanupTestCase|init|cleanup)$")
-    list(APPEND functions ${name})
-  endif()
-endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS test_modeler.cpp)
+  set(functions "")
+  foreach(source ${ARG_TESTS})
+    get_filename_component(path ${source} ABSOLUTE)
+    file(STRINGS ${path} slot_lines REGEX "^  void [a-zA-Z]+\\(\\);$")
+    foreach(line ${slot_lines})
+      string(REGEX REPLACE "^  void ([a-zA-Z]+)\\(\\);$" "\\1" name "${line}")
+      if(name MATCHES "^(initTestCase|cleanupTestCase|init|cleanup)$")
+        continue()
+      endif()
+      if(name IN_LIST functions)
+        message(FATAL_ERROR "${target}: the test function ${name} is declared twice (${source})")
+      endif()
+      list(APPEND functions ${name})
+    endforeach()
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  endforeach()
 
-foreach(name ${functions})
-  add_test(NAME modeler.${name}
-    COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
-      $<TARGET_FILE:tuft_modeler_tests> ${name})
-  set_tests_properties(modeler.${name} PROPERTIES LABELS "modeler" TIMEOUT 300)
-  tuft_require_display(modeler.${name})
-endforeach()
+  foreach(name ${functions})
+    add_test(NAME ${ARG_PREFIX}.${name}
+      COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
+        $<TARGET_FILE:${target}> ${name})
+    set_tests_properties(${ARG_PREFIX}.${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+    tuft_require_display(${ARG_PREFIX}.${name})
+  endforeach()
+endfunction()
+
+tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
+  TESTS
+    test_modeler_drawing.cpp
+    test_modeler_editing.cpp
+    test_modeler_files.cpp
+    test_modeler_styles.cpp
+  SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp
+  LIBS tuft_modeler
+  LABELS modeler)
