@@ -95,4 +95,22 @@ inline bool allFinite(const HairMesh& m) {
   return true;
 }
 
+//! Triangles of `r` that face against their vertex normals (the mean of the three): a normal
+//! turned inwards, or a triangle wound the wrong way, shows up here. (At the sharp edge of a
+//! thin ribbon the area-weighted normals of a vertex's triangles nearly cancel, so a per-vertex
+//! test would read noise there.)
+inline std::size_t trianglesAgainstTheirNormals(const HairMesh& m, const TuftRange& r) {
+  std::size_t wrong = 0;
+  for (std::uint32_t t = r.firstTriangle; t < r.firstTriangle + r.triangleCount; ++t) {
+    const std::uint32_t* v = &m.triangles[3 * std::size_t(t)];
+    const glm::dvec3 a(m.positions[v[0]]), b(m.positions[v[1]]), c(m.positions[v[2]]);
+    const glm::dvec3 face = glm::cross(b - a, c - a);
+    if (!(glm::length(face) > 1e-14)) continue; // no direction
+    const glm::dvec3 normals =
+        glm::dvec3(m.normals[v[0]]) + glm::dvec3(m.normals[v[1]]) + glm::dvec3(m.normals[v[2]]);
+    if (glm::dot(face, normals) <= 0.0) ++wrong;
+  }
+  return wrong;
+}
+
 } // namespace tuft::test

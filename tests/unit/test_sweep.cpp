@@ -3,6 +3,7 @@
 #include "mesh_checks.h"
 #include "tuft/error.h"
 #include "tuft/sweep.h"
+#include "tufts.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -10,20 +11,12 @@
 #include <cmath>
 
 using namespace tuft;
+using tuft::test::straightTuft;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 const Vec3 kH{0, 0, 0};
-
-TuftGeometry straightTuft(int id = 7) {
-  TuftGeometry t;
-  t.id = id;
-  t.controlPoints = {{0, 0, 10}, {0, 0, 14}, {0, 0, 18}};
-  t.maxDiameter = 2.0;
-  t.peak = 0.4;
-  return t;
-}
 
 TuftGeometry hairpinTuft(int id = 3) {
   TuftGeometry t;
