@@ -1,6 +1,7 @@
 // Re-sweeping one tuft of a swept hairstyle (incremental.h): the result must be the mesh a
 // full sweep of the edited hairstyle gives.
 #include "mesh_checks.h"
+#include "same_mesh.h"
 #include "tuft/error.h"
 #include "tuft/incremental.h"
 #include "tufts.h"
@@ -11,41 +12,16 @@
 #include <iterator>
 
 using namespace tuft;
+using tuft::test::curlAt;
+using tuft::test::expectSameMesh;
 using tuft::test::lockAt;
 
 namespace {
 
 const Vec3 kH{0, 0, 0};
 
-// A tuft that bends much more, so it needs more samples than lockAt.
-TuftGeometry curlAt(int id, double x) {
-  TuftGeometry t = lockAt(id, x);
-  t.controlPoints = {{x, 0, 10}, {x + 3, 0, 11}, {x + 3, 3, 12}, {x, 3, 13}, {x, 0, 14}};
-  return t;
-}
-
 std::vector<TuftGeometry> hairstyle() {
   return {lockAt(1, 0), lockAt(2, 4), lockAt(3, 8), lockAt(4, 12)};
-}
-
-void expectSameMesh(const HairMesh& a, const HairMesh& b) {
-  EXPECT_EQ(a.positions, b.positions);
-  EXPECT_EQ(a.normals, b.normals);
-  EXPECT_EQ(a.texCoords, b.texCoords);
-  EXPECT_EQ(a.radius, b.radius);
-  EXPECT_EQ(a.arcFraction, b.arcFraction);
-  EXPECT_EQ(a.vertexTuft, b.vertexTuft);
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.triangleTuft, b.triangleTuft);
-  ASSERT_EQ(a.tufts.size(), b.tufts.size());
-  for (std::size_t i = 0; i < a.tufts.size(); ++i) {
-    EXPECT_EQ(a.tufts[i].tuftId, b.tufts[i].tuftId) << i;
-    EXPECT_EQ(a.tufts[i].firstVertex, b.tufts[i].firstVertex) << i;
-    EXPECT_EQ(a.tufts[i].vertexCount, b.tufts[i].vertexCount) << i;
-    EXPECT_EQ(a.tufts[i].firstTriangle, b.tufts[i].firstTriangle) << i;
-    EXPECT_EQ(a.tufts[i].triangleCount, b.tufts[i].triangleCount) << i;
-    EXPECT_EQ(a.tufts[i].color, b.tufts[i].color) << i;
-  }
 }
 
 } // namespace

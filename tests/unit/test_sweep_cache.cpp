@@ -2,6 +2,7 @@
 // a merged mesh (writeTuftRange, appendTuft in mesh.h): whatever was reused, the merged mesh
 // must be the one sweepHairstyle makes of the same tufts, to the bit.
 #include "messages.h"
+#include "same_mesh.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/project.h"
@@ -15,6 +16,8 @@
 #include <vector>
 
 using namespace tuft;
+using tuft::test::curlAt;
+using tuft::test::expectSameMesh;
 using tuft::test::invalidInputMessage;
 using tuft::test::lockAt;
 
@@ -30,13 +33,6 @@ SweepContext context(int threads = 1) {
   return c;
 }
 
-// A tuft that bends much more than lockAt, so it has more samples.
-TuftGeometry curlAt(int id, double x) {
-  TuftGeometry t = lockAt(id, x);
-  t.controlPoints = {{x, 0, 10}, {x + 3, 0, 11}, {x + 3, 3, 12}, {x, 3, 13}, {x, 0, 14}};
-  return t;
-}
-
 // `count` tufts side by side, every third one curled, ids from 1.
 std::vector<TuftGeometry> many(int count) {
   std::vector<TuftGeometry> tufts;
@@ -47,26 +43,6 @@ std::vector<TuftGeometry> many(int count) {
 
 HairMesh fullSweep(const std::vector<TuftGeometry>& tufts, const SweepContext& c = context()) {
   return sweepHairstyle(tufts, c.headCenter, c.f, c.options);
-}
-
-void expectSameMesh(const HairMesh& a, const HairMesh& b) {
-  EXPECT_EQ(a.positions, b.positions);
-  EXPECT_EQ(a.normals, b.normals);
-  EXPECT_EQ(a.texCoords, b.texCoords);
-  EXPECT_EQ(a.radius, b.radius);
-  EXPECT_EQ(a.arcFraction, b.arcFraction);
-  EXPECT_EQ(a.vertexTuft, b.vertexTuft);
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.triangleTuft, b.triangleTuft);
-  ASSERT_EQ(a.tufts.size(), b.tufts.size());
-  for (std::size_t i = 0; i < a.tufts.size(); ++i) {
-    EXPECT_EQ(a.tufts[i].tuftId, b.tufts[i].tuftId) << i;
-    EXPECT_EQ(a.tufts[i].firstVertex, b.tufts[i].firstVertex) << i;
-    EXPECT_EQ(a.tufts[i].vertexCount, b.tufts[i].vertexCount) << i;
-    EXPECT_EQ(a.tufts[i].firstTriangle, b.tufts[i].firstTriangle) << i;
-    EXPECT_EQ(a.tufts[i].triangleCount, b.tufts[i].triangleCount) << i;
-    EXPECT_EQ(a.tufts[i].color, b.tufts[i].color) << i;
-  }
 }
 
 } // namespace
