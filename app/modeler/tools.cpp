@@ -31,14 +31,6 @@ double headSize(const Document& document) {
 
 } // namespace
 
-std::optional<Vec3> intersectPlane(const Ray& ray, const Vec3& origin, const Vec3& normal) {
-  const double denominator = glm::dot(ray.direction, normal);
-  if (std::abs(denominator) < 1e-9) return std::nullopt;
-  const double t = glm::dot(origin - ray.origin, normal) / denominator;
-  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
-  return ray.origin + t * ray.direction;
-}
-
 ToolController::ToolController(Document* document, HairView* view, QObject* parent)
     : QObject(parent), document_(document), view_(view) {
   view_->setInput(this);

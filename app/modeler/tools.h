@@ -7,6 +7,7 @@
 #include "hairview.h"
 
 #include "tuft/project.h"
+#include "tuft/projection_plane.h"
 #include "tuft/types.h"
 
 #include <QObject>
@@ -113,9 +114,10 @@ private:
   bool dragMoved_ = false;
 };
 
-//! Where a ray meets the plane through `origin` with `normal`, in front of the ray's
-//! origin; nullopt when it runs parallel to the plane or away from it.
-std::optional<tuft::Vec3> intersectPlane(const Ray& ray, const tuft::Vec3& origin,
-                                         const tuft::Vec3& normal);
+//! Where a view ray meets the plane through `origin` with `normal` (tuft::rayOnPlane).
+inline std::optional<tuft::Vec3> intersectPlane(const Ray& ray, const tuft::Vec3& origin,
+                                                const tuft::Vec3& normal) {
+  return tuft::rayOnPlane(ray.origin, ray.direction, origin, normal);
+}
 
 } // namespace tuft::modeler

@@ -6,6 +6,7 @@
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/profile.h"
+#include "tuft/projection_plane.h"
 
 #include "fills.h"
 #include "messages.h"
@@ -289,4 +290,16 @@ TEST(Edits, HeadPathsFollowTheProjectToAnotherFolder) {
   const Project builtin;
   EXPECT_EQ(tuft::relocateProject(builtin, "/a/b", "/c/z.tuft.json"), builtin);
   EXPECT_EQ(tuft::withAbsoluteHeadPath(builtin, "/a"), builtin);
+}
+
+TEST(ProjectionPlane, TheViewRayMeetsThePlaneThroughTheRoot) {
+  // The plane x + y = 2 (through (1, 1, 0), normal (1, 1, 0)); the ray from (0, 0, 5) along
+  // (1, 0, -1) meets it at t = 2: (2, 0, 3).
+  const auto hit = tuft::rayOnPlane({0, 0, 5}, {1, 0, -1}, {1, 1, 0}, {1, 1, 0});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(*hit, Vec3(2, 0, 3));
+  // Behind the ray's origin, parallel to the plane, or on it: no point.
+  EXPECT_FALSE(tuft::rayOnPlane({0, 0, 5}, {-1, 0, 0}, {1, 1, 0}, {1, 1, 0}).has_value());
+  EXPECT_FALSE(tuft::rayOnPlane({0, 0, 5}, {1, -1, 0}, {1, 1, 0}, {1, 1, 0}).has_value());
+  EXPECT_FALSE(tuft::rayOnPlane({1, 1, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 0}).has_value());
 }
