@@ -1,5 +1,6 @@
 #pragma once
-// The message of an expected error, for tests that check messages word for word.
+// The message of an expected error, for tests that check messages word for word or for a part
+// of them (a path, a reader's words).
 
 #include "tuft/error.h"
 
@@ -16,6 +17,11 @@ template <class F> std::string invalidInputMessage(F&& f) {
     return e.what();
   }
   return "";
+}
+
+//! Whether `text` contains `part`.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 } // namespace tuft::test

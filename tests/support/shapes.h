@@ -108,4 +108,12 @@ inline HeadMesh box(Vec3 lo = Vec3(-1.0), Vec3 hi = Vec3(1.0)) {
   return mesh;
 }
 
+//! Six times the signed volume of a head mesh: positive for a closed, outward-oriented mesh.
+inline double signedVolume6(const HeadMesh& mesh) {
+  double v = 0;
+  for (const auto& t : mesh.triangles)
+    v += glm::dot(mesh.vertices[t[0]], glm::cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  return v;
+}
+
 } // namespace tuft::test

@@ -19,16 +19,9 @@ using tuft::InvalidInput;
 using tuft::Vec3;
 
 using tuft::test::invalidInputMessage;
+using tuft::test::signedVolume6;
 
 namespace {
-
-// Six times the signed volume: positive for a closed, outward-oriented mesh.
-double signedVolume6(const HeadMesh& mesh) {
-  double v = 0;
-  for (const auto& t : mesh.triangles)
-    v += glm::dot(mesh.vertices[t[0]], glm::cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
-  return v;
-}
 
 // Brute-force ray casting over every triangle (plain Moller-Trumbore, no acceleration).
 struct BruteHit {
