@@ -2,6 +2,8 @@
 #include "tuft/atomic_file.h"
 #include "tuft/error.h"
 
+#include "files.h"
+
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -28,32 +30,14 @@ namespace {
 
 class AtomicFileTest : public ::testing::Test {
 protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "tuft-atomic-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return temp_.file(name); }
   // Every name in `folder` (the test's folder by default), hidden ones included, sorted.
   std::vector<std::string> entries(const fs::path& folder = {}) const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(folder.empty() ? dir_ : folder))
-      names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
+    return tuft::test::listDir(folder.empty() ? dir_ : folder);
   }
-  static std::string contents(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-  }
+  static std::string contents(const std::string& file) { return tuft::test::readFile(file); }
   static void writePlain(const std::string& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
+    tuft::test::writeFile(file, text);
   }
   static unsigned modeOf(const std::string& file) {
     struct stat info {};
@@ -70,7 +54,8 @@ protected:
     return "";
   }
 
-  fs::path dir_;
+  const tuft::test::TempDir temp_{"tuft-atomic"};
+  const fs::path dir_ = temp_.path();
 };
 
 // Sets the umask for one test and puts the old one back.

@@ -8,6 +8,8 @@
 #include "tuft/vtk/scene_export.h"
 #include "tuft/vtk/writers.h"
 
+#include "files.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -105,19 +107,8 @@ long closedChildLists(const std::vector<std::uint8_t>& b, std::size_t at, std::s
 
 class SceneExport : public ::testing::Test {
 protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "tuft-scene-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
+  std::string path(const std::string& name) const { return temp_.file(name); }
+  std::vector<std::string> entries() const { return tuft::test::listDir(dir_); }
   static nlohmann::json json(const std::string& file) {
     std::ifstream in(file);
     return nlohmann::json::parse(in);
@@ -126,7 +117,8 @@ protected:
   static std::string bufferOf(const std::string& gltf) {
     return json(gltf)["buffers"][0]["uri"].get<std::string>();
   }
-  fs::path dir_;
+  const tuft::test::TempDir temp_{"tuft-scene"};
+  const fs::path dir_ = temp_.path();
 };
 
 } // namespace

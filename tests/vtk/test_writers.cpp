@@ -1,3 +1,4 @@
+#include "files.h"
 #include "hair_samples.h"
 
 #include "tuft/error.h"
@@ -36,24 +37,12 @@ namespace {
 
 class HairWriters : public ::testing::Test {
 protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "tuft-writers-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return temp_.file(name); }
   // Every entry of the folder, hidden temporary files included.
   std::size_t entries() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
   }
-  static std::string contents(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-  }
+  static std::string contents(const std::string& file) { return tuft::test::readFile(file); }
   static void expectBounds(vtkPolyData* pd) {
     double b[6];
     pd->GetBounds(b);
@@ -61,7 +50,8 @@ protected:
     for (int i = 0; i < 6; ++i) EXPECT_FLOAT_EQ(b[i], expected[i]) << "bound " << i;
   }
 
-  fs::path dir_;
+  const tuft::test::TempDir temp_{"tuft-writers"};
+  const fs::path dir_ = temp_.path();
 };
 
 } // namespace
