@@ -108,6 +108,7 @@ void MainWindow::buildDocks() {
   column->addStretch(1);
   auto* scroll = new QScrollArea;
   scroll->setWidget(panels);
+  keepWheelForScrolling(panels);
   scroll->setWidgetResizable(true);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   // As wide as the panels want, with room for the vertical scroll bar.

@@ -2,6 +2,9 @@
 
 #include "tuft/edits.h"
 
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QApplication>
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
@@ -16,6 +19,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <limits>
@@ -514,6 +518,52 @@ Fill FillPanel::values() const {
   fill.resample = resample_->isChecked();
   fill.followScalp = followScalp_->isChecked();
   return fill;
+}
+
+namespace {
+
+// The application's filter for keepWheelForScrolling: it sees every event before its widget.
+class WheelGuard : public QObject {
+public:
+  explicit WheelGuard(QWidget* area) : QObject(area), area_(area) {
+    for (QWidget* w : area->findChildren<QWidget*>())
+      if (isValueControl(w)) noWheelFocus(w);
+  }
+
+  // Qt gives a combo box (focus policy Qt::WheelFocus) the focus on a wheel step before any
+  // filter sees the step: the focus comes from a click or Tab instead.
+  static void noWheelFocus(QWidget* control) {
+    if (control->focusPolicy() == Qt::WheelFocus) control->setFocusPolicy(Qt::StrongFocus);
+  }
+
+  static bool isValueControl(QWidget* w) {
+    return qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+           qobject_cast<QAbstractSlider*>(w);
+  }
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::Polish && event->type() != QEvent::Wheel) return false;
+    auto* control = qobject_cast<QWidget*>(watched);
+    if (!control || !isValueControl(control) || !area_->isAncestorOf(control)) return false;
+    if (event->type() == QEvent::Polish) {
+      noWheelFocus(control); // a control added later
+      return false;
+    }
+    if (control->hasFocus()) return false;
+    // Ignored and filtered, the wheel step goes on to the parents: the scroll area scrolls.
+    event->ignore();
+    return true;
+  }
+
+private:
+  QWidget* area_;
+};
+
+} // namespace
+
+void keepWheelForScrolling(QWidget* area) {
+  qApp->installEventFilter(new WheelGuard(area));
 }
 
 } // namespace tuft::modeler

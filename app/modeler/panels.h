@@ -221,4 +221,10 @@ private:
   bool hasFill_ = false;
 };
 
+//! Keeps the mouse wheel for scrolling over `area` (the property panels): its combo boxes, spin
+//! boxes and sliders take wheel steps only while they have the keyboard focus (given by a click
+//! or Tab, never by the wheel), so that scrolling the panels never changes a value it passes
+//! over. Applies to controls added to `area` later too.
+void keepWheelForScrolling(QWidget* area);
+
 } // namespace tuft::modeler

@@ -13,12 +13,15 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
 #include <QTreeWidget>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QWindow>
 
 #include <vtkDataArray.h>
@@ -48,6 +51,7 @@ private slots:
   void deleteRepaintsTheList();
   void fillPanelEditsAreSeparateUndoSteps();
   void bakeFillKeepsTheGeneratorsIdsAndNames();
+  void wheelOverThePanelsScrollsThem();
 };
 
 void EditingTest::dSliderChangesDiameter() {
@@ -397,3 +401,42 @@ std::unique_ptr<QObject> tuft::modeler::testing::makeEditingTest() {
 }
 
 #include "test_modeler_editing.moc"
+
+void EditingTest::wheelOverThePanelsScrollsThem() {
+  auto window = openSampleCopy(temp_, "anime-fill", [this] { return makeWindow(); });
+  Document* document = window->document();
+  FillPanel* panel = window->fillPanel();
+  window->tools()->select({Selection::Kind::Fill, 1});
+  const Project before = document->project();
+  QScrollArea* scroll = nullptr;
+  for (QWidget* w = panel->parentWidget(); w && !scroll; w = w->parentWidget())
+    scroll = qobject_cast<QScrollArea*>(w);
+  QVERIFY(scroll);
+  window->view()->setFocus();
+
+  // Wheel steps over the start tuft box, the m_W slider and the seed box, none of them with
+  // the focus: the values stay, no undo step is made.
+  auto wheel = [](QWidget* w) {
+    const QPoint at = w->rect().center();
+    QWheelEvent event(QPointF(at), QPointF(w->mapToGlobal(at)), QPoint(), QPoint(0, -120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(w, &event);
+  };
+  const std::vector<QWidget*> controls = {panel->startBox(), panel->mWControl()->slider(),
+                                          panel->seedBox()};
+  for (QWidget* control : controls) {
+    QVERIFY(!control->hasFocus());
+    QVERIFY((control->focusPolicy() & Qt::WheelFocus) != Qt::WheelFocus); // no focus by wheel
+    for (int i = 0; i < 3; ++i) wheel(control);
+  }
+  QVERIFY(document->project() == before);
+  QCOMPARE(document->undoStack()->count(), 0);
+
+  // With the focus (a click, Tab), the box takes the wheel as before.
+  window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window.get()));
+  panel->seedBox()->setFocus();
+  QVERIFY(panel->seedBox()->hasFocus());
+  wheel(panel->seedBox());
+  QCOMPARE(document->project().findFill(1)->seed, before.findFill(1)->seed - 1);
+}
