@@ -38,6 +38,7 @@ set(TUFT_BENCH_DOCUMENT_TARGET)
 if(TARGET tuft_modeler)
   add_executable(tuft_bench_modeler bench_modeler.cpp)
   target_link_libraries(tuft_bench_modeler PRIVATE tuft_modeler benchmark::benchmark tuft_warnings)
+  target_include_directories(tuft_bench_modeler PRIVATE ${TUFT_TEST_SOURCE_DIR}/support)
   vtk_module_autoinit(TARGETS tuft_bench_modeler MODULES ${VTK_LIBRARIES})
   set(TUFT_BENCH_DOCUMENT COMMAND tuft_bench_modeler
     --benchmark_repetitions=${TUFT_BENCH_REPETITIONS} --benchmark_report_aggregates_only=true

@@ -6,7 +6,9 @@
 // polydata laid out again). Needs no display: nothing is rendered.
 #include "bench_fixtures.h"
 #include "document.h"
+#include "thousand_tufts.h"
 
+#include "tuft/error.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
 
@@ -27,27 +29,11 @@ using modeler::Document;
 constexpr int kTufts = 1000;
 constexpr std::int32_t kEdited = 500;
 
-// The project of the modeler test editOneTuftOfThousand: 1 000 tufts on a grid of
-// directions over the upper head, each rooted on the scalp, d = 30.
+// The project of the modeler test editOneTuftOfThousand (tests/support/thousand_tufts.h).
 Project thousandTufts(const Document& document) {
-  Project project = document.project();
-  std::int32_t id = 1;
-  for (int row = 0; row < 20; ++row) {
-    for (int column = 0; column < kTufts / 20; ++column) {
-      const double theta = 2 * M_PI * column / (kTufts / 20.0);
-      const double phi = 0.1 + 1.2 * row / 20.0;
-      const Vec3 direction(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta),
-                           std::sin(phi));
-      const auto root = document.head().surface->scalpPoint(direction);
-      if (!root) continue;
-      Tuft tuft;
-      tuft.id = id++;
-      tuft.points = {root->point, root->point + direction * 1.5 - Vec3(0, 0, 1.0),
-                     root->point + direction * 2.0 - Vec3(0, 0, 3.0)};
-      tuft.d = 30;
-      project.tufts.push_back(tuft);
-    }
-  }
+  Project project = test::withThousandTufts(document.project(), *document.head().surface);
+  if (project.tufts.size() != static_cast<std::size_t>(kTufts))
+    throw Error("the 1 000-tuft hairstyle has " + std::to_string(project.tufts.size()) + " tufts");
   return project;
 }
 

@@ -4,6 +4,7 @@
 //! baseline, and the time of one edit among a thousand tufts or of a large fill's start tuft.
 
 #include "modeler_support.h"
+#include "thousand_tufts.h"
 
 #include "tools.h"
 
@@ -326,24 +327,9 @@ void StylesTest::editOneTuftOfThousand() {
   auto window = makeWindow();
   Document* document = window->document();
   // 1000 user tufts on a grid of directions over the upper head.
-  Project project = document->project();
-  int id = 1;
-  for (int row = 0; row < 20; ++row) {
-    for (int column = 0; column < 50; ++column) {
-      const double theta = 2 * M_PI * column / 50.0;
-      const double phi = 0.1 + 1.2 * row / 20.0;
-      const Vec3 direction(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta),
-                           std::sin(phi));
-      const auto root = document->head().surface->scalpPoint(direction);
-      QVERIFY(root.has_value());
-      Tuft tuft;
-      tuft.id = id++;
-      tuft.points = {root->point, root->point + direction * 1.5 - Vec3(0, 0, 1.0),
-                     root->point + direction * 2.0 - Vec3(0, 0, 3.0)};
-      tuft.d = 30;
-      project.tufts.push_back(tuft);
-    }
-  }
+  const Project project =
+      tuft::test::withThousandTufts(document->project(), *document->head().surface);
+  QCOMPARE(project.tufts.size(), std::size_t(1000));
   QElapsedTimer clock;
   clock.start();
   document->change("Make 1000 tufts", project);
