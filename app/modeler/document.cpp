@@ -70,12 +70,8 @@ const Tuft* Document::findTuft(std::int32_t id) const {
 
 std::optional<std::int32_t> Document::generatingFill(std::int32_t id) const {
   const std::vector<Tuft>& tufts = state_->hairstyle.tufts;
-  for (std::size_t i = 0; i < tufts.size(); ++i) {
-    if (tufts[i].id == id) {
-      if (state_->owner[i] == 0) return std::nullopt;
-      return state_->owner[i];
-    }
-  }
+  for (std::size_t i = 0; i < tufts.size(); ++i)
+    if (tufts[i].id == id) return state_->hairstyle.generatingFill(i);
   return std::nullopt;
 }
 
@@ -83,7 +79,7 @@ std::vector<std::int32_t> Document::generatedTufts(std::int32_t fillId) const {
   std::vector<std::int32_t> ids;
   const std::vector<Tuft>& tufts = state_->hairstyle.tufts;
   for (std::size_t i = 0; i < tufts.size(); ++i)
-    if (state_->owner[i] == fillId) ids.push_back(tufts[i].id);
+    if (state_->hairstyle.generatingFill(i) == fillId) ids.push_back(tufts[i].id);
   return ids;
 }
 
@@ -138,15 +134,6 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   state->hairstyle = expandHairstyle(project, *head.surface);
   state->timing.expand = millisecondsSince(start);
 
-  const std::vector<Tuft>& tufts = state->hairstyle.tufts;
-  state->owner.assign(tufts.size(), 0);
-  std::size_t next = project.tufts.size();
-  for (const FillSummary& fill : state->hairstyle.fills) {
-    const std::size_t count = static_cast<std::size_t>(fill.around + fill.crown + fill.neck);
-    for (std::size_t i = 0; i < count && next < tufts.size(); ++i)
-      state->owner[next++] = fill.fillId;
-  }
-
   // The sweep: only what the previous state's cache does not have (a generated tuft is found
   // there under whatever id it had).
   start = Clock::now();
@@ -164,7 +151,7 @@ std::unique_ptr<DocumentState> Document::build(const Project& input, const std::
   // copies one tuft, not the whole hair, twice), a new one is merged without new memory.
   if (previous) {
     state->mergeAt = previous;
-    state->timing.patched = rebuilt.sameLayout && !tufts.empty();
+    state->timing.patched = rebuilt.sameLayout && !state->hairstyle.tufts.empty();
     if (state->timing.patched) state->changedTufts = std::move(rebuilt.changed);
     return state;
   }

@@ -54,7 +54,6 @@ struct DocumentState {
   tuft::Project project;                //!< head paths absolute
   std::shared_ptr<const HeadData> head; //!< its head
   tuft::Hairstyle hairstyle;            //!< user tufts then generated ones
-  std::vector<std::int32_t> owner;      //!< per hairstyle tuft: its fill id, 0 = user tuft
   tuft::SweepCache sweep;               //!< every hairstyle tuft swept alone (sweep_cache.h)
   tuft::HairMesh mesh;                  //!< the merged hair (see mergeAt)
   RebuildTiming timing;                 //!< how long the build took

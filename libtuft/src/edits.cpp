@@ -201,9 +201,8 @@ Project bakeFill(const Project& project, std::int32_t id, const HeadSurface& hea
   Project baked = project;
   baked.fills.erase(findFill(baked, id));
   Hairstyle style = expandHairstyle(project, head);
-  // Generated tufts follow the user tufts; each carries the id of the fill that made it.
-  for (std::size_t i = project.tufts.size(); i < style.tufts.size(); ++i)
-    if (style.tufts[i].fill == id) baked.tufts.push_back(std::move(style.tufts[i]));
+  for (std::size_t i = 0; i < style.tufts.size(); ++i)
+    if (style.generatingFill(i) == id) baked.tufts.push_back(std::move(style.tufts[i]));
   return baked;
 }
 

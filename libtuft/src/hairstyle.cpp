@@ -27,6 +27,7 @@ void appendNumbered(std::vector<Tuft>& generated, std::int32_t& nextId, std::vec
 Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
   Hairstyle style;
   style.tufts = project.tufts;
+  style.userTufts = project.tufts.size();
   style.fills.reserve(project.fills.size());
 
   // Fills look their tufts up by id; a map keeps a project with many fills linear.

@@ -80,6 +80,22 @@ TEST(ExpandHairstyle, UserTuftsFirstThenFillsNumberedInOrder) {
   EXPECT_EQ(style.tufts[3].id, 6);
 }
 
+TEST(ExpandHairstyle, EachGeneratedTuftNamesItsFill) {
+  Project project = twoFillProject();
+  project.tufts[1].fill = 4; // a baked tuft: a user tuft whatever fill made it once
+  const tuft::Hairstyle style = tuft::expandHairstyle(project, sphereHead());
+  ASSERT_EQ(style.userTufts, 3u);
+  const std::size_t first =
+      static_cast<std::size_t>(style.fills[0].around + style.fills[0].crown + style.fills[0].neck);
+  for (std::size_t i = 0; i < style.tufts.size(); ++i) {
+    const std::optional<std::int32_t> fill = style.generatingFill(i);
+    if (i < 3)
+      EXPECT_FALSE(fill.has_value()) << i;
+    else
+      EXPECT_EQ(fill, i < 3 + first ? 1 : 4) << i;
+  }
+}
+
 TEST(ExpandHairstyle, ErrorsNameTheFill) {
   Project project = twoFillProject();
   project.fills[1].start = 9;
