@@ -6,7 +6,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(tuft_modeler STATIC
   commands.cpp commands.h
   document.cpp document.h
-  hairview.cpp hairview.h
+  hairview.cpp hairview.h hairview_input.cpp
   mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_files.cpp mainwindow_menus.cpp
   panels.cpp panels.h
   progress.cpp progress.h
