@@ -46,7 +46,9 @@ if [[ ! -f $stamp ]]; then
     fail "vtk==$vtk_version was installed into $venv but cannot be imported"
   touch "$stamp"
 fi
-if ! ldconfig -p 2>/dev/null | grep -q 'libOSMesa\.so'; then
+# grep reads the whole list: with pipefail, `grep -q` quitting at the first match could make
+# ldconfig die of SIGPIPE and the check fail with the library installed.
+if ! ldconfig -p 2>/dev/null | grep 'libOSMesa\.so' >/dev/null; then
   fail "libOSMesa is not installed (Debian package libosmesa6: ./setup.sh installs it)"
 fi
 
