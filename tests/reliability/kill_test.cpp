@@ -348,8 +348,13 @@ int runExportGltf(const std::string& tuftProgram, const fs::path& head, const fs
     const int which = kill % 2;
     Child child = spawn({tuftProgram, "export", projectPath[which].string(), "-o", target.string()},
                         false, false);
-    sleepMicroseconds(delay(random));
-    ::kill(child.pid, SIGKILL);
+    // Every fifth run (A and B in turn) is left to finish, so that each hairstyle's pair is
+    // replaced by the other's however slow a loaded machine makes the runs against the
+    // reference time the delays are drawn from.
+    if (kill % 5 != 4) {
+      sleepMicroseconds(delay(random));
+      ::kill(child.pid, SIGKILL);
+    }
     const int status = reap(child);
     if (WIFEXITED(status)) {
       if (WEXITSTATUS(status) != 0) fail("kill " + std::to_string(kill) + ": the export failed");
@@ -389,9 +394,9 @@ int runExportGltf(const std::string& tuftProgram, const fs::path& head, const fs
   }
   std::cout << kills << " kills of `tuft export` to .gltf: out.gltf was absent " << absent
             << " times, hairstyle A " << found[0] << " times and B " << found[1]
-            << " times, always with its own .bin (" << finished << " runs finished first); "
-            << leftovers << " kills left a temporary file, " << unnamed
-            << " a .bin no .gltf named; removed\n";
+            << " times, always with its own .bin (" << finished
+            << " runs finished, every fifth one left to); " << leftovers
+            << " kills left a temporary file, " << unnamed << " a .bin no .gltf named; removed\n";
   if (leftovers == 0)
     fail("no kill landed inside the writing of the files; the test showed nothing");
   if (found[0] == 0 || found[1] == 0) fail("the pair was never replaced by the other hairstyle's");
