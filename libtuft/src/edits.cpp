@@ -46,6 +46,13 @@ void checkFillEnds(const Project& project, const Fill& fill) {
                        " is not a drawn tuft of the project");
 }
 
+// The user tuft `id` of a project that is not to be changed.
+const Tuft& userTuft(const Project& project, std::int32_t id) {
+  const Tuft* tuft = project.findTuft(id);
+  if (!tuft) throw InvalidInput("tuft " + std::to_string(id) + " does not exist");
+  return *tuft;
+}
+
 // A new user tuft made from `source`: the next id, `suffix` after its name, no fill.
 EditResult addDerived(const Project& project, const Tuft& source, Tuft derived,
                       const std::string& suffix, const HeadSurface& head) {
@@ -99,8 +106,7 @@ Project editTuft(const Project& project, std::int32_t id, const std::function<vo
 }
 
 EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurface& head) {
-  Project copy = project;
-  const Tuft& source = *findUserTuft(copy, id);
+  const Tuft& source = userTuft(project, id);
   Tuft turned = source;
   const Vec3& h = head.center();
   const double angle = kDuplicateTurnDegrees * M_PI / 180.0;
@@ -113,8 +119,7 @@ EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurf
 }
 
 EditResult mirrorTuft(const Project& project, std::int32_t id, const HeadSurface& head) {
-  Project copy = project;
-  const Tuft& source = *findUserTuft(copy, id);
+  const Tuft& source = userTuft(project, id);
   Tuft mirrored = source;
   // The plane x = H.x: the head's plane of symmetry in the modelling frame (front = -Y).
   const double hx = head.center().x;
