@@ -157,19 +157,25 @@ double elevation(const Vec3& v) {
   return std::asin(std::clamp(v.z / r, -1.0, 1.0));
 }
 
-FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, double k) {
+FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, double k,
+                  FillDirection direction) {
   FillSpan span;
   if (sameTuft) {
-    span.alpha = kTwoPi;
+    // Once around: the shorter way is either, and stays the paper's.
+    span.alpha = direction == FillDirection::Clockwise ? -kTwoPi : kTwoPi;
     span.beta = 0.0;
     span.gamma = kTwoPi;
   } else {
     double alpha = azimuth(rootB) - azimuth(rootA); // counter-clockwise seen from +Z
     if (alpha < 0.0) alpha += kTwoPi;
-    span.alpha = alpha;
+    // The other way round is alpha - 2 pi; the same azimuth (alpha = 0) stays 0 both ways.
+    const bool clockwise = alpha > 0.0 && (direction == FillDirection::Clockwise ||
+                                           (direction == FillDirection::Shorter && alpha > kPi));
+    const double turn = clockwise ? kTwoPi - alpha : alpha; // the azimuth travelled, >= 0
+    span.alpha = clockwise ? -turn : alpha;
     span.beta = elevation(rootB) - elevation(rootA);
-    const double g = std::acos(std::clamp(std::cos(span.beta) * std::cos(alpha), -1.0, 1.0));
-    span.gamma = alpha <= kPi ? g : kTwoPi - g; // eq. 2
+    const double g = std::acos(std::clamp(std::cos(span.beta) * std::cos(turn), -1.0, 1.0));
+    span.gamma = turn <= kPi ? g : kTwoPi - g; // eq. 2
   }
   span.e = 0.5 * (glm::length(rootA) + glm::length(rootB)) * span.gamma; // eq. 1
   const double x = mW / 100.0 * k * span.e;                              // eq. 3
@@ -263,7 +269,7 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
 
   // 4.1: eq. 1-3, checked against the limit before anything else is made, then eq. 4-6.
   FillResult result;
-  result.span = fillSpan(a[0], b[0], sameTuft, fill.mW, k);
+  result.span = fillSpan(a[0], b[0], sameTuft, fill.mW, k, fill.direction);
   const std::size_t count = static_cast<std::size_t>(result.span.count);
   if (count > kMaxTuftsPerFill)
     throw InvalidInput("the fill would make " + std::to_string(count) +

@@ -34,7 +34,7 @@ bool Tuft::operator==(const Tuft& o) const {
 bool Fill::operator==(const Fill& o) const {
   return id == o.id && name == o.name && start == o.start && end == o.end && mW == o.mW &&
          mU == o.mU && mD == o.mD && random == o.random && seed == o.seed &&
-         resample == o.resample && followScalp == o.followScalp;
+         resample == o.resample && followScalp == o.followScalp && direction == o.direction;
 }
 
 bool Project::operator==(const Project& o) const {
@@ -85,6 +85,25 @@ std::int32_t Project::nextTuftId() const {
 }
 std::int32_t Project::nextFillId() const {
   return nextId(fills, "fill");
+}
+
+const char* fillDirectionName(FillDirection direction) {
+  switch (direction) {
+  case FillDirection::CounterClockwise:
+    return "counterclockwise";
+  case FillDirection::Clockwise:
+    return "clockwise";
+  case FillDirection::Shorter:
+    return "shorter";
+  }
+  return "unknown";
+}
+
+std::optional<FillDirection> fillDirectionFromName(const std::string& name) {
+  for (FillDirection d :
+       {FillDirection::CounterClockwise, FillDirection::Clockwise, FillDirection::Shorter})
+    if (name == fillDirectionName(d)) return d;
+  return std::nullopt;
 }
 
 TuftGeometry tuftGeometry(const Tuft& tuft, const ProjectSettings& settings) {

@@ -374,7 +374,7 @@ private:
     object(value, path);
     keys(value, path,
          {"id", "name", "start", "end", "mW", "mU", "mD", "random", "seed", "resample",
-          "followScalp"});
+          "followScalp", "direction"});
     Fill fill;
     const auto id = [&](const char* key) {
       return static_cast<std::int32_t>(
@@ -399,6 +399,16 @@ private:
       fill.resample = boolean(*resample, member(path, "resample"));
     if (const Json* follow = find(value, "followScalp"))
       fill.followScalp = boolean(*follow, member(path, "followScalp"));
+    if (const Json* direction = find(value, "direction")) {
+      const std::optional<FillDirection> known =
+          direction->is_string() ? fillDirectionFromName(direction->get<std::string>())
+                                 : std::nullopt;
+      if (!known)
+        rules_.fail(member(path, "direction"),
+                    "expected \"counterclockwise\", \"clockwise\" or \"shorter\", got " +
+                        describe(*direction));
+      fill.direction = *known;
+    }
     return fill;
   }
 
@@ -507,6 +517,8 @@ std::string serializeProject(const Project& project) {
     fill["seed"] = f.seed;
     fill["resample"] = f.resample;
     if (f.followScalp) fill["followScalp"] = true;
+    if (f.direction != FillDirection::CounterClockwise)
+      fill["direction"] = fillDirectionName(f.direction);
     fills.push_back(std::move(fill));
   }
   root["fills"] = std::move(fills);

@@ -238,6 +238,8 @@ void Rules::fill(const Fill& fill, std::size_t index) {
   integer(fill.mW, kParameterRange, member(path, "mW"));
   integer(fill.mU, kParameterRange, member(path, "mU"));
   integer(fill.mD, kParameterRange, member(path, "mD"));
+  if (!fillDirectionFromName(fillDirectionName(fill.direction)))
+    fail(member(path, "direction"), "not a known fill direction");
 }
 
 void Rules::identity(std::int32_t id, std::size_t index, const char* list,

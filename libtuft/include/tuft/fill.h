@@ -24,14 +24,18 @@ double elevation(const Vec3& v);
 
 //! Eq. 1-3 for roots a and b (relative to H).
 struct FillSpan {
-  double alpha = 0; //!< azimuth from a to b, counter-clockwise seen from +Z, in [0, 2 pi]
+  double alpha = 0; //!< azimuth turn from a to b, counter-clockwise seen from +Z positive:
+                    //!< in [0, 2 pi] counter-clockwise, in [-2 pi, 0] clockwise
   double beta = 0;  //!< elevation of b minus elevation of a
   double gamma = 0; //!< angle between the roots (eq. 2)
   double e = 0;     //!< arc length between the roots, (|A_1| + |B_1|)/2 gamma (eq. 1)
   int count = 0;    //!< N = floor(mW/100 * k * e) (eq. 3)
 };
-//! Eq. 1-3. `sameTuft` gives the full circle (alpha = gamma = 2 pi).
-FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, double k);
+//! Eq. 1-3. `sameTuft` gives the full circle (alpha = gamma = 2 pi; alpha = -2 pi clockwise).
+//! `direction` says which way alpha is measured (docs/generator.md, "Direction"): the paper's
+//! counter-clockwise, clockwise (alpha - 2 pi, 0 staying 0), or the shorter of the two.
+FillSpan fillSpan(const Vec3& rootA, const Vec3& rootB, bool sameTuft, int mW, double k,
+                  FillDirection direction = FillDirection::CounterClockwise);
 
 //! Root fractions t_1..t_N (eq. 5, as docs/generator.md decides: taken literally it puts W_N
 //! on T_B): gaps follow the mean diameter of each neighbouring pair; `diameters` holds d_A,

@@ -57,6 +57,18 @@ struct Tuft {
   bool operator==(const Tuft& o) const;
 };
 
+//! Which way round the head a fill goes from T_A to T_B, seen from above (+Z); the span of
+//! eq. 1-3 is measured that way (docs/generator.md, "Direction").
+enum class FillDirection : std::uint8_t {
+  CounterClockwise, //!< the paper's rule (4.1): counter-clockwise seen from +Z
+  Clockwise,        //!< the other way round
+  Shorter,          //!< whichever way has the smaller azimuth turn (a tie: counter-clockwise)
+};
+//! The file format's name of a direction: "counterclockwise", "clockwise", "shorter".
+const char* fillDirectionName(FillDirection direction);
+//! The direction with that name (as fillDirectionName writes it), or nullopt.
+std::optional<FillDirection> fillDirectionFromName(const std::string& name);
+
 //! A live generator between two tufts (paper section 4).
 struct Fill {
   std::int32_t id = 0;      //!< unique among fills, >= 1
@@ -71,6 +83,7 @@ struct Fill {
   bool resample = false;    //!< resample T_A and T_B to one point count when they differ
   bool followScalp = false; //!< crown and neck tufts keep each point's height above the scalp
                             //!< (instead of the paper's rigid rotation about H)
+  FillDirection direction = FillDirection::CounterClockwise; //!< which way round from T_A
   bool operator==(const Fill& o) const;
 };
 
