@@ -9,6 +9,7 @@ packages=(
   libglm-dev libopenmesh-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libosmesa6
+  python3-dev
   libassimp-dev assimp-utils python3-venv
   clang-14 libclang-rt-14-dev libfuzzer-14-dev valgrind
 )
