@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libosmesa6
   python3-dev
-  libassimp-dev assimp-utils python3-venv
+  libassimp-dev assimp-utils python3-venv libexpat1-dev libpng-dev zlib1g-dev
   clang-14 libclang-rt-14-dev libfuzzer-14-dev valgrind
 )
 # The glTF validator of the interoperability tests comes from npm; any Node.js with npm will

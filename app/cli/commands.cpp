@@ -134,6 +134,12 @@ ExitStatus runRender(const RenderCommandOptions& options) {
   render.style = options.style;
   render.showHead = !options.noHead;
   checkOutputPath(options.output); // before any work, what could not be written anyway
+  // A baseline that is there is read before any work too: a corrupt or truncated one is
+  // refused at once (png_read.cpp) rather than after the rendering.
+  vtkSmartPointer<vtkImageData> baseline;
+  std::error_code baselineError;
+  if (!options.baseline.empty() && std::filesystem::exists(options.baseline, baselineError))
+    baseline = vtk::readPng(options.baseline);
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
   std::string why;
@@ -152,14 +158,12 @@ ExitStatus runRender(const RenderCommandOptions& options) {
             << render.view << ")\n";
   if (options.baseline.empty()) return 0;
 
-  std::error_code ec;
-  if (!std::filesystem::exists(options.baseline, ec)) {
+  if (!baseline) {
     std::cerr << "tuft: no baseline " << options.baseline << "; the rendered picture is at "
               << options.output << "\n";
     return 3;
   }
-  const vtk::ImageComparison comparison =
-      vtk::compareImages(image, options.baseline, options.threshold);
+  const vtk::ImageComparison comparison = vtk::compareImages(image, baseline, options.threshold);
   const std::string sizes = "picture " + std::to_string(comparison.width) + "x" +
                             std::to_string(comparison.height) + ", baseline " +
                             std::to_string(comparison.baselineWidth) + "x" +

@@ -17,3 +17,10 @@ target_link_libraries(tuft_vtk PRIVATE X11::X11)
 # glTF 2.0 and FBX export (scene_export.cpp) go through Assimp; its headers stay private.
 find_package(assimp 5.2 REQUIRED)
 target_link_libraries(tuft_vtk PRIVATE assimp::assimp)
+# The .vtp heads' XML is checked with expat (head_check_vtp_xml.cpp), the parser VTK's own
+# XML reader uses, before VTK parses it.
+find_package(EXPAT REQUIRED)
+target_link_libraries(tuft_vtk PRIVATE EXPAT::EXPAT)
+# Baseline pictures are read with libpng directly (png_read.cpp), under its error handling.
+find_package(PNG REQUIRED)
+target_link_libraries(tuft_vtk PRIVATE PNG::PNG)

@@ -29,6 +29,12 @@ set(seeds_project ${fuzz_dir}/corpus/project ${TUFT_TEST_DATA_DIR}/samples
 foreach(format obj ply stl vtp)
   set(seeds_head_${format} ${fuzz_dir}/corpus/head_${format} ${hostile_projects}/heads)
 endforeach()
+# The structure-aware .vtp target's seeds are choices, not files (fuzz_vtp_structure.cpp); the
+# baseline target's are pictures: small ones of every PNG variant, the hostile baselines and
+# the screenshot baselines.
+set(seeds_vtp_structure ${fuzz_dir}/corpus/vtp_structure)
+set(seeds_png_baseline ${fuzz_dir}/corpus/png_baseline ${TUFT_TEST_SOURCE_DIR}/hostile/readers
+  ${TUFT_TEST_SOURCE_DIR}/baselines)
 
 if(TUFT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -45,9 +51,15 @@ if(TUFT_FUZZ)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/found ${CMAKE_CURRENT_BINARY_DIR}/findings)
 endif()
 
-# tuft_fuzz_target(<name> SOURCE <file> LIBS <libs>... [DEFINITIONS <defs>...])
+# tuft_fuzz_target(<name> SOURCE <files>... LIBS <libs>... [DEFINITIONS <defs>...] [RUNS <n>])
+# RUNS: the runs of fuzz.run.<name> when TUFT_FUZZ_RUNS asks for a fixed number (default
+# TUFT_FUZZ_RUNS), for a target whose every run is slow.
 function(tuft_fuzz_target name)
-  cmake_parse_arguments(ARG "" "SOURCE" "LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "RUNS" "SOURCE;LIBS;DEFINITIONS" ${ARGN})
+  set(runs ${TUFT_FUZZ_RUNS})
+  if(ARG_RUNS AND TUFT_FUZZ_RUNS GREATER 0)
+    set(runs ${ARG_RUNS})
+  endif()
   set(seeds ${seeds_${name}})
   # Inputs of earlier findings, kept as they were found (see regressions/README.md).
   set(regressions "")
@@ -91,7 +103,7 @@ function(tuft_fuzz_target name)
     if(TUFT_FUZZ_RUNS GREATER 0)
       add_test(NAME fuzz.run.${name}
         COMMAND sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && exec \"$@\"" ${found}
-          $<TARGET_FILE:fuzz_${name}> -seed=1 -runs=${TUFT_FUZZ_RUNS} ${common}
+          $<TARGET_FILE:fuzz_${name}> -seed=1 -runs=${runs} ${common}
           ${found} ${seeds} ${regressions})
       set(timeout 900)
     else()
@@ -112,6 +124,21 @@ foreach(format obj ply stl vtp)
   vtk_module_autoinit(TARGETS fuzz_replay_head_${format} MODULES ${VTK_LIBRARIES})
   if(TUFT_FUZZ)
     vtk_module_autoinit(TARGETS fuzz_head_${format} MODULES ${VTK_LIBRARIES})
+  endif()
+endforeach()
+
+# Readers bounded before they allocate (docs/reliability.md, "Readers"): the .vtp reader on
+# files built from the input's choices (nesting, attributes, counts, components, appended
+# data), with readAndUseHead of fuzz_head.cpp; and the baseline pictures of `render --baseline`.
+find_package(ZLIB REQUIRED)
+tuft_fuzz_target(vtp_structure SOURCE ${fuzz_dir}/fuzz_vtp_structure.cpp ${fuzz_dir}/fuzz_head.cpp
+  LIBS tuft::vtk ZLIB::ZLIB DEFINITIONS TUFT_FUZZ_HEAD_EXTENSION=".vtp" TUFT_FUZZ_HEAD_NO_ENTRY
+  RUNS 2000)
+tuft_fuzz_target(png_baseline SOURCE ${fuzz_dir}/fuzz_png_baseline.cpp LIBS tuft::vtk RUNS 5000)
+foreach(name vtp_structure png_baseline)
+  vtk_module_autoinit(TARGETS fuzz_replay_${name} MODULES ${VTK_LIBRARIES})
+  if(TUFT_FUZZ)
+    vtk_module_autoinit(TARGETS fuzz_${name} MODULES ${VTK_LIBRARIES})
   endif()
 endforeach()
 

@@ -5,7 +5,9 @@
 //! the CLI uses a head: validateHead, the fitted H, the ray queries of HeadSurface and the
 //! polydata for rendering. Refusing the file with a tuft::Error is the only acceptable failure.
 //! The VTK readers themselves are not instrumented (Debian's VTK), but a crash in them counts.
+//! The work is readAndUseHead (fuzz_head.h), which fuzz_vtp_structure.cpp calls too.
 
+#include "fuzz_head.h"
 #include "fuzz_check.h"
 
 #include "tuft/error.h"
@@ -58,7 +60,7 @@ bool finite(const tuft::Vec3& v) {
 
 } // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+bool tuft::fuzz::readAndUseHead(const std::uint8_t* data, std::size_t size) {
   using tuft::fuzz::check;
   const std::string& path = inputPath();
   check(writeFile(path, data, size), "the input can be written to a temporary file");
@@ -67,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     head = tuft::vtk::readHeadFile(path);
   } catch (const tuft::Error&) {
-    return 0;
+    return false;
   }
   // readHeadFile promises a validated mesh; validateHead must agree.
   try {
@@ -100,7 +102,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     (void)tuft::vtk::headToPolyData(head);
   } catch (const tuft::Error&) {
-    return 0;
+    return true;
   }
+  return true;
+}
+
+#ifndef TUFT_FUZZ_HEAD_NO_ENTRY
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  (void)tuft::fuzz::readAndUseHead(data, size);
   return 0;
 }
+#endif

@@ -324,3 +324,123 @@ foreach(pair
     FILES heads/${file}=${CMAKE_CURRENT_SOURCE_DIR}/memory/${file}
     STDERR "^tuft: [^\n]*/heads/${escaped}: ${message}\n$")
 endforeach()
+
+# === Readers bounded before they allocate (docs/reliability.md, "Readers") =======================
+# Heads and baselines that crashed, hung, took memory without bound or were read wrongly before
+# the readers' limits: each is refused at once with its message. Inputs: readers/ (small, made
+# by make_readers.py) and, written here at configure time, the large .vtp heads (14 MB in all).
+# The cases about hangs have a TIMEOUT of 30 s, the one about memory runs under the 4 GiB cap
+# too (tuft_hostile_capped), so that a build without the limits fails quickly instead of taking
+# the machine; with them each takes well under a second.
+set(readers ${CMAKE_CURRENT_SOURCE_DIR}/readers)
+
+# tuft_hostile_reader_head(<file> SOURCE <path> STDERR <reason regex> [EXPECT_EXIT 0] [CAPPED])
+# The head case of `file` (the project head-case.tuft.json.in with heads/<file>), as export
+# and bake, each with a TIMEOUT of 30 s; CAPPED: export only, under the address-space cap.
+function(tuft_hostile_reader_head file)
+  cmake_parse_arguments(ARG "CAPPED" "SOURCE;STDERR;EXPECT_EXIT" "" ${ARGN})
+  string(REPLACE "." "-" case "head-${file}")
+  set(HEAD ${file})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/head-case.tuft.json.in ${generated}/${case}.tuft.json
+    @ONLY)
+  string(REPLACE "." "\\." escaped "${file}")
+  set(stderr "^tuft: [^\n]*/heads/${escaped}: ${ARG_STDERR}\n$")
+  if(ARG_CAPPED)
+    tuft_hostile_capped(${case} PROJECT ${generated}/${case}.tuft.json
+      FILES heads/${file}=${ARG_SOURCE} STDERR "${stderr}")
+    if(TEST hostile.${case}.export)
+      set_tests_properties(hostile.${case}.export PROPERTIES TIMEOUT 30)
+    endif()
+    return()
+  endif()
+  set(exit 2)
+  if(DEFINED ARG_EXPECT_EXIT)
+    set(exit ${ARG_EXPECT_EXIT})
+    set(stderr "${ARG_STDERR}")
+  endif()
+  tuft_hostile_case(${case} PROJECT ${generated}/${case}.tuft.json
+    FILES heads/${file}=${ARG_SOURCE} EXPECT_EXIT ${exit} STDERR "${stderr}")
+  set_tests_properties(hostile.${case}.export hostile.${case}.bake PROPERTIES TIMEOUT 30)
+endfunction()
+
+# .vtp heads whose XML VTK's parser cannot take: 200 000 nested elements overflowed its stack
+# (SIGSEGV in ~vtkXMLDataElement, recursive); a 12 MB attribute and 150 000 attributes hung it
+# (it gives expat the file in small pieces, and a long start tag is scanned again with each;
+# each attribute is looked up among the element's earlier ones). The sphere of the CLI tests
+# with the structure put into its <PolyData>.
+file(READ ${sources}/heads/sphere.vtp sphere_vtp)
+string(REPEAT "<a>" 200000 open)
+string(REPEAT "</a>" 200000 close)
+string(REPLACE "<PolyData>" "<PolyData>${open}${close}" text "${sphere_vtp}")
+tuft_hostile_write(nesting-200000.vtp "${text}")
+string(REPEAT "x" 12000000 long)
+string(REPLACE "<PolyData>" "<PolyData junk=\"${long}\">" text "${sphere_vtp}")
+tuft_hostile_write(attribute-12mb.vtp "${text}")
+# 150 blocks of 1000 attributes, each name once (a<block>_<n>), in 1150 steps.
+set(block "")
+foreach(n RANGE 999)
+  string(APPEND block " @${n}=\"\"")
+endforeach()
+set(many "")
+foreach(b RANGE 149)
+  string(REPLACE "@" "a${b}_" named "${block}")
+  string(APPEND many "${named}")
+endforeach()
+unset(block)
+unset(named)
+string(REPLACE "<PolyData>" "<PolyData${many}>" text "${sphere_vtp}")
+tuft_hostile_write(attributes-150000.vtp "${text}")
+# A comment that never ends: scanned again with every piece too, up to the end of the file.
+string(REPEAT "x" 12000000 long)
+tuft_hostile_write(unclosed-comment.vtp "${sphere_vtp}<!--${long}")
+unset(open)
+unset(close)
+unset(long)
+unset(many)
+unset(text)
+tuft_hostile_reader_head(nesting-200000.vtp SOURCE ${generated}/nesting-200000.vtp
+  STDERR "line 3: XML elements nest deeper than 32 levels")
+tuft_hostile_reader_head(attribute-12mb.vtp SOURCE ${generated}/attribute-12mb.vtp
+  STDERR "line 3: the attribute \"junk\" of <PolyData> is 12000000 bytes long, more than 4096")
+tuft_hostile_reader_head(attributes-150000.vtp SOURCE ${generated}/attributes-150000.vtp
+  STDERR "line 3: <PolyData> has 150000 attributes, more than 64")
+tuft_hostile_reader_head(unclosed-comment.vtp SOURCE ${generated}/unclosed-comment.vtp
+  STDERR "line [0-9]+: an XML tag, comment or declaration longer than 65536 bytes")
+# Point data of 100 000 000 components for each of 162 points: 16 GB allocated and filled.
+tuft_hostile_reader_head(components.vtp SOURCE ${readers}/components.vtp CAPPED
+  STDERR "the data array \"junk\" has 100000000 components \\(NumberOfComponents\\), at most 1024 are allowed")
+# A string array of point data whose values are not strings ended by 0: SIGSEGV in
+# vtkXMLDataReader::ReadPieceData (found by fuzz_vtp_structure on its first seeds).
+tuft_hostile_reader_head(string-point-data.vtp SOURCE ${readers}/string-point-data.vtp
+  STDERR "the data array \"labels\" of <PointData> is a String array, which the VTP reader cannot read safely \\(a head needs none\\)")
+# PLY faces of more corners than a byte counts: vtkPLYReader kept the count modulo 256, so that
+# 300 corners were read as 44 without a word (and 256 as none). 255 is read whole.
+foreach(file face-256-corners.ply face-300-corners.ply face-300-corners-ascii.ply)
+  string(REGEX MATCH "[0-9]+" corners "${file}")
+  tuft_hostile_reader_head(${file} SOURCE ${readers}/${file}
+    STDERR "PLY face 320 has ${corners} corners, more than the 255 the PLY reader can read \\(split it into smaller faces\\)")
+endforeach()
+tuft_hostile_reader_head(face-255-corners.ply SOURCE ${readers}/face-255-corners.ply EXPECT_EXIT 0
+  STDERR "^$")
+
+# Baselines of `tuft render --baseline` that libpng cannot read: vtkPNGReader went on after
+# libpng's error and crashed (SIGSEGV), or, for a header of 100 000 x 100 000 pixels, tried to
+# allocate 30 GB. The baseline is read before the rendering now, so these need no picture; the
+# display is there so that a build that renders first fails by its crash, not by the display.
+foreach(pair
+    "truncated|the file ends early \\(truncated\\)"
+    "bad-crc|IDAT: CRC error"
+    "corrupt-data|IDAT: incorrect header check"
+    "huge-header|larger than 8192 pixels a side, the most tuft renders")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 defect)
+  list(GET pair 1 message)
+  set(dir ${work}/baseline-${defect}.render)
+  file(MAKE_DIRECTORY ${dir})
+  tuft_add_cli_test(NAME hostile.baseline-${defect}.render DISPLAY
+    ARGS render ${TUFT_TEST_SOURCE_DIR}/cli/projects/tiny.tuft.json -o ${dir}/out.png --size 64x64
+      --baseline ${readers}/baseline-${defect}.png
+    EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot read [^\n]*/baseline-${defect}\\.png: ${message}\n$"
+    NO_FILE ${dir}/out.png LABELS hostile)
+  set_tests_properties(hostile.baseline-${defect}.render PROPERTIES TIMEOUT 30)
+endforeach()

@@ -6,6 +6,7 @@
 // what would make the reader crash, write past its arrays or allocate without bound
 // (docs/reliability.md). A file a check lets through may still be refused by the reader.
 
+#include <cstddef>
 #include <string>
 
 namespace tuft::vtk::detail {
@@ -24,8 +25,29 @@ void checkPly(const std::string& path);
 //! starting with "solid".
 void checkStl(const std::string& path);
 
-//! VTP: no element declares more than 20 million points or cells, and no compression header
-//! claims more blocks, or larger ones, than the file can hold.
+//! VTP: the XML within the limits below (checkVtpXml), no element declaring more than 20
+//! million points or cells, no data array larger than the data the file holds for it or than
+//! kMaxVtpArrayBytes (all of them together: kMaxVtpTotalBytes), and no compression header
+//! claiming more blocks, or larger ones, than the file can hold.
 void checkVtp(const std::string& path);
+
+// The limits of a .vtp head's XML (docs/reliability.md, "Readers"); a head file needs a
+// handful of elements five levels deep with a few short attributes each.
+constexpr int kMaxVtpDepth = 32;                               //!< elements open at once
+constexpr std::size_t kMaxVtpElements = 10000;                 //!< elements in the file
+constexpr std::size_t kMaxVtpAttributes = 64;                  //!< attributes of one element
+constexpr std::size_t kMaxVtpAttributeBytes = 4096;            //!< one attribute value
+constexpr std::size_t kMaxVtpMarkupBytes = 65536;              //!< one tag, comment or declaration
+constexpr int kMaxVtpComponents = 1024;                        //!< NumberOfComponents of an array
+constexpr double kMaxVtpArrayBytes = 1024.0 * 1024 * 1024;     //!< one array as read
+constexpr double kMaxVtpTotalBytes = 2.0 * 1024 * 1024 * 1024; //!< all arrays as read
+
+//! The XML of a .vtp file (`data`, its bytes) as VTK's parser would see it, in one streaming
+//! expat pass that stops at the first limit exceeded: nesting depth, element count,
+//! attributes per element and their length, the length of every tag, comment and
+//! declaration (also of one a syntax error ends), and no document type declaration. A syntax
+//! error within the limits is left for the reader to report. Throws InvalidInput naming
+//! `path` and the line.
+void checkVtpXml(const std::string& path, const std::string& data);
 
 } // namespace tuft::vtk::detail

@@ -18,12 +18,13 @@ namespace tuft::vtk::detail {
 // range, as a corrupted file easily has, makes it write past its arrays. So the text is
 // checked first: every v, vt and vn line must hold numbers, and every index of every f, l and
 // p line must name one of them (negative indices count back from the line, as OBJ says).
+//
+// The file is read twice, a line at a time, rather than kept as lines: a file of 60 million
+// empty lines would be 2 GB of strings.
 void checkObj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<std::string> lines;
   std::size_t total[3] = {0, 0, 0}; // v, vt, vn in the whole file
   for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -37,16 +38,26 @@ void checkObj(const std::string& path) {
   const auto fail = [&](std::size_t number, const std::string& reason) {
     throw InvalidInput(path + ": line " + std::to_string(number + 1) + ": " + reason);
   };
+  // Words from the file in messages: printable and short (a line can be megabytes long).
+  const auto quote = [](const std::string& word) {
+    std::string out = word.substr(0, 40);
+    for (char& c : out)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+    return "\"" + out + (word.size() > 40 ? "...\"" : "\"");
+  };
   std::size_t sofar[3] = {0, 0, 0};
-  for (std::size_t n = 0; n < lines.size(); ++n) {
+  in.clear();
+  in.seekg(0);
+  std::string line;
+  for (std::size_t n = 0; std::getline(in, line); ++n) {
     // vtkOBJReader splits words and reads numbers in its own way (strtol skips any white
     // space, so "1/\v2" would give it a texture index): a line with control characters could
     // be read differently there than here, so none is accepted outside comments.
-    if (lines[n].rfind('#', 0) != 0)
-      for (char c : lines[n])
+    if (line.rfind('#', 0) != 0)
+      for (char c : line)
         if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
           fail(n, "control character in the line");
-    std::istringstream words(lines[n]);
+    std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     const int kind = keyword == "v" ? 0 : keyword == "vt" ? 1 : keyword == "vn" ? 2 : -1;
@@ -62,7 +73,7 @@ void checkObj(const std::string& path) {
         if (word.empty() || *end != '\0')
           fail(n, "\"" + keyword + "\" needs " + std::to_string(needed) + " numbers");
         if (!std::isfinite(value))
-          fail(n, "\"" + keyword + "\": \"" + word + "\" is not a finite number");
+          fail(n, "\"" + keyword + "\": " + quote(word) + " is not a finite number");
       }
       ++sofar[kind];
       continue;
@@ -80,7 +91,7 @@ void checkObj(const std::string& path) {
       const bool wellFormed = parts.size() <= 3 && !parts[0].empty() &&
                               !(parts.size() == 2 && parts[1].empty()) &&
                               !(parts.size() == 3 && parts[2].empty());
-      if (!wellFormed) fail(n, "bad index \"" + corner + "\"");
+      if (!wellFormed) fail(n, "bad index " + quote(corner));
       for (std::size_t part = 0; part < parts.size(); ++part) {
         const std::string& text = parts[part];
         if (text.empty()) continue; // the vt of v//vn
@@ -90,11 +101,11 @@ void checkObj(const std::string& path) {
         // Out of range, strtoll gives its limits: refused (and -LLONG_MIN is not a number).
         if (*end != '\0' || index == 0 || errno == ERANGE ||
             !(std::isdigit(static_cast<unsigned char>(text.back()))))
-          fail(n, "bad index \"" + corner + "\"");
+          fail(n, "bad index " + quote(corner));
         const bool inRange = index > 0 ? static_cast<std::size_t>(index) <= total[part]
                                        : static_cast<std::size_t>(-index) <= sofar[part];
         if (!inRange)
-          fail(n, "index \"" + corner + "\" refers to a missing " +
+          fail(n, "index " + quote(corner) + " refers to a missing " +
                       (part == 0   ? "vertex"
                        : part == 1 ? "texture coordinate"
                                    : "normal"));

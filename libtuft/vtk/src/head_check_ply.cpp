@@ -16,6 +16,9 @@ namespace tuft::vtk::detail {
 
 namespace {
 
+// The most corners of one PLY face that vtkPLYReader reads as they are (see below).
+constexpr double kMaxPlyFaceCorners = 255;
+
 // vtkPLYReader trusts the file: a truncated or corrupted PLY makes it index past its arrays
 // and crash. So the whole file is walked first, as the header describes it, and refused
 // unless every element is complete and every face index names an existing vertex.
@@ -78,6 +81,13 @@ public:
           if (n > static_cast<double>(data_.size() - pos_)) truncated(e, i);
           const bool indices =
               e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+          // vtkPLYReader reads a face's corners into a struct whose count is an unsigned char
+          // (its property table asks for the count as PLY_UCHAR whatever the file's type): a
+          // face of 300 corners would be read as its first 44 (300 modulo 256), in silence.
+          if (indices && n > kMaxPlyFaceCorners)
+            fail("PLY face " + std::to_string(i) + " has " + number(n) +
+                 " corners, more than the " + number(kMaxPlyFaceCorners) +
+                 " the PLY reader can read (split it into smaller faces)");
           for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
             const double index = scalar(p.type, e, i);
             if (indices && !(index >= 0 && index < static_cast<double>(vertexCount_)))

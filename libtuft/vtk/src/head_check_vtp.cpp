@@ -15,6 +15,7 @@
 #include <functional>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tuft::vtk::detail {
@@ -54,6 +55,96 @@ std::string decodeBase64(const std::string& text, std::size_t pos, std::size_t b
   return out;
 }
 
+// A name from the file, for a message: printable and short.
+std::string printable(const std::string& text) {
+  std::string out = text.substr(0, 40);
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  return text.size() > 40 ? out + "..." : out;
+}
+
+// The tuples vtkXMLPolyDataReader allocates for the data array `e` before it reads its data,
+// from the counts the file declares, or -1 when it sizes the array otherwise (connectivity,
+// from the offsets' data) or does not read it: the first child of <Points> and the arrays of
+// <PointData> get the Piece's NumberOfPoints, those of <CellData> its cells, the offsets of
+// <Verts>, <Lines>, <Strips> and <Polys> their NumberOf...; those of <FieldData> their own
+// NumberOfTuples (vtkXMLReader::ReadFieldData). Counts are read as the reader reads them.
+double tuplesAllocated(vtkXMLDataElement* e) {
+  vtkXMLDataElement* parent = e->GetParent();
+  if (!parent || !parent->GetName()) return -1;
+  const auto count = [](vtkXMLDataElement* element, const std::string& attribute) {
+    long long n = 0;
+    return element && element->GetScalarAttribute(attribute.c_str(), n) && n > 0
+               ? static_cast<double>(n)
+               : 0.0;
+  };
+  const std::string group = parent->GetName();
+  if (group == "FieldData") return count(e, "NumberOfTuples");
+  vtkXMLDataElement* piece = parent->GetParent();
+  if (!piece || !piece->GetName() || std::string(piece->GetName()) != "Piece") return -1;
+  if (group == "Points" || group == "PointData") return count(piece, "NumberOfPoints");
+  if (group == "CellData")
+    return count(piece, "NumberOfVerts") + count(piece, "NumberOfLines") +
+           count(piece, "NumberOfStrips") + count(piece, "NumberOfPolys");
+  const char* name = e->GetAttribute("Name");
+  if ((group == "Verts" || group == "Lines" || group == "Strips" || group == "Polys") && name &&
+      std::string(name) == "offsets")
+    return count(piece, "NumberOf" + group);
+  return -1;
+}
+
+// Bytes per value of an array of `e`'s type: in the file at least (a string ends in a byte at
+// least, a bit array holds 8 per byte), and in memory once read (a vtkStringArray holds a
+// std::string per value). An unknown type is refused by the reader before it allocates.
+double fileBytes(vtkXMLDataElement* e) {
+  const char* typeText = e->GetAttribute("type");
+  const std::string type = typeText ? typeText : "";
+  if (type == "Int16" || type == "UInt16") return 2;
+  if (type == "Int32" || type == "UInt32" || type == "Float32") return 4;
+  if (type == "Int64" || type == "UInt64" || type == "Float64" || type == "IdType") return 8;
+  if (type == "Bit") return 1.0 / 8;
+  return 1;
+}
+double memoryBytes(vtkXMLDataElement* e) {
+  const char* typeText = e->GetAttribute("type");
+  if (typeText && std::string(typeText) == "String") return sizeof(std::string);
+  return fileBytes(e);
+}
+
+// Refuses the data array `e` when what the reader would allocate for it (`tuples` of its
+// NumberOfComponents, read as vtkXMLReader::CreateArray reads it) exceeds the limits or the
+// `available` bytes its data in the file can give; adds it to `totalBytes`.
+void checkArray(const std::string& path, vtkXMLDataElement* e, double tuples, double available,
+                double& totalBytes) {
+  if (tuples < 0) return;
+  const char* nameText = e->GetAttribute("Name");
+  vtkXMLDataElement* parent = e->GetParent();
+  const std::string name =
+      nameText ? "the data array \"" + printable(nameText) + "\""
+               : "the data array of <" +
+                     printable(parent && parent->GetName() ? parent->GetName() : "?") + ">";
+  const auto fail = [&](const std::string& reason) {
+    throw InvalidInput(path + ": " + name + " " + reason);
+  };
+  int components = 1;
+  if (!e->GetScalarAttribute("NumberOfComponents", components) || components < 1) components = 1;
+  if (components > kMaxVtpComponents)
+    fail("has " + std::to_string(components) + " components (NumberOfComponents), at most " +
+         std::to_string(kMaxVtpComponents) + " are allowed");
+  const double values = tuples * components;
+  const auto integer = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  const std::string declared =
+      integer(tuples) + " tuples of " + std::to_string(components) + " components";
+  const double memory = values * memoryBytes(e);
+  if (memory > kMaxVtpArrayBytes)
+    fail("would take " + integer(memory) + " bytes (" + declared + "), more than 1 GiB");
+  if (values * fileBytes(e) > available)
+    fail("declares " + declared + ", more than its data in the file can hold (" +
+         integer(available) + " bytes at most)");
+  totalBytes += memory;
+  if (totalBytes > kMaxVtpTotalBytes) fail("makes the data arrays take more than 2 GiB together");
+}
+
 } // namespace
 
 // vtkXMLPolyDataReader believes the sizes a file declares: it allocates the arrays of a Piece's
@@ -69,6 +160,8 @@ void checkVtp(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  // VTK's own parser is safe only on XML within limits (head_check_vtp_xml.cpp).
+  checkVtpXml(path, data);
   std::ifstream stream(path, std::ios::binary);
   vtkNew<vtkXMLDataParser> parser;
   parser->SetStream(&stream);
@@ -90,8 +183,8 @@ void checkVtp(const std::string& path) {
              std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
     }
 
-  const char* compressor = root->GetAttribute("compressor");
-  if (!compressor || !*compressor) return;
+  const char* compressorText = root->GetAttribute("compressor");
+  const bool compressedData = compressorText && *compressorText;
   const char* headerType = root->GetAttribute("header_type");
   const std::size_t word = headerType && std::string(headerType) == "UInt64" ? 8 : 4;
   const char* byteOrder = root->GetAttribute("byte_order");
@@ -103,7 +196,24 @@ void checkVtp(const std::string& path) {
   }
   const vtkTypeInt64 appendedStart = parser->GetAppendedDataPosition();
 
+  double totalBytes = 0;
   for (vtkXMLDataElement* e : elements) {
+    const char* nameText = e->GetAttribute("Name");
+    const std::string name = nameText ? nameText : "?";
+    // vtkXMLDataReader::ReadPieceData crashes (SIGSEGV) on a string array of point or cell
+    // data whose values are not strings ended by 0 (found by fuzz_vtp_structure); a head has
+    // no use for one.
+    const char* typeText = e->GetAttribute("type");
+    vtkXMLDataElement* group = e->GetParent();
+    if (typeText && std::string(typeText) == "String" && group && group->GetName() &&
+        (std::string(group->GetName()) == "PointData" ||
+         std::string(group->GetName()) == "CellData"))
+      fail("the data array \"" + printable(name) + "\" of <" + group->GetName() +
+           "> is a String array, which the VTP reader cannot read safely (a head needs none)");
+    // What the reader allocates for the array before it reads it (tuplesAllocated), and the
+    // most the file's data can give it (`available`, in bytes), found below.
+    const double tuples = tuplesAllocated(e);
+    double available = 0;
     // The header's first `bytes` bytes: blocks, block size, last block size, then the
     // compressed size of each block. As vtkXMLReader::ReadArrayValues: an element with an
     // offset reads appended data, whatever its format says; one without reads its own text,
@@ -111,20 +221,53 @@ void checkVtp(const std::string& path) {
     std::function<std::string(std::size_t)> headerBytes;
     long long offset = 0;
     const char* format = e->GetAttribute("format");
+    // The characters of inline data: from the end of the start tag to the next markup.
+    const auto inlineText = [&]() -> std::pair<std::size_t, std::size_t> {
+      const std::size_t tag = data.find('>', static_cast<std::size_t>(e->GetXMLByteIndex()));
+      if (tag == std::string::npos) return {data.size(), 0};
+      const std::size_t end = std::min(data.find('<', tag + 1), data.size());
+      return {tag + 1, end - tag - 1};
+    };
+    std::size_t base64Chars = 0; // the base64 text the data can be decoded from
     if (e->GetScalarAttribute("offset", offset)) {
       if (appendedStart <= 0 || offset < 0 ||
-          static_cast<unsigned long long>(appendedStart) + offset >= data.size())
+          static_cast<unsigned long long>(appendedStart) + offset >= data.size()) {
+        checkArray(path, e, tuples, 0, totalBytes);
         continue; // the reader says it
+      }
       const std::size_t at = static_cast<std::size_t>(appendedStart + offset);
       headerBytes = [&, at](std::size_t bytes) {
         return appendedBase64 ? decodeBase64(data, at, bytes) : data.substr(at, bytes);
       };
+      available = static_cast<double>(data.size() - at);
+      if (appendedBase64) base64Chars = data.size() - at;
     } else if (format && std::string(format) == "binary") {
-      // The inline data start after the element's start tag.
-      const std::size_t tag = data.find('>', static_cast<std::size_t>(e->GetXMLByteIndex()));
-      if (tag == std::string::npos) continue;
-      headerBytes = [&, tag](std::size_t bytes) { return decodeBase64(data, tag + 1, bytes); };
+      const auto text = inlineText();
+      if (text.first >= data.size()) {
+        checkArray(path, e, tuples, 0, totalBytes);
+        continue;
+      }
+      headerBytes = [&, text](std::size_t bytes) { return decodeBase64(data, text.first, bytes); };
+      base64Chars = text.second;
+      available = static_cast<double>(text.second);
     } else {
+      // ASCII: a value takes a character and a separator at least.
+      const double values = (static_cast<double>(inlineText().second) + 1) / 2;
+      checkArray(path, e, tuples, values * fileBytes(e), totalBytes);
+      continue;
+    }
+    if (base64Chars > 0) available = static_cast<double>(base64Chars) * 3 / 4;
+    if (!compressedData) {
+      // Uncompressed binary data start with their size in bytes (one header word).
+      const std::string header = headerBytes(word);
+      if (header.size() < word) {
+        checkArray(path, e, tuples, 0, totalBytes);
+        continue;
+      }
+      std::uint64_t size = 0;
+      for (std::size_t b = 0; b < word; ++b)
+        size = size << 8 | static_cast<unsigned char>(header[bigEndian ? b : word - 1 - b]);
+      checkArray(path, e, tuples, std::min(available, static_cast<double>(size)), totalBytes);
       continue;
     }
     const auto wordAt = [&](const std::string& header, std::size_t w) {
@@ -135,10 +278,11 @@ void checkVtp(const std::string& path) {
       return value;
     };
     const std::string header = headerBytes(3 * word);
-    if (header.size() < 3 * word) continue; // too short: the reader's own error
+    if (header.size() < 3 * word) {
+      checkArray(path, e, tuples, 0, totalBytes);
+      continue; // too short: the reader's own error
+    }
     const std::uint64_t words[3] = {wordAt(header, 0), wordAt(header, 1), wordAt(header, 2)};
-    const char* nameText = e->GetAttribute("Name");
-    const std::string name = nameText ? nameText : "?";
     if (words[0] > data.size() / word)
       fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
            " blocks, more than the file can hold");
@@ -154,6 +298,13 @@ void checkVtp(const std::string& path) {
     if (words[1] > kMaxBlockBytes || words[2] > kMaxBlockBytes)
       fail("the compressed data array \"" + name + "\" claims blocks of " +
            std::to_string(std::max(words[1], words[2])) + " bytes, more than 1 GiB");
+    // The data decompress to at most what the header says: (blocks - 1) full blocks and the
+    // last, partial or full.
+    const double uncompressed =
+        words[0] == 0 ? 0
+                      : static_cast<double>(words[0] - 1) * static_cast<double>(words[1]) +
+                            static_cast<double>(words[2] != 0 ? words[2] : words[1]);
+    checkArray(path, e, tuples, uncompressed, totalBytes);
     // vtkXMLDataParser::ReadBlock allocates each block's compressed size before it reads.
     const std::string full = headerBytes((3 + words[0]) * word);
     if (full.size() < (3 + words[0]) * word) continue; // too short: the reader's own error

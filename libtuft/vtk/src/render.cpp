@@ -10,7 +10,6 @@
 #include <vtkActor.h>
 #include <vtkImageDifference.h>
 #include <vtkImageExtractComponents.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
@@ -237,20 +236,7 @@ void writePng(vtkImageData* image, const std::string& path) {
   });
 }
 
-vtkSmartPointer<vtkImageData> readPng(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path + ": no such file");
-  auto reader = vtkSmartPointer<vtkPNGReader>::New();
-  if (!reader->CanReadFile(path.c_str())) throw IoError(path + ": not a PNG file");
-  reader->SetFileName(path.c_str());
-  runCatchingVtkErrors(reader, "cannot read " + path, [&] {
-    reader->Update();
-    return reader->GetErrorCode() == 0;
-  });
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(rgbOf(reader->GetOutput(), path));
-  return image;
-}
+// readPng is in png_read.cpp (libpng under its own error handling).
 
 ImageComparison compareImages(vtkImageData* image, const std::string& baselinePng,
                               double threshold) {

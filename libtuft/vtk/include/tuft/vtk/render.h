@@ -63,8 +63,9 @@ vtkSmartPointer<vtkImageData> renderHairstyle(const tuft::HeadMesh& head,
 //! Writes `image` as a PNG file, atomically (see writeFileAtomically). Throws IoError.
 void writePng(vtkImageData* image, const std::string& path);
 
-//! Reads a PNG file as RGB (an alpha channel is dropped). Throws IoError when the file is
-//! missing or not a readable PNG.
+//! Reads a PNG file as RGB (an alpha channel is dropped; png_read.cpp). Throws IoError when
+//! the file is missing, not a PNG, corrupt or truncated (any libpng error) or larger than
+//! 8192 pixels a side, InvalidInput when it is not 8-bit RGB or RGBA (grey, 16 bits).
 vtkSmartPointer<vtkImageData> readPng(const std::string& path);
 
 //! The outcome of comparing a picture with a baseline.
