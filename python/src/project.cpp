@@ -204,8 +204,15 @@ void bindProject(nb::module_& m) {
           "index"_a, "position"_a,
           "Moves control point ``index`` to ``position``; the root (index 0) stays on the "
           "scalp, where the ray from H towards ``position`` leaves the head.")
-      .def("__eq__", [](const TuftHandle& a,
-                        const TuftHandle& b) { return a.state == b.state && a.id == b.id; })
+      .def(
+          "__eq__",
+          [](const TuftHandle& a, nb::handle other) -> nb::object {
+            if (!nb::isinstance<TuftHandle>(other)) return nb::borrow(Py_NotImplemented);
+            const TuftHandle& b = nb::cast<const TuftHandle&>(other);
+            return nb::bool_(a.state == b.state && a.id == b.id);
+          },
+          nb::sig("def __eq__(self, other: object, /) -> bool"),
+          "The same tuft of the same project.")
       .def("__hash__",
            [](const TuftHandle& h) { return std::hash<const void*>()(h.state.get()) ^ h.id; })
       .def("__repr__", [](const TuftHandle& h) {
@@ -536,8 +543,15 @@ void bindProject(nb::module_& m) {
       .def(
           "to_json", [](const ProjectHandle& p) { return serializeProject(p.state->project); },
           "The project file's text.")
-      .def("__eq__", [](const ProjectHandle& a,
-                        const ProjectHandle& b) { return a.state->project == b.state->project; })
+      .def(
+          "__eq__",
+          [](const ProjectHandle& a, nb::handle other) -> nb::object {
+            if (!nb::isinstance<ProjectHandle>(other)) return nb::borrow(Py_NotImplemented);
+            const ProjectHandle& b = nb::cast<const ProjectHandle&>(other);
+            return nb::bool_(a.state->project == b.state->project);
+          },
+          nb::sig("def __eq__(self, other: object, /) -> bool"),
+          "Whether the projects are equal, setting for setting and tuft for tuft.")
       .def("__repr__", [](const ProjectHandle& p) {
         const Project& project = p.state->project;
         return "<tuft.Project \"" + project.name + "\": " + std::to_string(project.tufts.size()) +

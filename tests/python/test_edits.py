@@ -54,3 +54,29 @@ def test_sweep_options_override_the_file():
     assert ((ranges[:, 2] - 2) % 6 == 0).all()
     assert project.settings["sides"] == 12
     assert np.array_equal(project.sweep(threads=1).points, project.sweep(threads=4).points)
+
+
+def test_sweep_releases_the_gil():
+    import threading
+    import time
+
+    project = tuft.load(DATA / "samples" / "anime-fill.tuft.json")
+    project.generate()
+    span = []
+
+    def sweep():
+        start = time.perf_counter()
+        project.sweep(sides=64, max_angle_degrees=2.0, threads=1)
+        span.extend([start, time.perf_counter()])
+
+    worker = threading.Thread(target=sweep)
+    worker.start()
+    # This loop runs while the sweep does only if the sweep let go of the GIL.
+    ticks = []
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    worker.join()
+    start, end = span
+    assert end - start > 0.1, "the sweep is too short to tell"
+    inside = [t for t in ticks if start + 0.02 < t < end - 0.02]
+    assert len(inside) > 100, (len(inside), end - start)
