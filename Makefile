@@ -3,7 +3,7 @@ PRESET ?= default
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 
-.PHONY: all setup configure build sanitize-build run test bench asan fuzz memcheck clean
+.PHONY: all setup configure build sanitize-build run test bench asan fuzz memcheck package install clean
 
 all: build
 
@@ -31,6 +31,15 @@ ifeq ($(PRESET),default)
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
 endif
+
+# A .deb of the build (docs/install.md): build/$(PRESET)/package/tuft_<version>_amd64.deb.
+package: build
+	@cmake --build --preset $(PRESET) --target package
+
+# Installs the build, stripped, under PREFIX (default /usr/local; DESTDIR is honoured too).
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX) --strip
 
 bench: build
 	@cmake --build --preset $(PRESET) --target bench

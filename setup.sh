@@ -12,6 +12,7 @@ packages=(
   python3-dev
   libassimp-dev assimp-utils python3-venv libexpat1-dev libpng-dev zlib1g-dev
   clang-14 libclang-rt-14-dev libfuzzer-14-dev valgrind
+  lintian desktop-file-utils appstream shared-mime-info librsvg2-bin file binutils
 )
 # The glTF validator of the interoperability tests comes from npm; any Node.js with npm will
 # do (Debian's, or one installed otherwise), so Debian's is only asked for when there is none.

@@ -284,10 +284,41 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
   return head;
 }
 
+namespace {
+
+//! A folder laid out like the bundled data (a heads/ folder in it).
+bool isDataDirectory(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir / "heads", ec);
+}
+
+} // namespace
+
+// The data is found from where the running program is (docs/install.md), so that an installed
+// tree can be moved and no build or source folder is compiled in: <bindir>/tuft reads
+// <datadir>/tuft (TUFT_DATA_DIR_FROM_BINDIR, "../share/tuft" with the usual GNUInstallDirs);
+// a program in a build tree reads the tree's share/tuft (a link to the source data folder),
+// the tree being the nearest folder above the program with a CMakeCache.txt in it. Other
+// programs linking tuft::vtk fall back on the configured install folder.
 std::string dataDirectory() {
   const char* env = std::getenv("TUFT_DATA_DIR");
   if (env && *env) return env;
-  return TUFT_DEFAULT_DATA_DIR;
+  std::error_code ec;
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && program.has_parent_path()) {
+    const fs::path bindir = program.parent_path();
+    const fs::path installed = (bindir / TUFT_DATA_DIR_FROM_BINDIR).lexically_normal();
+    if (isDataDirectory(installed)) return installed.string();
+    for (fs::path dir = bindir;; dir = dir.parent_path()) {
+      if (fs::is_regular_file(dir / "CMakeCache.txt", ec)) {
+        const fs::path built = dir / "share" / "tuft";
+        if (isDataDirectory(built)) return built.string();
+        break;
+      }
+      if (dir == dir.parent_path()) break;
+    }
+  }
+  return TUFT_INSTALL_DATA_DIR;
 }
 
 std::vector<std::string> builtinHeads() {

@@ -22,8 +22,9 @@ namespace tuft::vtk {
 tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up = tuft::Axis::PosZ,
                             tuft::Axis front = tuft::Axis::NegY);
 
-//! The folder of bundled data: $TUFT_DATA_DIR when set and not empty, else the source tree's
-//! data folder compiled in.
+//! The folder of bundled data: $TUFT_DATA_DIR when set and not empty, else <prefix>/share/tuft
+//! beside the running program's <prefix>/bin (an installed tree), else the share/tuft link of
+//! the build tree the program is in, else the configured install folder (docs/install.md).
 std::string dataDirectory();
 
 //! Names of the bundled heads (dataDirectory()/heads/<name>.ply with a <name>.json beside it),
