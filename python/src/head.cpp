@@ -187,15 +187,9 @@ nb::ndarray<nb::numpy, T> copiedArray(const Source& rows, std::size_t count) {
 } // namespace
 
 std::shared_ptr<Head> headFor(ProjectState& state) {
-  if (!state.head) {
-    try {
-      state.head = std::make_shared<Head>(loadHead(state.project.head, state.folder));
-    } catch (const LimitExceeded& e) {
-      throw LimitExceeded(state.source() + ": " + e.what());
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(state.source() + ": " + e.what());
-    }
-  }
+  // The messages name the head file (or the builtin), not the project: as the command-line
+  // tool says them (libtuft/vtk scene.cpp).
+  if (!state.head) state.head = std::make_shared<Head>(loadHead(state.project.head, state.folder));
   return state.head;
 }
 

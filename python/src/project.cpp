@@ -518,6 +518,9 @@ void bindProject(nb::module_& m) {
           nb::kw_only(), "sides"_a = nb::none(), "max_angle_degrees"_a = nb::none(),
           "radius_tolerance"_a = nb::none(), "min_samples_per_segment"_a = nb::none(),
           "max_depth"_a = nb::none(), "threads"_a = 0,
+          nb::sig("def sweep(self, *, sides: int | None = None, max_angle_degrees: float | None "
+                  "= None, radius_tolerance: float | None = None, min_samples_per_segment: int | "
+                  "None = None, max_depth: int | None = None, threads: int = 0) -> Mesh"),
           "Sweeps every tuft of the generated hairstyle into one triangle mesh (paper section "
           "3), with the project's sweep settings or the ones given here (checked with the "
           "file's rules), on ``threads`` worker threads (0: every hardware thread). The GIL "

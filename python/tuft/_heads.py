@@ -220,7 +220,12 @@ def _read_with_vtk(path: str, ext: str, why: str) -> Tuple[np.ndarray, np.ndarra
     if surface.GetNumberOfPolys() == 0 or surface.GetPoints() is None:
         raise ProjectError(f"{path}: not a triangle mesh (the {ext[1:].upper()} file has no "
                            f"polygons)")
-    vertices = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
+    vertices = vtk_to_numpy(surface.GetPoints().GetData())
+    if ext == ".obj":
+        # The command-line tool's reader (VTK 9.1's) keeps OBJ positions as float; newer
+        # wheels read doubles. The same head, to the bit, needs the same rounding.
+        vertices = vertices.astype(np.float32)
+    vertices = vertices.astype(np.float64)
     cells = surface.GetPolys()
     connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
     return vertices, connectivity.reshape(-1, 3)

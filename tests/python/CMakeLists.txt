@@ -4,6 +4,8 @@
 #   python.samples   every sample: `tuft info --json`'s counts, the .vtp's arrays bit for bit
 #   python.edits     edits from Python, saved and swept, against the CLI on the saved file
 #   python.errors    bad values raise the file format's messages, as the CLI says them
+#   python.heads     head files by path (OBJ, binary and ASCII PLY, transforms) as the CLI reads
+#                    them, broken PLY refused
 #   python.render    the PyVista example renders a sample offscreen through OSMesa
 # Label: python.
 
@@ -17,7 +19,7 @@ add_test(NAME python.setup COMMAND ${here}/setup-venv.sh ${tools} ${PROJECT_SOUR
 set_tests_properties(python.setup PROPERTIES FIXTURES_SETUP python-venv LABELS python
   TIMEOUT 900)
 
-foreach(suite samples edits errors render)
+foreach(suite samples edits errors heads render)
   add_test(NAME python.${suite}
     COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY
       VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow PYTHONDONTWRITEBYTECODE=1
