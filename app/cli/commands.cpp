@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "messages.h"
 
 #include "tuft/atomic_file.h"
 #include "tuft/edits.h"
@@ -39,7 +40,18 @@ std::string formatNumber(double value, int precision) {
 }
 
 std::string headDescription(const HeadReference& head) {
-  return head.builtin.empty() ? "file " + head.path : "builtin " + head.builtin;
+  return printable(head.builtin.empty() ? "file " + head.path : "builtin " + head.builtin);
+}
+
+// The file the head of a project is read from: its own (relative to the project's folder) or
+// a bundled one (tuft/vtk/head_io.h). Declared as an input (CommandInputs), so that no output
+// of the command replaces it.
+std::string headFile(const HeadReference& head, const std::string& projectPath) {
+  namespace fs = std::filesystem;
+  if (head.path.empty())
+    return (fs::path(vtk::dataDirectory()) / "heads" / (head.builtin + ".ply")).string();
+  const fs::path file(head.path);
+  return file.is_relative() ? (fs::path(projectPath).parent_path() / file).string() : head.path;
 }
 
 } // namespace
@@ -97,9 +109,14 @@ ExitStatus runExport(const ExportOptions& options) {
     throw InvalidInput(options.output + ": unknown file type \"" + lowerExtension(options.output) +
                        "\"; supported: " + list);
   }
-  checkOutputPath(options.output); // before any work, what could not be written anyway
+  // Before any work, what could not be written anyway; no output replaces an input.
+  CommandInputs inputs;
+  inputs.add(options.project, "the project");
+  checkOutputPath(options.output);
   vtk::Scene scene = vtk::loadSceneUnswept(options.project);
   vtk::sweepScene(scene, exportSweep(scene, options));
+  inputs.add(headFile(scene.project.head, options.project), "the head");
+  checkOutputPath(options.output);
   if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
     // The budget's counts come from the sweep's own sampling; this would be a defect.
     throw Error("the sweep made " + std::to_string(scene.mesh.triangleCount()) +
@@ -114,9 +131,9 @@ ExitStatus runExport(const ExportOptions& options) {
   for (const TuftRange& range : scene.mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
   const std::vector<std::string> written = vtk::writeHair(scene.mesh, options.output, file);
 
-  std::cout << "wrote " << options.output;
+  std::cout << "wrote " << printable(options.output);
   // A .gltf's buffer goes beside it under a name of its own: say which, so that it is copied too.
-  for (std::size_t i = 1; i < written.size(); ++i) std::cout << " and " << written[i];
+  for (std::size_t i = 1; i < written.size(); ++i) std::cout << " and " << printable(written[i]);
   std::cout << ": " << scene.hairstyle.tufts.size() << " tufts, " << scene.mesh.vertexCount()
             << " points, " << scene.mesh.triangleCount() << " triangles";
   if (options.withHead) {
@@ -133,7 +150,11 @@ ExitStatus runRender(const RenderCommandOptions& options) {
   render.view = options.view;
   render.style = options.style;
   render.showHead = !options.noHead;
-  checkOutputPath(options.output); // before any work, what could not be written anyway
+  // Before any work, what could not be written anyway; no output replaces an input.
+  CommandInputs inputs;
+  inputs.add(options.project, "the project");
+  inputs.add(options.baseline, "the baseline");
+  checkOutputPath(options.output);
   // A baseline that is there is read before any work too: a corrupt or truncated one is
   // refused at once (png_read.cpp) rather than after the rendering.
   vtkSmartPointer<vtkImageData> baseline;
@@ -143,6 +164,8 @@ ExitStatus runRender(const RenderCommandOptions& options) {
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
   std::string why;
+  inputs.add(headFile(scene.project.head, options.project), "the head");
+  checkOutputPath(options.output);
   if (!vtk::displayAvailable(&why)) {
     // The library says what is wrong; what to do about it is the command line's to say.
     throw IoError("cannot render " + options.project + ": " + why +
@@ -154,13 +177,13 @@ ExitStatus runRender(const RenderCommandOptions& options) {
   }
   vtkSmartPointer<vtkImageData> image = vtk::renderHairstyle(scene.head, scene.mesh, render);
   vtk::writePng(image, options.output);
-  std::cout << "wrote " << options.output << " (" << render.width << "x" << render.height << ", "
-            << render.view << ")\n";
+  std::cout << "wrote " << printable(options.output) << " (" << render.width << "x" << render.height
+            << ", " << render.view << ")\n";
   if (options.baseline.empty()) return 0;
 
   if (!baseline) {
-    std::cerr << "tuft: no baseline " << options.baseline << "; the rendered picture is at "
-              << options.output << "\n";
+    std::cerr << "tuft: no baseline " << printable(options.baseline)
+              << "; the rendered picture is at " << printable(options.output) << "\n";
     return 3;
   }
   const vtk::ImageComparison comparison = vtk::compareImages(image, baseline, options.threshold);
@@ -170,18 +193,18 @@ ExitStatus runRender(const RenderCommandOptions& options) {
                             std::to_string(comparison.baselineHeight);
   const bool sameSize = comparison.width == comparison.baselineWidth &&
                         comparison.height == comparison.baselineHeight;
-  std::cout << "compared with " << options.baseline << ": error "
+  std::cout << "compared with " << printable(options.baseline) << ": error "
             << (sameSize ? formatNumber(comparison.error, 6) : std::string("n/a")) << ", threshold "
             << formatNumber(comparison.threshold, 6) << ", " << sizes << ": "
             << (comparison.passed ? "passed" : "FAILED") << "\n";
   if (comparison.passed) return 0;
   if (!sameSize) {
-    std::cerr << "tuft: " << options.output << " and baseline " << options.baseline
-              << " differ in size (" << sizes << ")\n";
+    std::cerr << "tuft: " << printable(options.output) << " and baseline "
+              << printable(options.baseline) << " differ in size (" << sizes << ")\n";
   } else {
-    std::cerr << "tuft: " << options.output << " differs from baseline " << options.baseline
-              << ": error " << formatNumber(comparison.error, 6) << " > threshold "
-              << formatNumber(comparison.threshold, 6) << " (" << sizes << ")\n";
+    std::cerr << "tuft: " << printable(options.output) << " differs from baseline "
+              << printable(options.baseline) << ": error " << formatNumber(comparison.error, 6)
+              << " > threshold " << formatNumber(comparison.threshold, 6) << " (" << sizes << ")\n";
   }
   return 3;
 }
@@ -231,14 +254,15 @@ ExitStatus runInfo(const InfoOptions& options) {
     return 0;
   }
 
-  std::cout << "project:     " << project.name << " (" << options.project << ")\n";
+  std::cout << "project:     " << printable(project.name) << " (" << printable(options.project)
+            << ")\n";
   std::cout << "head:        " << headDescription(project.head) << "\n";
   std::cout << "user tufts:  " << project.tufts.size() << "\n";
   std::cout << "fills:       " << scene.hairstyle.fills.size() << "\n";
   for (const FillSummary& fill : scene.hairstyle.fills) {
     const Fill* source = project.findFill(fill.fillId);
     std::cout << "  fill " << fill.fillId;
-    if (source && !source->name.empty()) std::cout << " \"" << source->name << "\"";
+    if (source && !source->name.empty()) std::cout << " \"" << printable(source->name) << "\"";
     std::cout << ": N=" << fill.around << " crown=" << fill.crown << " neck=" << fill.neck << "\n";
   }
   std::cout << "total tufts: " << scene.hairstyle.tufts.size() << "\n";
@@ -256,7 +280,10 @@ ExitStatus runInfo(const InfoOptions& options) {
 }
 
 ExitStatus runBake(const BakeOptions& options) {
-  checkOutputPath(options.output); // before any work, what could not be written anyway
+  // Before any work, what could not be written anyway; no output replaces an input.
+  CommandInputs inputs;
+  inputs.add(options.project, "the project");
+  checkOutputPath(options.output);
   const Project project = loadProject(options.project);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 
@@ -266,9 +293,11 @@ ExitStatus runBake(const BakeOptions& options) {
   const HeadMesh head = vtk::loadHead(project.head, projectDir);
   const Project baked = bakeAllFills(relocated, HeadSurface(head));
   saveProject(baked, options.output);
-  std::cout << "wrote " << options.output << ": " << baked.tufts.size() << " tufts, "
+  std::cout << "wrote " << printable(options.output) << ": " << baked.tufts.size() << " tufts, "
             << project.fills.size() << " fills baked\n";
   return 0;
 }
 
 } // namespace tuft::cli
+  inputs.add(headFile(project.head, options.project), "the head");
+  checkOutputPath(options.output);

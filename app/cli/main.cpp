@@ -1,19 +1,26 @@
 //! \file main.cpp
 //! `tuft`: export, render, inspect and bake hairstyle projects from the command line.
-//! Every failure is one line on stderr, "tuft: <message>", and an exit status: 2 for bad
-//! input (a project, an option), 1 for any other failure, 3 when a rendered picture differs
-//! from its baseline. Outputs are written atomically, so a failure leaves no partial file.
+//! Every failure is one line on stderr, "tuft: <message>", printable characters only, and an
+//! exit status: 2 for bad input (a project, an option, an output that cannot be one), 1 for
+//! any other failure, 3 when a rendered picture differs from its baseline. Outputs are written
+//! atomically, so a failure leaves no partial file.
 
 #include "commands.h"
+#include "messages.h"
 
 #include "tuft/error.h"
 #include "tuft/vtk/render.h"
 
 #include <CLI/CLI.hpp>
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkSMPTools.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 
 namespace {
@@ -22,8 +29,50 @@ constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
 int fail(int status, const std::string& message) {
-  std::cerr << "tuft: " << message << "\n";
+  std::cerr << "tuft: " << tuft::cli::printable(message) << "\n";
   return status;
+}
+
+// VTK prints its errors and warnings itself, several coloured lines each, through its output
+// window and vtkLogger. The bridge turns the ones that matter into errors of its own; the
+// rest must not reach the user's terminal. TUFT_VTK_LOG=1 shows them, for debugging.
+class SilentOutputWindow : public vtkOutputWindow {
+public:
+  static SilentOutputWindow* New() { return new SilentOutputWindow; }
+  void DisplayText(const char*) override {}
+};
+
+void quietVtk() {
+  const char* log = std::getenv("TUFT_VTK_LOG");
+  if (log && *log && std::string(log) != "0") return;
+  vtkNew<SilentOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+// VTK's parallel loops (array ranges in its writers) run on TBB, which throws from deep inside
+// VTK when it cannot start a thread; the program's own threads (tuft/parallel.h) fall back
+// to fewer instead. VTK's loops here are small: they run on the calling thread.
+void vtkOnOneThread() {
+  (void)vtkSMPTools::SetBackend("Sequential");
+}
+
+// The option values that are numbers of the real line: NaN and infinity are no threshold.
+CLI::Validator finiteNonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || text.empty() || !std::isfinite(value) || value < 0.0)
+          return text + " is not a finite number of 0 or more";
+        return "";
+      },
+      "T >= 0");
 }
 
 } // namespace
@@ -33,8 +82,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tuft ") + TUFT_VERSION);
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "worker threads for the sweep (0 = all)")
-      ->check(CLI::NonNegativeNumber);
+  // A range of its own: CLI::NonNegativeNumber's message names DBL_MAX in 309 digits.
+  app.add_option("--threads", threads, "worker threads for the sweep, 0..1024 (0 = all)")
+      ->check(CLI::Range(0, 1024));
 
   tuft::cli::ExportOptions exportOptions;
   CLI::App* exportCommand =
@@ -98,7 +148,7 @@ int main(int argc, char** argv) {
   renderCommand
       ->add_option("--threshold", renderOptions.threshold,
                    "largest accepted comparison error (vtkTesting's legacy metric)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finiteNonNegative())
       ->needs(baseline)
       ->capture_default_str();
 
@@ -137,20 +187,37 @@ int main(int argc, char** argv) {
     return fail(kExitBadInput, std::string(e.what()) + " (see tuft --help)");
   }
 
+  quietVtk();
+  vtkOnOneThread();
+  // What the command works on, named by a failure that is not the library's own.
+  std::string file;
+  std::string verb;
   try {
     exportOptions.threads = renderOptions.threads = infoOptions.threads = threads;
-    if (*exportCommand) return tuft::cli::runExport(exportOptions);
-    if (*renderCommand) return tuft::cli::runRender(renderOptions);
-    if (*infoCommand) return tuft::cli::runInfo(infoOptions);
-    if (*bakeCommand) return tuft::cli::runBake(bakeOptions);
+    if (*exportCommand) {
+      file = exportOptions.project, verb = "export";
+      return tuft::cli::runExport(exportOptions);
+    }
+    if (*renderCommand) {
+      file = renderOptions.project, verb = "render";
+      return tuft::cli::runRender(renderOptions);
+    }
+    if (*infoCommand) {
+      file = infoOptions.project, verb = "inspect";
+      return tuft::cli::runInfo(infoOptions);
+    }
+    if (*bakeCommand) {
+      file = bakeOptions.project, verb = "bake";
+      return tuft::cli::runBake(bakeOptions);
+    }
     return fail(kExitBadInput, "no command given (see tuft --help)");
+  } catch (const tuft::RefusedOutput& e) {
+    return fail(kExitBadInput, e.what());
   } catch (const tuft::InvalidInput& e) {
     return fail(kExitBadInput, e.what());
   } catch (const tuft::Error& e) {
     return fail(kExitFailure, e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(kExitFailure, "out of memory");
   } catch (const std::exception& e) {
-    return fail(kExitFailure, std::string("unexpected failure: ") + e.what());
+    return fail(kExitFailure, tuft::cli::describeUnexpected(e, file, verb));
   }
 }

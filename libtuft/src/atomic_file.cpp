@@ -7,11 +7,13 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <vector>
 
 namespace tuft {
@@ -35,6 +37,41 @@ std::string prefixFor(const std::string& path, const std::string& prefix) {
   throw IoError(prefix + ": " + reason);
 }
 
+// What was named as the output cannot be one: the caller's mistake, not the system's.
+[[noreturn]] void refuseWith(const std::string& prefix, const std::string& reason) {
+  throw RefusedOutput(prefix + ": " + reason);
+}
+
+// --- The files the commands of this process read (CommandInputs) ---------------------------
+
+struct DeclaredInput {
+  unsigned owner; // the CommandInputs that declared it
+  dev_t device;
+  ino_t inode;
+  std::string role; // "the project"
+  std::string path; // as given
+};
+
+std::mutex& inputsMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::vector<DeclaredInput>& declaredInputs() {
+  static std::vector<DeclaredInput> inputs;
+  return inputs;
+}
+
+// Refuses `target` (resolved, existing, described by `info`) when a command reads it.
+void refuseInput(const std::string& path, const struct stat& info, const std::string& prefix) {
+  const std::lock_guard<std::mutex> lock(inputsMutex());
+  for (const DeclaredInput& input : declaredInputs()) {
+    if (input.device != info.st_dev || input.inode != info.st_ino) continue;
+    refuseWith(prefix, "it is " + input.role + " this command reads" +
+                           (input.path == path ? std::string() : " (" + input.path + ")"));
+  }
+}
+
 std::string folderOf(const std::string& file) {
   const fs::path folder = fs::path(file).parent_path();
   return folder.empty() ? std::string(".") : folder.string();
@@ -48,7 +85,7 @@ bool isFileName(const std::string& path) {
 
 // Follows `path`'s chain of symbolic links to the file a rename over it must replace.
 std::string resolve(const std::string& path, const std::string& prefix) {
-  if (!isFileName(path)) failWith(prefix, "not a file name");
+  if (!isFileName(path)) refuseWith(prefix, "not a file name");
   std::string current = path;
   for (int links = 0;; ++links) {
     struct stat info {};
@@ -65,7 +102,7 @@ std::string resolve(const std::string& path, const std::string& prefix) {
     const fs::path link(std::string(buffer.data(), static_cast<std::size_t>(length)));
     current =
         link.is_absolute() ? link.string() : (fs::path(current).parent_path() / link).string();
-    if (!isFileName(current)) failWith(prefix, systemReason(EISDIR));
+    if (!isFileName(current)) refuseWith(prefix, systemReason(EISDIR));
   }
 }
 
@@ -81,9 +118,12 @@ std::string check(const std::string& path, const std::string& prefix) {
   }
   if (!S_ISDIR(info.st_mode)) failWith(prefix, "folder " + folder + " does not exist");
   if (::stat(target.c_str(), &info) == 0) {
-    if (S_ISDIR(info.st_mode)) failWith(prefix, systemReason(EISDIR));
+    if (S_ISDIR(info.st_mode)) refuseWith(prefix, systemReason(EISDIR));
     // A FIFO would block the writer, a device would take the data and never be replaced.
-    if (!S_ISREG(info.st_mode)) failWith(prefix, "not a regular file");
+    if (!S_ISREG(info.st_mode)) refuseWith(prefix, "not a regular file");
+    // `bake P -o P`, `export -o` the head, `render -o B --baseline B`: the rename would
+    // replace what the command reads (or has read, and compares with).
+    refuseInput(path, info, prefix);
   }
   // The temporary file is created in the folder and renamed there.
   if (::access(folder.c_str(), W_OK | X_OK) != 0) failWith(prefix, systemReason(errno));
@@ -97,14 +137,26 @@ std::string lowerExtension(const std::string& file) {
   return extension;
 }
 
+// The longest file name (NAME_MAX on Linux's file systems).
+constexpr std::size_t kMaxFileName = 255;
+
 // ".<name>.tmp-<pid>-<n><suffix>" beside `target`: unique per process and call, so that two
-// writes of one file (two threads, two programs) never share a temporary.
+// writes of one file (two threads, two programs) never share a temporary. <name> is cut short
+// (at a whole UTF-8 character) when the whole would not fit in a file name: a target of 255
+// bytes is still writable.
 std::string temporaryName(const std::string& target, const std::string& suffix) {
   static std::atomic<unsigned> counter{0};
   const fs::path file(target);
-  const std::string name = "." + file.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                           "-" + std::to_string(counter++) + suffix;
-  return (file.parent_path() / name).string();
+  std::string name = file.filename().string();
+  const std::string tail =
+      ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + suffix;
+  const std::size_t room = kMaxFileName - std::min(kMaxFileName - 1, tail.size() + 1);
+  if (name.size() > room) {
+    std::size_t cut = room;
+    while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+    name.resize(cut);
+  }
+  return (file.parent_path() / ("." + name + tail)).string();
 }
 
 bool writeAll(int fd, std::string_view bytes, int& error) {
@@ -143,7 +195,42 @@ void syncFolder(const std::string& folder) {
   ::close(fd);
 }
 
+// The error a write of 64 KiB at the end of `file`, and its fsync, give now; 0 when both work.
+int probeWrite(const std::string& file) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return errno;
+  const std::string block(64 * 1024, '\0');
+  int error = 0;
+  if (!writeAll(fd, block, error)) {
+    ::close(fd);
+    return error;
+  }
+  if (::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  return error;
+}
+
 } // namespace
+
+CommandInputs::CommandInputs() {
+  static std::atomic<unsigned> counter{0};
+  id_ = ++counter;
+}
+
+CommandInputs::~CommandInputs() {
+  const std::lock_guard<std::mutex> lock(inputsMutex());
+  std::vector<DeclaredInput>& inputs = declaredInputs();
+  inputs.erase(std::remove_if(inputs.begin(), inputs.end(),
+                              [&](const DeclaredInput& input) { return input.owner == id_; }),
+               inputs.end());
+}
+
+void CommandInputs::add(const std::string& path, const std::string& role) {
+  struct stat info {};
+  if (path.empty() || ::stat(path.c_str(), &info) != 0) return;
+  const std::lock_guard<std::mutex> lock(inputsMutex());
+  declaredInputs().push_back({id_, info.st_dev, info.st_ino, role, path});
+}
 
 void checkOutputPath(const std::string& path, const std::string& prefix) {
   (void)check(path, prefixFor(path, prefix));
@@ -202,7 +289,11 @@ bool AtomicFile::onFullFileSystem() const {
 }
 
 void AtomicFile::failShort(const std::string& reason) const {
-  fail(onFullFileSystem() ? systemReason(ENOSPC) : reason);
+  if (onFullFileSystem()) fail(systemReason(ENOSPC));
+  // The writer's own report ("nothing was written", "Failed to write scene data!") hides why;
+  // the file system tells it again (the temporary is removed after this anyway).
+  const int error = temporary_.empty() ? 0 : probeWrite(temporary_);
+  fail(error != 0 ? systemReason(error) : reason);
 }
 
 void AtomicFile::write(std::string_view bytes) {

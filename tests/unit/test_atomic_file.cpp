@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -310,8 +311,88 @@ TEST_F(AtomicFileTest, ThePrefixStartsEveryMessage) {
               tuft::writeFileAtomically(path("x.tuft.json"), std::string("{}"), "x: cannot save");
             }),
             "x: cannot save: Is a directory");
-  // A name at the file system's limit leaves no room for the temporary's suffix.
-  const std::string longName = path(std::string(250, 'n'));
-  EXPECT_EQ(ioErrorOf([&] { tuft::writeFileAtomically(longName, std::string("x"), "long"); }),
-            "long: File name too long");
+}
+
+TEST_F(AtomicFileTest, ANameOfTheFileSystemsLimitIsWritable) {
+  // 255 bytes, the most a name may have: the temporary's name is cut short, never the file's.
+  const std::string name = std::string(249, 'n') + "\xC3\xA9.obj"; // "...né.obj"
+  ASSERT_EQ(name.size(), 255u);
+  std::string temporary;
+  tuft::writeFileAtomically(path(name), [&](const std::string& t) {
+    temporary = t;
+    std::ofstream(t) << "long";
+  });
+  EXPECT_EQ(contents(path(name)), "long");
+  const std::string temporaryName = fs::path(temporary).filename().string();
+  EXPECT_EQ(temporaryName.size(), 255u); // "." + the name cut short + ".tmp-<pid>-<n>.obj"
+  // Hidden, starting with the target's name (cut at a whole character), ending in .obj.
+  EXPECT_TRUE(std::regex_match(temporaryName, std::regex(R"(\.n+\.tmp-[0-9]+-[0-9]+\.obj)")))
+      << temporaryName;
+  EXPECT_EQ(entries(), std::vector<std::string>{name});
+  // The file keeps its name of 255 bytes when it is replaced.
+  tuft::writeFileAtomically(path(name), std::string("again"));
+  EXPECT_EQ(contents(path(name)), "again");
+}
+
+TEST_F(AtomicFileTest, AFileACommandReadsIsNeverReplaced) {
+  writePlain(path("project.tuft.json"), "project");
+  writePlain(path("head.obj"), "head");
+  fs::create_symlink("project.tuft.json", dir_ / "link.tuft.json");
+  fs::create_hard_link(dir_ / "head.obj", dir_ / "hard.obj");
+  const auto refusal = [&](const std::function<void()>& run) {
+    try {
+      run();
+    } catch (const tuft::RefusedOutput& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  {
+    tuft::CommandInputs inputs;
+    inputs.add(path("project.tuft.json"), "the project");
+    inputs.add(path("head.obj"), "the head");
+    inputs.add(path("missing.png"), "the baseline"); // no file: nothing declared
+    const std::string project = path("project.tuft.json");
+    EXPECT_EQ(refusal([&] { tuft::checkOutputPath(project); }),
+              "cannot write " + project + ": it is the project this command reads");
+    // Through a link, a hard link and another spelling: the same file.
+    EXPECT_EQ(refusal([&] { tuft::writeFileAtomically(path("link.tuft.json"), std::string("x")); }),
+              "cannot write " + path("link.tuft.json") +
+                  ": it is the project this command reads (" + project + ")");
+    EXPECT_EQ(refusal([&] { AtomicFile file(path("hard.obj"), "hard.obj: cannot save"); }),
+              "hard.obj: cannot save: it is the head this command reads (" + path("head.obj") +
+                  ")");
+    const std::string dotted = (dir_ / "." / "head.obj").string();
+    EXPECT_EQ(refusal([&] { tuft::TemporaryFolder folder(dotted); }),
+              "cannot write " + dotted + ": it is the head this command reads (" +
+                  path("head.obj") + ")");
+    // Other files are written as ever.
+    tuft::writeFileAtomically(path("missing.png"), std::string("png"));
+    tuft::writeFileAtomically(path("out.obj"), std::string("out"));
+  }
+  EXPECT_EQ(contents(path("project.tuft.json")), "project");
+  EXPECT_EQ(contents(path("head.obj")), "head");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"hard.obj", "head.obj", "link.tuft.json",
+                                                 "missing.png", "out.obj", "project.tuft.json"}));
+  // Once the command is over, its inputs are files like any other.
+  tuft::writeFileAtomically(path("link.tuft.json"), std::string("saved"));
+  EXPECT_EQ(contents(path("project.tuft.json")), "saved");
+}
+
+TEST_F(AtomicFileTest, AnOutputThatCannotBeOneIsRefusedNotFailed) {
+  // What the caller named is wrong (exit status 2 in the CLI), not the system.
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0644), 0);
+  fs::create_directory(dir_ / "folder");
+  for (const std::string& output : {path("fifo"), std::string("/dev/null"), path("folder"),
+                                    path("folder") + "/", std::string("")}) {
+    EXPECT_THROW(tuft::checkOutputPath(output), tuft::RefusedOutput) << output;
+  }
+  // A folder that is not there is the system's: an IoError that is no refusal.
+  try {
+    tuft::checkOutputPath(path("none/x.obj"));
+    ADD_FAILURE() << "no error";
+  } catch (const tuft::RefusedOutput&) {
+    ADD_FAILURE() << "refused";
+  } catch (const IoError&) {
+  }
 }

@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -152,21 +154,31 @@ TEST(ProjectFiles, SaveIntoAReadOnlyFolderLeavesTheOldFile) {
 }
 
 TEST(ProjectFiles, SaveFailureBeforeWritingLeavesTheOldFile) {
-  // A name at the file system's limit leaves no room for the temporary's suffix: the save
-  // fails after everything was prepared, as a full or read-only folder would.
+  // A file size limit of 4 bytes (RLIMIT_FSIZE, its signal ignored): the save fails while it
+  // writes, after everything was prepared, as a full disk would. (A name too long for the
+  // temporary beside it did this once; such names are writable now.)
   TempDir dir;
-  const std::string path = dir.file(std::string(250, 'n'));
+  const std::string path = dir.file("x.tuft.json");
   const std::string old = "{\"old\": true}\n";
   writeFile(path, old);
   ASSERT_EQ(readFile(path), old);
+  struct rlimit before {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  struct rlimit tiny = before;
+  tiny.rlim_cur = 4;
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &tiny), 0);
+  std::string error = "no error";
   try {
     saveProject(validProject(), path);
-    ADD_FAILURE() << "no error";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot save: File name too long");
+    error = e.what();
   }
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(error, path + ": cannot save: File too large");
   EXPECT_EQ(readFile(path), old);
-  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{std::string(250, 'n')});
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"x.tuft.json"});
 }
 
 TEST(ProjectFiles, SaveIntoAMissingFolderFails) {

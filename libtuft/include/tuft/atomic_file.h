@@ -4,19 +4,21 @@
 //! (a full disk, a failing writer, a crash or a SIGKILL at any moment) the file holds either
 //! its old content or the complete new one (docs/reliability.md, "The atomic writer").
 //!
-//! A write goes to a new temporary file in the folder of the file it replaces, named
-//! ".<name>.tmp-<pid>-<n><ext>" (hidden, named after its target, ending in the target's
-//! extension in lower case because some writers, VTK's PLY writer among them, append theirs
-//! to any other name; created exclusively, so an existing file or link of that name is never
-//! written through). When the data is complete the temporary file gets the mode of the file
-//! it replaces (a new file: 0666 less the umask), is flushed to the disk (fsync), renamed over
-//! the target, and the folder is flushed too. Writing to a symbolic link replaces the file at
-//! the end of its chain of links and keeps the link. On any failure the temporary file is
-//! removed, the target is left as it was, and a tuft::IoError "<prefix>: <reason>" is thrown,
-//! the prefix being "cannot write <path>" unless the caller gives another one and the reason
-//! the system's ("No space left on device", "Permission denied") or one of checkOutputPath's.
-//! A process killed before the rename cannot remove its temporary file; that is all it can
-//! leave behind.
+//! Before anything is written the target is checked (checkOutputPath): it must be a regular
+//! file or absent, and not a file the command reads (CommandInputs). A write goes to a new
+//! temporary file in the folder of the file it replaces, named ".<name>.tmp-<pid>-<n><ext>"
+//! (hidden, named after its target, <name> shortened so that the whole fits in the 255 bytes
+//! of a file name, ending in the target's extension in lower case because some writers, VTK's
+//! PLY writer among them, append theirs to any other name; created exclusively, so an
+//! existing file or link of that name is never written through). When the data is complete the
+//! temporary file gets the mode of the file it replaces (a new file: 0666 less the umask), is
+//! flushed to the disk (fsync), renamed over the target, and the folder is flushed too. Writing to
+//! a symbolic link replaces the file at the end of its chain of links and keeps the link. On any
+//! failure the temporary file is removed, the target is left as it was, and a tuft::IoError
+//! "<prefix>: <reason>" is thrown, the prefix being "cannot write <path>" unless the caller gives
+//! another one and the reason the system's ("No space left on device", "Permission denied") or one
+//! of checkOutputPath's. A process killed before the rename cannot remove its temporary file; that
+//! is all it can leave behind.
 
 #include <cstdint>
 #include <functional>
@@ -26,15 +28,41 @@
 
 namespace tuft {
 
-//! Refuses cheaply, before any work, what could not be written to `path`. Throws IoError
-//! "<prefix>: <reason>" (prefix as above) with the reason
+//! The files a command reads (its project, its head, a baseline picture), declared to the
+//! writer: while a CommandInputs lives, no write of this process through this file
+//! (checkOutputPath, AtomicFile, writeFileAtomically, TemporaryFolder) replaces one of them,
+//! whatever path names it (a symbolic link, a hard link, "./x" for "x": files are told apart
+//! by device and inode). A front end makes one per command and adds each input as soon as it
+//! knows its path, before it writes anything (docs/reliability.md, "Outputs"). Several may
+//! live at once; each removes its files when destroyed. Thread-safe.
+class CommandInputs {
+public:
+  CommandInputs();
+  ~CommandInputs();
+  CommandInputs(const CommandInputs&) = delete;
+  CommandInputs& operator=(const CommandInputs&) = delete;
+
+  //! Declares the file at `path` (through its links) as read, as `role` ("the project", "the
+  //! head", "the baseline"), named so in the refusal. A path that names no file yet (a
+  //! baseline that does not exist) declares nothing.
+  void add(const std::string& path, const std::string& role);
+
+private:
+  unsigned id_;
+};
+
+//! Refuses cheaply, before any work, what could not be written to `path`. Throws
+//! RefusedOutput (an IoError: what was named cannot be an output) "<prefix>: <reason>"
+//! (prefix as above) with the reason
 //! - "not a file name": empty, or ending in a separator, "." or "..";
-//! - "folder <folder> does not exist" (the folder of the file that would be replaced);
 //! - "Is a directory": the file that would be replaced is a folder;
 //! - "not a regular file": it is a device, a FIFO or a socket;
+//! - "it is <role> this command reads[ (<its path>)]": a file a CommandInputs declared;
+//! and IoError with the reason
+//! - "folder <folder> does not exist" (the folder of the file that would be replaced);
 //! - the system's reason when the folder cannot be written ("Permission denied", "Read-only
 //!   file system") or the links cannot be followed ("Too many levels of symbolic links").
-//! A path that passes can still fail later (the disk fills up), with the same kind of error.
+//! A path that passes can still fail later (the disk fills up), with an IoError.
 void checkOutputPath(const std::string& path, const std::string& prefix = "");
 
 //! The file a write to `path` replaces: `path` itself, or, when it is a symbolic link, the
@@ -61,6 +89,10 @@ public:
   const std::string& target() const { return target_; }
   //! The temporary file, in target()'s folder.
   const std::string& temporaryPath() const { return temporary_; }
+  //! The mode the committed file gets: the replaced file's, or for a new file 0666 less the
+  //! umask. setMode changes it (the .bin of a .gltf takes the .gltf's).
+  unsigned mode() const { return mode_; }
+  void setMode(unsigned mode) { mode_ = mode & 07777; }
 
   //! Makes `bytes` the whole content of the temporary file (whatever a writer put there
   //! before), written through one descriptor with every short write continued and every
@@ -80,8 +112,10 @@ public:
 
   //! Throws IoError "<prefix>: <reason>" (for a writer's own checks).
   [[noreturn]] void fail(const std::string& reason) const;
-  //! For a file a writer left short: throws IoError "<prefix>: No space left on device" when
-  //! the file system is full, else "<prefix>: <reason>".
+  //! For a file a writer left short or failed to write (VTK's and Assimp's writers lose the
+  //! system's error): throws IoError "<prefix>: No space left on device" when the file system
+  //! is full, else the system's error that a write of 64 KiB to the temporary file and its
+  //! fsync give now ("Input/output error", "Disk quota exceeded"), else "<prefix>: <reason>".
   [[noreturn]] void failShort(const std::string& reason) const;
   //! Whether the file system of the target has no free block left for this process (a writer
   //! that failed there most likely failed for that).

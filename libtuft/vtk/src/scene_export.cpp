@@ -11,10 +11,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -310,8 +318,11 @@ std::vector<std::uint8_t> readStart(const std::string& file, std::size_t count) 
 void exportScene(const aiScene& scene, SceneFormat format, const std::string& file,
                  const AtomicFile& out) {
   Assimp::Exporter exporter;
-  if (exporter.Export(&scene, assimpFormatId(format), file) != aiReturn_SUCCESS)
-    out.failShort(exporter.GetErrorString());
+  if (exporter.Export(&scene, assimpFormatId(format), file) != aiReturn_SUCCESS) {
+    // Assimp gives no text for what it caught itself (a failed allocation among them).
+    const std::string text = exporter.GetErrorString();
+    out.failShort(text.empty() ? std::string("the glTF writer failed") : text);
+  }
 }
 
 // --- .glb and .fbx: one file each --------------------------------------------------------------
@@ -327,11 +338,9 @@ void writeGlb(const aiScene& scene, const std::string& path) {
               std::uint32_t(b[11]) << 24);
 }
 
-// Assimp 5.2's FBX writer aborts the program (an ai_assert on a stream position) when its file
-// cannot be written, a full disk say: it writes into memory, and the bytes go to the file
-// through the atomic writer, whose writes are checked.
-void writeFbx(const aiScene& scene, const std::string& path) {
-  AtomicFile file(path);
+// The FBX file's bytes, made by Assimp into memory and repaired, written to `file`'s
+// temporary. Run in the child process of writeFbx: what it throws is reported there.
+void exportFbxBytes(const aiScene& scene, const std::string& path, AtomicFile& file) {
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, assimpFormatId(SceneFormat::Fbx));
   if (!blob) file.fail(exporter.GetErrorString());
@@ -340,6 +349,72 @@ void writeFbx(const aiScene& scene, const std::string& path) {
   const std::vector<std::uint8_t> repaired =
       detail::repairFbxNullRecords(std::vector<std::uint8_t>(data, data + blob->size), path);
   file.write(std::string_view(reinterpret_cast<const char*>(repaired.data()), repaired.size()));
+}
+
+// Assimp 5.2's FBX writer ends the program in two ways: an ai_assert on a stream position
+// when its file cannot be written (a full disk), and std::terminate when an allocation fails
+// inside it (a second std::bad_alloc from a destructor while the first unwinds: SIGABRT). So
+// it writes into memory, and does so in a child process, which writes the bytes through the
+// atomic writer, whose writes are checked: the program sees how the child ended and what it
+// wrote, and only then commits. The child reports an error as one byte of its kind ('I' an
+// InvalidInput, 'E' any other tuft::Error, 'R' a reason) and the message.
+void writeFbx(const aiScene& scene, const std::string& path) {
+  AtomicFile file(path);
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) file.fail(std::strerror(errno));
+  const pid_t child = ::fork();
+  if (child < 0) {
+    const int error = errno;
+    ::close(report[0]);
+    ::close(report[1]);
+    file.fail(std::strerror(error));
+  }
+  if (child == 0) {
+    // Ended by std::terminate: without the default handler's lines on the terminal.
+    std::set_terminate([] { std::abort(); });
+    std::string message;
+    try {
+      exportFbxBytes(scene, path, file);
+    } catch (const InvalidInput& e) {
+      message = std::string("I") + e.what();
+    } catch (const Error& e) {
+      message = std::string("E") + e.what();
+    } catch (const std::bad_alloc&) {
+      message = "Rthe FBX writer ran out of memory";
+    } catch (...) {
+      message = "Rthe FBX writer failed";
+    }
+    for (std::size_t done = 0; done < message.size();) {
+      const ssize_t n = ::write(report[1], message.data() + done, message.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    // No destructor, no atexit handler: the temporary file is the parent's to keep or remove.
+    ::_exit(message.empty() ? 0 : 1);
+  }
+  ::close(report[1]);
+  std::string message;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(report[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    message.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(report[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    file.failShort(std::string("the FBX writer crashed (") + ::strsignal(WTERMSIG(status)) +
+                   "), most likely out of memory");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !message.empty()) {
+    const std::string text = message.empty() ? std::string() : message.substr(1);
+    if (!message.empty() && message[0] == 'I') throw InvalidInput(text);
+    if (!message.empty() && message[0] == 'E') throw IoError(text);
+    file.failShort(text.empty() ? std::string("the FBX writer failed") : text);
+  }
   file.commit();
 }
 
@@ -383,8 +458,10 @@ bool sameContent(const std::string& a, const std::string& b) {
 
 // The stem in characters every reader takes in a URI as they are (RFC 3986's unreserved
 // characters): readers that decode percent escapes and readers that do not find the same file.
+// Cut to 231 bytes, so that "<stem>.<16 hex digits>-<k>.bin" fits in a file name (255 bytes)
+// whatever the .gltf's own name.
 std::string uriSafeStem(const std::string& stem) {
-  std::string out = stem;
+  std::string out = stem.substr(0, 231);
   for (char& c : out) {
     const bool unreserved = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
                             (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' || c == '~';
@@ -478,6 +555,7 @@ std::string writeGltf(const aiScene& scene, const std::string& path) {
   bool binCreated = false; // a .bin of that name was not there: nothing else names it
   if (binSize) {
     AtomicFile bin((folder / binName).string());
+    bin.setMode(gltf.mode()); // the pair is one export: a private .gltf has a private .bin
     std::error_code ec;
     binCreated = !fs::exists(bin.target(), ec);
     fs::rename(exportedBin, bin.temporaryPath(), ec);

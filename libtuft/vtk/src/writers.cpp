@@ -147,9 +147,9 @@ void checkObjEnd(const std::string& file, vtkPolyData* polyData, const AtomicFil
 
 // Runs a VTK writer on its file. On a full disk VTK's XML writer may stop with no error of its
 // own, only its executive's "returned failure for request", and still return success: the
-// executive is watched too (and kept from printing). A failure on a full file system is
-// reported as the system would, like every other full disk; the writer's own message is kept
-// otherwise.
+// executive is watched too (and kept from printing). A failure is reported as the system
+// would (AtomicFile::failShort), like every other failed write; the writer's own message only
+// when the file system shows no error.
 // (vtkWriter and vtkXMLWriter share no base with Write().)
 template <typename Writer>
 void runWriter(Writer* writer, const AtomicFile& file, const std::string& what) {
@@ -164,11 +164,16 @@ void runWriter(Writer* writer, const AtomicFile& file, const std::string& what) 
       }
       return true;
     });
-  } catch (const IoError&) {
+  } catch (const IoError& e) {
+    // VTK's writers say "out of disk space" for any failed write and lose the system's
+    // error: the file system says why (failShort), VTK's words are the last resort.
     if (writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError)
-      file.fail(std::strerror(ENOSPC));
-    if (writerFailed && !file.onFullFileSystem()) throw;
-    file.failShort("the VTK writer's pipeline reported a failure");
+      file.failShort(std::strerror(ENOSPC));
+    std::string reason = "the VTK writer's pipeline reported a failure";
+    const std::string message = e.what();
+    if (writerFailed && message.rfind(what + ": ", 0) == 0)
+      reason = message.substr(what.size() + 2);
+    file.failShort(reason);
   }
 }
 
