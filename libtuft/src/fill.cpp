@@ -8,6 +8,7 @@
 
 #include "fill_internal.h"
 #include "tuft/error.h"
+#include "tuft/sweep.h"
 
 #include <glm/geometric.hpp>
 
@@ -275,6 +276,15 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
     throw InvalidInput("the fill would make " + std::to_string(count) +
                        " tufts around the head alone, more than the limit of " +
                        std::to_string(kMaxTuftsPerFill) + " per fill; lower mW");
+  // The triangles of the tufts around the head alone (the crown and the neck below), before
+  // 4.1 builds their strokes (N n control points).
+  const std::uint64_t tuftTriangles = minimumTuftTriangles(n, settings.sweep);
+  if (tuftTriangles * count > kMaxHairTriangles)
+    throw LimitExceeded("the fill would make " + std::to_string(count) + " tufts of " +
+                        std::to_string(n) + " control points around the head alone, at least " +
+                        std::to_string(tuftTriangles * count) +
+                        " triangles (settings.sides, settings.sampling), at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed; lower mW");
   const detail::AroundFill around = detail::planAround(a, b, start, end, result.span, head);
 
   // 4.2: the parents; the steps of eq. 7. Then every placement (4.1, 4.2, with the jitter of
@@ -291,6 +301,15 @@ FillResult generateFill(const Fill& fill, const Tuft& start, const Tuft& end,
                        " towards the crown, " + std::to_string(kept[2]) +
                        " towards the neck), more than the limit of " +
                        std::to_string(kMaxTuftsPerFill) + " per fill; lower mW, mU or mD");
+  // And the triangles they make at the least, from the counts alone (minimumTuftTriangles):
+  // a fill of long tufts within the count could still ask for far more than a sweep may
+  // make, and for gigabytes of strokes before the sweep counted them (docs/reliability.md).
+  const std::uint64_t fewest = tuftTriangles * total;
+  if (fewest > kMaxHairTriangles)
+    throw LimitExceeded("the fill would make " + std::to_string(total) + " tufts of " +
+                        std::to_string(n) + " control points, at least " + std::to_string(fewest) +
+                        " triangles (settings.sides, settings.sampling), at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed; lower mW, mU or mD");
 
   // The geometry.
   result.around.reserve(kept[0]);

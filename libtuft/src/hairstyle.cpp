@@ -42,6 +42,12 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
   std::int32_t nextId = largestId + 1;
 
   for (std::size_t i = 0; i < project.fills.size(); ++i) {
+  // The fewest triangles the tufts so far make (minimumTuftTriangles), checked after each
+  // fill, so that fills that each stay within the limit cannot together ask for gigabytes of
+  // strokes that the sweep would refuse (docs/reliability.md, "Limits").
+  std::uint64_t fewest = 0;
+  for (const Tuft& t : project.tufts)
+    fewest += minimumTuftTriangles(t.points.size(), project.settings.sweep);
     const Fill& fill = project.fills[i];
     const std::string where = "fills[" + std::to_string(i) + "]: ";
     const auto start = byId.find(fill.start);
@@ -57,6 +63,8 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
                             project.settings);
     } catch (const InvalidInput& e) {
       throw InvalidInput(where + e.what());
+    } catch (const LimitExceeded& e) { // stays one, for the budget's search (budget.h)
+      throw LimitExceeded(where + e.what());
     }
 
     const std::size_t made = result.around.size() + result.crown.size() + result.neck.size();
@@ -67,6 +75,14 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
 
     FillSummary summary;
     summary.fillId = fill.id;
+    for (const auto* part : {&result.around, &result.crown, &result.neck})
+      for (const Tuft& t : *part)
+        fewest += minimumTuftTriangles(t.points.size(), project.settings.sweep);
+    if (fewest > kMaxHairTriangles)
+      throw LimitExceeded(where + "the hairstyle would have at least " + std::to_string(fewest) +
+                          " triangles (settings.sides, settings.sampling), at most " +
+                          std::to_string(kMaxHairTriangles) + " are allowed");
+
     summary.around = static_cast<int>(result.around.size());
     summary.crown = static_cast<int>(result.crown.size());
     summary.neck = static_cast<int>(result.neck.size());

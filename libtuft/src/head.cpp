@@ -134,13 +134,16 @@ void orientHead(HeadMesh& head, Axis up, Axis front) {
 namespace {
 
 // Solves the 4x4 system a x = b by Gaussian elimination with partial pivoting; false when the
-// matrix is (numerically) singular relative to `scale`.
-bool solve4(double a[4][4], double b[4], double x[4], double scale) {
+// matrix is (numerically) singular: a pivot not above 1e-12 times the scale of its column.
+// The columns of the sphere fit have different units (lengths squared for the centre, 1 for
+// the constant), so each has its own scale: one scale for all called a sphere of radius 1e6
+// or 1e-7 flat.
+bool solve4(double a[4][4], double b[4], double x[4], const double columnScale[4]) {
   for (int col = 0; col < 4; ++col) {
     int pivot = col;
     for (int r = col + 1; r < 4; ++r)
       if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
-    if (!(std::abs(a[pivot][col]) > 1e-12 * scale)) return false;
+    if (!(std::abs(a[pivot][col]) > 1e-12 * columnScale[col])) return false;
     if (pivot != col) {
       for (int c = 0; c < 4; ++c) std::swap(a[col][c], a[pivot][c]);
       std::swap(b[col], b[pivot]);
@@ -191,7 +194,10 @@ Vec3 fitCraniumCenter(const HeadMesh& head) {
   }
   double x[4] = {};
   // Coplanar or collinear points leave the centre undetermined.
-  if (!solve4(ata, atb, x, std::max(spread, 1.0) * 4.0))
+  // The scales of the columns: sum |2 p|^2 for the centre's (a plane of points leaves one of
+  // them at rounding noise of that), the count for the constant's.
+  const double scales[4] = {4 * spread, 4 * spread, 4 * spread, double(upper.size())};
+  if (!solve4(ata, atb, x, scales))
     throw InvalidInput(head.name + ": cannot fit the cranium: the upper vertices lie in a plane");
   return mean + Vec3(x[0], x[1], x[2]);
 }

@@ -4,6 +4,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string_view>
 #include <unordered_set>
 #include <vector>
@@ -73,6 +76,30 @@ std::string printableUtf8(const std::string& text) {
   return out;
 }
 
+// A container that is not kept, where a scalar or the other kind of container is expected,
+// is stored as a NaN (which JSON text cannot hold), its sign telling an object from an array:
+// a reader's message about it still says what it was ("expected a string, got an array").
+Json standIn(bool isArray) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return Json(isArray ? nan : -nan);
+}
+
+// The last element of an array some of whose elements were only counted: a binary value
+// (which JSON text cannot hold) of the array's length in the text.
+Json countMarker(std::size_t length) {
+  std::vector<std::uint8_t> bytes(sizeof length);
+  std::memcpy(bytes.data(), &length, sizeof length);
+  return Json::binary(std::move(bytes));
+}
+
+bool isStandIn(const Json& value, bool& isArray) {
+  if (!value.is_number_float()) return false;
+  const double d = value.get<double>();
+  if (!std::isnan(d)) return false;
+  isArray = !std::signbit(d);
+  return true;
+}
+
 std::string displayPath(const std::string& path) {
   return path.empty() ? "top level" : path;
 }
@@ -80,31 +107,52 @@ std::string displayPath(const std::string& path) {
 // Builds the document from nlohmann's SAX events. Doing it here rather than with
 // Json::parse lets the reader stop at the nesting limit, refuse duplicate keys (which
 // Json::parse silently resolves to the last one) and name the JSON path of a number that
-// overflows, all before anything deep or large has been built.
+// overflows, all before anything deep or large has been built; and build only what the
+// document's Shape says its reader reads, so that a large value nobody reads (under an
+// unknown key, say) costs no memory.
 class DocumentBuilder {
 public:
   enum class Failure { None, Syntax, Overflow, TooDeep, DuplicateKey };
 
-  explicit DocumentBuilder(Json& root) : root_(root) {}
+  DocumentBuilder(Json& root, const Shape* shape) : root_(root), rootShape_(shape) {}
 
-  bool null() { return add(Json(nullptr)); }
-  bool boolean(bool value) { return add(Json(value)); }
-  bool number_integer(Json::number_integer_t value) { return add(Json(value)); }
-  bool number_unsigned(Json::number_unsigned_t value) { return add(Json(value)); }
-  bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) {
-    return add(Json(value));
+  bool null() {
+    return scalar([] { return Json(nullptr); });
   }
-  bool string(Json::string_t& value) { return add(Json(std::move(value))); }
+  bool boolean(bool value) {
+    return scalar([value] { return Json(value); });
+  }
+  bool number_integer(Json::number_integer_t value) {
+    return scalar([value] { return Json(value); });
+  }
+  bool number_unsigned(Json::number_unsigned_t value) {
+    return scalar([value] { return Json(value); });
+  }
+  bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) {
+    return scalar([value] { return Json(value); });
+  }
+  bool string(Json::string_t& value) {
+    return scalar([&value] { return Json(std::move(value)); });
+  }
   // The JSON reader never produces binary values; they exist for CBOR and friends.
-  bool binary(Json::binary_t& /*value*/) { return add(Json(nullptr)); }
+  bool binary(Json::binary_t& /*value*/) {
+    return scalar([] { return Json(nullptr); });
+  }
 
-  bool start_object(std::size_t /*size*/) { return open(Json::object()); }
-  bool start_array(std::size_t /*size*/) { return open(Json::array()); }
+  bool start_object(std::size_t /*size*/) { return open(false); }
+  bool start_array(std::size_t /*size*/) { return open(true); }
   bool end_object() { return close(); }
   bool end_array() { return close(); }
 
   bool key(Json::string_t& name) {
+    if (skipped_ > 0) return true; // not kept: neither are its keys checked
     Frame& frame = frames_.back();
+    const bool known = !frame.shape || frame.shape->member(name) != nullptr;
+    // The first unknown key of an object is kept (its reader reports it); later ones are not,
+    // so that an object of a million unknown keys costs no more than one.
+    frame.drop = !known && frame.unknownKept;
+    if (frame.drop) return true;
+    if (!known) frame.unknownKept = true;
     if (!frame.keys.insert(name).second) {
       failure_ = Failure::DuplicateKey;
       failurePath_ = childPath(containerPath(), frame, name, 0);
@@ -119,7 +167,7 @@ public:
     position_ = position;
     if (error.id == 406) { // out_of_range.406: a number too large for a double
       failure_ = Failure::Overflow;
-      failurePath_ = nextValuePath();
+      failurePath_ = skipped_ > 0 ? skippedPath_ : nextValuePath();
     } else {
       failure_ = Failure::Syntax;
       what_ = error.what();
@@ -135,9 +183,62 @@ public:
 private:
   struct Frame {
     Json* value;                          // the open array or object
+    const Shape* shape;                   // what of it is kept (nullptr: everything)
     std::unordered_set<std::string> keys; // keys seen so far (objects)
     std::string key;                      // the key of the value being read (objects)
+    bool wrong = false;       // (arrays) an element of the wrong kind is kept: later ones are not
+    std::size_t counted = 0;  // (arrays) elements counted but not kept (elementCount)
+    bool unknownKept = false; // (objects) an unknown key is kept: later ones are not
+    bool drop = false;        // (objects) the value being read is not stored at all
   };
+
+  // What becomes of the next value: stored as it comes (with the shape of what is under it),
+  // stored as a discarded value (its place stays, its content is never read), only counted
+  // (an array's element that is never read), or not stored at all.
+  enum class Fate { Keep, Discard, Count, Drop };
+  struct Next {
+    Fate fate = Fate::Keep;
+    const Shape* shape = nullptr;
+  };
+
+  Next next() const {
+    if (frames_.empty()) return {Fate::Keep, rootShape_};
+    const Frame& top = frames_.back();
+    if (!top.shape) return {Fate::Keep, nullptr};
+    if (top.value->is_array()) {
+      if (top.wrong || top.value->size() >= top.shape->maxElements) return {Fate::Count, nullptr};
+      return {Fate::Keep, top.shape->element};
+    }
+    if (top.drop) return {Fate::Drop, nullptr};
+    const Shape* member = top.shape->member(top.key);
+    if (!member) return {Fate::Discard, nullptr};
+    return {Fate::Keep, member};
+  }
+
+  static bool fits(const Shape* shape, Shape::Kind kind) {
+    return !shape || shape->kind == Shape::Kind::Any || shape->kind == kind;
+  }
+
+  // A value of the wrong kind is kept (its reader reports it). In an array of containers,
+  // read one element after the other, the elements after it are never read, so they are only
+  // counted; an array of scalars may be read in any order (and is short: maxElements).
+  void wrongKind() {
+    if (frames_.empty() || !frames_.back().value->is_array()) return;
+    Frame& top = frames_.back();
+    const Shape* element = top.shape ? top.shape->element : nullptr;
+    if (element && element->kind != Shape::Kind::Scalar && element->kind != Shape::Kind::Any)
+      top.wrong = true;
+  }
+
+  template <class Make> bool scalar(Make make) {
+    if (skipped_ > 0) return true;
+    const Next n = next();
+    if (n.fate == Fate::Drop) return true;
+    if (n.fate == Fate::Count) return ++frames_.back().counted, true;
+    if (n.fate == Fate::Discard) return add(Json(Json::value_t::discarded));
+    if (!fits(n.shape, Shape::Kind::Scalar)) wrongKind();
+    return add(make());
+  }
 
   static std::string childPath(std::string path, const Frame& frame, const std::string& key,
                                std::size_t index) {
@@ -156,7 +257,7 @@ private:
   std::string nextValuePath() const {
     if (frames_.empty()) return "";
     const Frame& top = frames_.back();
-    return childPath(containerPath(), top, top.key, top.value->size());
+    return childPath(containerPath(), top, top.key, top.value->size() + top.counted);
   }
 
   // Puts a value where the parser is. Pointers to open containers stay valid: a container
@@ -182,23 +283,53 @@ private:
     return true;
   }
 
-  bool open(Json&& container) {
-    if (frames_.size() >= static_cast<std::size_t>(kMaxNesting)) {
+  bool open(bool isArray) {
+    if (frames_.size() + skipped_ >= static_cast<std::size_t>(kMaxNesting)) {
       failure_ = Failure::TooDeep;
       return false;
     }
-    Json* value = place(std::move(container));
-    frames_.push_back(Frame{value, {}, {}});
+    if (skipped_ > 0) {
+      ++skipped_;
+      return true;
+    }
+    const Next n = next();
+    const Shape::Kind kind = isArray ? Shape::Kind::Array : Shape::Kind::Object;
+    if (n.fate != Fate::Keep || !fits(n.shape, kind)) {
+      // Not kept: read to its end for the syntax and the nesting only.
+      skippedPath_ = nextValuePath();
+      if (n.fate == Fate::Keep) {
+        wrongKind();
+        add(standIn(isArray));
+      } else if (n.fate == Fate::Discard) {
+        add(Json(Json::value_t::discarded));
+      } else if (n.fate == Fate::Count) {
+        ++frames_.back().counted;
+      }
+      skipped_ = 1;
+      return true;
+    }
+    Json* value = place(isArray ? Json::array() : Json::object());
+    frames_.push_back(Frame{value, n.shape, {}, {}});
     return true;
   }
 
   bool close() {
+    if (skipped_ > 0) {
+      --skipped_;
+      return true;
+    }
+    // An array with elements that were only counted ends in a marker of its length.
+    if (const std::size_t counted = frames_.back().counted; counted > 0)
+      frames_.back().value->push_back(countMarker(frames_.back().value->size() + counted));
     frames_.pop_back();
     return true;
   }
 
   Json& root_;
+  const Shape* rootShape_;
   std::vector<Frame> frames_;
+  std::size_t skipped_ = 0; // open containers inside one that is not kept, itself included
+  std::string skippedPath_; // the path of the container not kept
   Failure failure_ = Failure::None;
   std::string failurePath_;
   std::size_t position_ = 0;
@@ -320,11 +451,26 @@ std::string lineColumn(const std::string& text, std::size_t position) {
   return "line " + std::to_string(line) + ", column " + std::to_string(before - lineStart + 1);
 }
 
-Json parseText(const std::string& text, const std::string& source) {
+std::size_t elementCount(const Json& array) {
+  if (!array.is_array()) return 0;
+  if (array.empty() || !array.back().is_binary()) return array.size();
+  const auto& bytes = array.back().get_binary();
+  std::size_t length = 0;
+  if (bytes.size() == sizeof length) std::memcpy(&length, bytes.data(), sizeof length);
+  return length;
+}
+
+const Shape* Shape::member(const std::string& key) const {
+  for (const auto& [name, shape] : members)
+    if (name == key) return shape;
+  return nullptr;
+}
+
+Json parseText(const std::string& text, const std::string& source, const Shape* shape) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InvalidInput(source + ": top level: the file is empty");
   Json root;
-  DocumentBuilder builder(root);
+  DocumentBuilder builder(root, shape);
   if (Json::sax_parse(text, &builder)) return root;
   switch (builder.failure()) {
   case DocumentBuilder::Failure::TooDeep:
@@ -354,8 +500,11 @@ std::string describe(const Json& value) {
     return std::to_string(value.get<std::int64_t>());
   case Json::value_t::number_unsigned:
     return std::to_string(value.get<std::uint64_t>());
-  case Json::value_t::number_float:
+  case Json::value_t::number_float: {
+    bool isArray = false;
+    if (isStandIn(value, isArray)) return isArray ? "an array" : "an object";
     return formatNumber(value.get<double>());
+  }
   case Json::value_t::string: {
     const std::string& text = value.get_ref<const std::string&>();
     if (text.size() <= kQuotedBytes) return scalarText(value);

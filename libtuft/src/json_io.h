@@ -8,6 +8,8 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tuft::json_io {
 
@@ -18,6 +20,25 @@ using Json = nlohmann::ordered_json;
 //! How deeply arrays and objects may nest; the project format needs 4 levels.
 constexpr int kMaxNesting = 64;
 
+//! The part of a document that its reader reads (for a project: docs/project-format.md, "Keys").
+//! parseText builds only that part: the value of a key the shape does not know, the content of
+//! a container where a scalar or the other kind of container is expected, and the elements of
+//! an array after its first element of the wrong kind are checked for syntax and nesting but
+//! not kept, so that what the reader never looks at costs no memory (docs/reliability.md,
+//! "Limits"). A key the shape does not know stays in its object (as a discarded value), so that
+//! the reader can still report it.
+struct Shape {
+  enum class Kind { Any, Scalar, Array, Object };
+  Kind kind = Kind::Any;          //!< Any: everything below is kept
+  const Shape* element = nullptr; //!< Array: the shape of every element (nullptr: Any)
+  //! Array: the elements kept; later ones are only counted (elementCount), for a reader that
+  //! refuses an array longer than this before it reads any element.
+  std::size_t maxElements = static_cast<std::size_t>(-1);
+  std::vector<std::pair<std::string, const Shape*>> members; //!< Object: the keys it knows
+  //! The shape of member `key`, or nullptr when the object does not know it.
+  const Shape* member(const std::string& key) const;
+};
+
 //! Parses JSON text (strict: no comments, no trailing text, UTF-8 strings). Throws
 //! InvalidInput "<source>: line L, column C: <reason>" for syntax errors and nesting deeper
 //! than kMaxNesting, "<source>: <json path>: duplicate key" for a key given twice in one
@@ -25,7 +46,17 @@ constexpr int kMaxNesting = 64;
 //! a double (1e999). An empty (or all-whitespace) text is "<source>: top level: the file is
 //! empty". Messages are valid UTF-8 whatever the text: a byte of the text quoted in a reason
 //! that is not part of valid UTF-8 is written as \xHH.
-Json parseText(const std::string& text, const std::string& source);
+//! With a `shape`, only what it describes is built (Shape); a container that is not kept, in
+//! place of a scalar or of the other kind of container, is stored as a stand-in that
+//! describe() names as "an array" or "an object" (and that is_number() but is not finite, so a
+//! reader's number check refuses it as it would the container). Nothing that is not kept is
+//! checked for duplicate keys. Memory: see docs/reliability.md, "Limits".
+Json parseText(const std::string& text, const std::string& source, const Shape* shape = nullptr);
+
+//! The number of elements of an array as the text has them: size(), or for an array cut at its
+//! Shape's maxElements, the length the text gave (such an array ends in a marker element, so
+//! that its size() is larger than maxElements too). 0 for a value that is not an array.
+std::size_t elementCount(const Json& array);
 
 //! "line L, column C" of the 1-based byte position `position` (nlohmann's count of bytes read
 //! when an error is found; a position past the end is the end of the text). Columns count

@@ -1,3 +1,4 @@
+#include "json_io.h"
 #include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/project.h"
@@ -24,6 +25,19 @@ namespace fs = std::filesystem;
 // A project file of the largest allowed size (kMaxTufts tufts of many points) stays far below
 // this; anything larger is not a project file.
 constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
+
+// The fewest bytes serializeProject writes for the project, from its counts and numbers: each
+// control point is a line "        [x, y, z]," of at least 15 bytes besides its numbers, each
+// number at least the shortest text that reads back as it (json_io::formatNumber), each tuft at
+// least 100 bytes besides its points and each fill at least 150 (their keys at the shortest).
+std::uintmax_t fewestProjectBytes(const Project& project) {
+  std::uintmax_t bytes = 100 * project.tufts.size() + 150 * project.fills.size();
+  for (const Tuft& tuft : project.tufts)
+    for (const Vec3& p : tuft.points)
+      bytes += 15 + json_io::formatNumber(p.x).size() + json_io::formatNumber(p.y).size() +
+               json_io::formatNumber(p.z).size();
+  return bytes;
+}
 
 std::string errorText(int error) {
   return std::strerror(error);
@@ -77,7 +91,21 @@ void saveProject(const Project& project, const std::string& path) {
   if (path.empty()) throw IoError("cannot save a project to an empty path");
   // Never write a file that would not load again.
   validateProject(project, path);
-  writeFileAtomically(path, serializeProject(project), path + ": cannot save");
+  // Nor one larger than loadProject reads: first from the counts alone, before the text (and
+  // the document it is made from, several times its size) exists, then exactly.
+  const auto tooLarge = [&](std::uintmax_t bytes, const char* atLeast) {
+    throw InvalidInput(path + ": the project would be " + atLeast +
+                       std::to_string((bytes + (1u << 20) - 1) >> 20) +
+                       " MiB as a file, more "
+                       "than the " +
+                       std::to_string(kMaxFileBytes >> 20) +
+                       " MiB of a project file (it could not be loaded again)");
+  };
+  if (const std::uintmax_t fewest = fewestProjectBytes(project); fewest > kMaxFileBytes)
+    tooLarge(fewest, "at least ");
+  const std::string text = serializeProject(project);
+  if (text.size() > kMaxFileBytes) tooLarge(text.size(), "");
+  writeFileAtomically(path, text, path + ": cannot save");
 }
 
 } // namespace tuft

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <optional>
 
 // The project file's JSON (docs/project-format.md): types and structure are read here, every
@@ -69,6 +68,100 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The shape of a project file (docs/project-format.md, "Keys"): the keys of each object, in the
+// order of the tables (an unknown key is an error: Reader::keys), and what json_io::parseText
+// builds of a file: nothing that the Reader below never reads (docs/reliability.md, "Limits").
+// A new key is added here, once; the Reader then finds it.
+
+class ProjectShape {
+public:
+  using Shape = json_io::Shape;
+  using Kind = Shape::Kind;
+
+  ProjectShape() {
+    head = object({{"builtin", &scalar},
+                   {"path", &scalar},
+                   {"up", &scalar},
+                   {"front", &scalar},
+                   {"transform", &matrix},
+                   {"center", &vec3}});
+    sampling = object({{"maxAngleDegrees", &scalar},
+                       {"radiusTolerance", &scalar},
+                       {"minSamplesPerSegment", &scalar},
+                       {"maxDepth", &scalar}});
+    settings = object({{"f", &scalar},
+                       {"diameterScale", &scalar},
+                       {"k", &scalar},
+                       {"sides", &scalar},
+                       {"sampling", &sampling}});
+    curl =
+        object({{"kind", &scalar}, {"amplitude", &scalar}, {"turns", &scalar}, {"start", &scalar}});
+    tuft = object({{"id", &scalar},
+                   {"name", &scalar},
+                   {"points", &points},
+                   {"d", &scalar},
+                   {"p", &scalar},
+                   {"profile", &scalar},
+                   {"color", &scalar},
+                   {"fill", &scalar},
+                   {"profileCurve", &curve},
+                   {"shape", &scalar},
+                   {"flatness", &scalar},
+                   {"twist", &scalar},
+                   {"curl", &curl},
+    fill = object({{"id", &scalar},
+                   {"name", &scalar},
+                   {"start", &scalar},
+                   {"end", &scalar},
+                   {"mW", &scalar},
+                   {"mU", &scalar},
+                   {"mD", &scalar},
+                   {"random", &scalar},
+                   {"seed", &scalar},
+                   {"resample", &scalar},
+                   {"followScalp", &scalar},
+                   {"direction", &scalar},
+    tufts.element = &tuft;
+    fills.element = &fill;
+    root = object({{"format", &scalar},
+                   {"version", &scalar},
+                   {"name", &scalar},
+                   {"head", &head},
+                   {"settings", &settings},
+                   {"tufts", &tufts},
+                   {"fills", &fills}});
+  }
+  ProjectShape(const ProjectShape&) = delete;
+  ProjectShape& operator=(const ProjectShape&) = delete;
+
+  Shape root;
+
+private:
+  static Shape object(std::vector<std::pair<std::string, const Shape*>> members) {
+    Shape shape;
+    shape.kind = Kind::Object;
+    shape.members = std::move(members);
+    return shape;
+  }
+
+  Shape scalar{Kind::Scalar};
+  // Arrays keep as many elements as the Reader reads; a longer one is refused by its length
+  // before any element is read.
+  Shape vec3{Kind::Array, &scalar, 3};    // head.center, a point
+  Shape matrix{Kind::Array, &scalar, 16}; // head.transform
+  Shape curve{Kind::Array, &scalar, kMaxProfileCurveValues};
+  Shape points{Kind::Array, &vec3, kMaxControlPoints};
+  Shape head, sampling, settings, curl, tuft, fill;
+  Shape tufts{Kind::Array, nullptr, kMaxTufts};
+  Shape fills{Kind::Array, nullptr, kMaxFills};
+};
+
+const json_io::Shape& projectShape() {
+  static const ProjectShape shape;
+  return shape.root;
+}
+
+// ---------------------------------------------------------------------------------------------
 // JSON to structs: types and structure here, values through Rules.
 
 class Reader {
@@ -88,7 +181,7 @@ public:
         integer(*version, "version", kIntRange,
                 [](const std::string& value, IntRange) { return versionReason(value); }));
     rules_.version(project.version);
-    keys(root, "", {"format", "version", "name", "head", "settings", "tufts", "fills"});
+    keys(root, "", projectShape());
 
     if (const Json* name = find(root, "name")) project.name = string(*name, "name");
     rules_.projectName(project.name);
@@ -99,7 +192,7 @@ public:
 
     if (const Json* tufts = find(root, "tufts")) {
       array(*tufts, "tufts");
-      rules_.tuftCount(tufts->size());
+      rules_.tuftCount(json_io::elementCount(*tufts));
       project.tufts.reserve(tufts->size());
       for (std::size_t i = 0; i < tufts->size(); ++i) {
         project.tufts.push_back(readTuft((*tufts)[i], element("tufts", i)));
@@ -110,6 +203,7 @@ public:
       array(*fills, "fills");
       project.fills.reserve(fills->size());
       for (std::size_t i = 0; i < fills->size(); ++i) {
+      rules_.fillCount(json_io::elementCount(*fills));
         project.fills.push_back(readFill((*fills)[i], element("fills", i)));
         rules_.fill(project.fills.back(), i);
       }
@@ -121,7 +215,8 @@ private:
   static std::string describe(const Json& value) { return json_io::describe(value); }
 
   static std::string describeSized(const Json& value) {
-    if (value.is_array()) return "an array of length " + std::to_string(value.size());
+    if (value.is_array())
+      return "an array of length " + std::to_string(json_io::elementCount(value));
     return describe(value);
   }
 
@@ -146,17 +241,16 @@ private:
 
   // Unknown keys are errors, not ignored: a misspelt optional key would otherwise silently
   // fall back to its default.
-  void keys(const Json& object, const std::string& path,
-            std::initializer_list<const char*> known) const {
+  // The keys an object knows are those of its json_io::Shape (ProjectShape, above).
+  void keys(const Json& object, const std::string& path, const json_io::Shape& shape) const {
     for (auto it = object.begin(); it != object.end(); ++it) {
       const std::string& key = it.key();
-      if (std::any_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
-        continue;
+      if (shape.member(key)) continue;
       const char* closest = nullptr;
       std::size_t best = 3; // suggest only near misses
-      for (const char* k : known) {
-        const std::size_t distance = editDistance(key, k);
-        if (distance < best) best = distance, closest = k;
+      for (const auto& member : shape.members) {
+        const std::size_t distance = editDistance(key, member.first);
+        if (distance < best) best = distance, closest = member.first.c_str();
       }
       std::string reason = "unknown key";
       if (closest) {
@@ -164,7 +258,8 @@ private:
       } else {
         reason += " (expected one of:";
         bool first = true;
-        for (const char* k : known) reason += (first ? " " : ", ") + std::string(k), first = false;
+        for (const auto& member : shape.members)
+          reason += (first ? " " : ", ") + member.first, first = false;
         reason += ")";
       }
       // The key may be long or odd; the path shows it as written, cut to a readable length.
@@ -222,7 +317,7 @@ private:
   HeadReference readHead(const Json& value) const {
     const std::string path = "head";
     object(value, path);
-    keys(value, path, {"builtin", "path", "up", "front", "transform", "center"});
+    keys(value, path, *projectShape().member("head"));
     HeadReference head;
     const Json* builtin = find(value, "builtin");
     const Json* file = find(value, "path");
@@ -250,7 +345,7 @@ private:
   ProjectSettings readSettings(const Json& value) const {
     const std::string path = "settings";
     object(value, path);
-    keys(value, path, {"f", "diameterScale", "k", "sides", "sampling"});
+    keys(value, path, *projectShape().member("settings"));
     ProjectSettings settings;
     if (const Json* f = find(value, "f")) settings.f = number(*f, "settings.f");
     if (const Json* scale = find(value, "diameterScale"))
@@ -261,8 +356,7 @@ private:
     if (const Json* sampling = find(value, "sampling")) {
       const std::string at = "settings.sampling";
       object(*sampling, at);
-      keys(*sampling, at,
-           {"maxAngleDegrees", "radiusTolerance", "minSamplesPerSegment", "maxDepth"});
+      keys(*sampling, at, *projectShape().member("settings")->member("sampling"));
       SweepOptions& sweep = settings.sweep;
       if (const Json* angle = find(*sampling, "maxAngleDegrees"))
         sweep.maxAngleDegrees = number(*angle, member(at, "maxAngleDegrees"));
@@ -279,9 +373,7 @@ private:
 
   Tuft readTuft(const Json& value, const std::string& path) const {
     object(value, path);
-    keys(value, path,
-         {"id", "name", "points", "d", "p", "profile", "color", "fill", "profileCurve", "shape",
-          "flatness", "twist", "curl"});
+    keys(value, path, *projectShape().member("tufts")->element); // ProjectShape::tuft
     Tuft tuft;
     tuft.id = static_cast<std::int32_t>(
         integer(required(value, path, "id"), member(path, "id"), kIdRange));
@@ -291,7 +383,7 @@ private:
     if (!points.is_array())
       rules_.fail(pointsPath, "expected an array of points, got " + describe(points));
     // The count first: a huge array is refused before its points are read.
-    rules_.pointCount(points.size(), pointsPath);
+    rules_.pointCount(json_io::elementCount(points), pointsPath);
     tuft.points.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
       tuft.points.push_back(vec3(points[i], element(pointsPath, i)));
@@ -332,7 +424,7 @@ private:
       if (curve->empty()) rules_.fail(at, "a profile curve needs at least 1 value");
       // The count first: a huge array is refused before its values are read.
       if (curve->size() > kMaxProfileCurveValues)
-        rules_.fail(at, std::to_string(curve->size()) + " values, at most " +
+        rules_.fail(at, std::to_string(json_io::elementCount(*curve)) + " values, at most " +
                             std::to_string(kMaxProfileCurveValues) + " are allowed");
       for (std::size_t i = 0; i < curve->size(); ++i)
         tuft.profileCurve.push_back(number((*curve)[i], element(at, i)));
@@ -353,7 +445,7 @@ private:
     if (const Json* curl = find(value, "curl")) {
       const std::string at = member(path, "curl");
       object(*curl, at);
-      keys(*curl, at, {"kind", "amplitude", "turns", "start"});
+      keys(*curl, at, *projectShape().member("tufts")->element->member("curl"));
       const Json& kind = required(*curl, at, "kind");
       const std::optional<CurlKind> known =
           kind.is_string() ? curlFromName(kind.get<std::string>()) : std::nullopt;
@@ -372,9 +464,7 @@ private:
 
   Fill readFill(const Json& value, const std::string& path) const {
     object(value, path);
-    keys(value, path,
-         {"id", "name", "start", "end", "mW", "mU", "mD", "random", "seed", "resample",
-          "followScalp", "direction"});
+    keys(value, path, *projectShape().member("fills")->element); // ProjectShape::fill
     Fill fill;
     const auto id = [&](const char* key) {
       return static_cast<std::int32_t>(
@@ -419,7 +509,7 @@ private:
 
 Project parseProject(const std::string& json, const std::string& source,
                      const std::string& baseDir) {
-  const Json document = json_io::parseText(json, source);
+  const Json document = json_io::parseText(json, source, &projectShape());
   Rules rules(source, baseDir);
   return Reader(rules).project(document);
 }

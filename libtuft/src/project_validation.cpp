@@ -164,6 +164,12 @@ void Rules::tuftCount(std::size_t count) const {
 }
 
 void Rules::pointCount(std::size_t count, const std::string& path) const {
+void Rules::fillCount(std::size_t count) const {
+  if (count > kMaxFills)
+    fail("fills",
+         std::to_string(count) + " fills, at most " + std::to_string(kMaxFills) + " are allowed");
+}
+
   if (count < 2) fail(path, "a tuft needs at least 2 control points");
   if (count > kMaxControlPoints)
     fail(path, std::to_string(count) + " control points, at most " +
@@ -327,3 +333,4 @@ void validateProject(const Project& project, const std::string& source,
 }
 
 } // namespace tuft
+  rules.fillCount(project.fills.size());

@@ -77,6 +77,7 @@ public:
   void head(const HeadReference& head);
   void settings(const ProjectSettings& settings) const;
   void tuftCount(std::size_t count) const;
+  void fillCount(std::size_t count) const;
   void pointCount(std::size_t count, const std::string& path) const;
   void tuft(const Tuft& tuft, std::size_t index);
   void profileCurve(const Tuft& tuft, const std::string& path) const;

@@ -9,6 +9,8 @@
 #include "tuft/memory.h"
 #include "tuft/parallel.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -159,6 +161,15 @@ bool resizeForOverwrite(HairMesh& out, std::size_t vertices, std::size_t triangl
 
 } // namespace
 
+std::uint64_t minimumTuftTriangles(std::size_t controlPoints, const SweepOptions& options) {
+  if (controlPoints < 2) return 0;
+  // Samples: the root knot, then minSamplesPerSegment per segment (n control points and P_0
+  // make n segments); rings are the samples less the two apexes.
+  const std::uint64_t samples =
+      1 + std::uint64_t(controlPoints) * std::uint64_t(std::max(options.minSamplesPerSegment, 1));
+  return 2 * (samples - 2) * std::uint64_t(std::max(options.sides, 0));
+}
+
 void sweepTuft(const TuftGeometry& tuft, const Vec3& headCenter, double f,
                const SweepOptions& options, HairMesh& out) {
   detail::checkSweepOptions(options);
@@ -187,13 +198,38 @@ void sweepHairstyle(const std::vector<TuftGeometry>& tufts, const Vec3& headCent
   detail::checkSweepOptions(options);
   // `out` is not cleared before the work: every element is overwritten, so arrays that keep
   // their size are not written twice. On an error it is left empty, as if it had been.
+  // From the counts alone, before any tuft is sampled: the fewest triangles each tuft can
+  // make (minimumTuftTriangles); the samples of a hairstyle far beyond the limit would take
+  // gigabytes before the exact count below refuses it.
+  std::uint64_t fewest = 0;
+  for (const TuftGeometry& t : tufts)
+    fewest += minimumTuftTriangles(t.controlPoints.size(), options);
+  if (fewest > kMaxHairTriangles) {
+    out.clear();
+    throw LimitExceeded("the hairstyle would have at least " + std::to_string(fewest) +
+                        " triangles (settings.sides, settings.sampling), at most " +
+                        std::to_string(kMaxHairTriangles) + " are allowed");
+  }
+  // And while they are sampled: refinement can make each tuft far more than its fewest, so no
+  // more tufts are planned once those planned have twice the limit (the plans so far then hold
+  // at most about that many samples' worth of memory, and a hairstyle within twice the limit
+  // still gets its exact count below).
+  constexpr std::uint64_t kPlanningStop = 2 * std::uint64_t(kMaxHairTriangles);
+  std::atomic<std::uint64_t> planned{0};
   std::vector<TuftPlan> plans(tufts.size());
   try {
     parallelChunks(
         tufts.size(), options.threads,
         [&](std::size_t begin, std::size_t end) {
-          for (std::size_t i = begin; i < end; ++i)
+          for (std::size_t i = begin; i < end; ++i) {
+            if (planned.load(std::memory_order_relaxed) > kPlanningStop)
+              throw LimitExceeded("the hairstyle would have more than " +
+                                  std::to_string(kPlanningStop) +
+                                  " triangles (settings.sides, settings.sampling), at most " +
+                                  std::to_string(kMaxHairTriangles) + " are allowed");
             planTuft(tufts[i], headCenter, f, options, plans[i]);
+            planned.fetch_add(plans[i].triangleCount, std::memory_order_relaxed);
+          }
         },
         kMinTuftsPerWorker);
   } catch (...) {

@@ -135,3 +135,4 @@ constexpr std::size_t kMaxControlPoints = 1000; //!< per tuft
 constexpr std::size_t kMaxTufts = 100000;       //!< per project (user and generated)
 
 } // namespace tuft
+constexpr std::size_t kMaxFills = 100000;       //!< per project (each makes tufts of kMaxTufts)

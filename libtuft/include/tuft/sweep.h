@@ -12,6 +12,7 @@
 #include "tuft/types.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace tuft {
@@ -32,6 +33,14 @@ struct SweepOptions {
   int maxDepth = 6; //!< refinements of one starting interval (2^maxDepth pieces at most)
   int threads = 0;  //!< worker threads for a hairstyle; 0 = all hardware threads
 };
+
+//! The fewest triangles the sweep can make of a tuft of `controlPoints` control points with
+//! these options, from the counts alone: its n segments (P_0 included, paper section 3.1) start
+//! with minSamplesPerSegment samples each, refinement and styles only add samples, and every
+//! ring of `sides` vertices between the two apexes adds 2 sides triangles. It lets a count be
+//! checked against kMaxHairTriangles before any tuft is generated or sampled
+//! (docs/reliability.md, "Limits"). 0 for fewer than 2 control points (not a tuft).
+std::uint64_t minimumTuftTriangles(std::size_t controlPoints, const SweepOptions& options);
 
 //! Everything the sweep needs to know of one tuft, in world units.
 struct TuftGeometry {
