@@ -5,6 +5,7 @@
 #include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
+#include "tuft/inside.h"
 #include "tuft/project.h"
 #include "tuft/vtk/budget.h"
 #include "tuft/vtk/head_io.h"
@@ -213,6 +214,13 @@ ExitStatus runInfo(const InfoOptions& options) {
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
   const Project& project = scene.project;
   const Bounds bounds = scene.mesh.bounds();
+  // Each tuft's buried root (P_0 to S_1, paper 3.1) is in the head on purpose: left out.
+  InsideOptions insideOptions;
+  insideOptions.rootFraction = 0.0;
+  insideOptions.tuftRootFractions = rootArcFractions(
+      hairGeometry(scene.hairstyle.tufts, project.settings), scene.head.center, project.settings.f);
+  insideOptions.threads = options.threads;
+  const InsideReport inside = measureInside(scene.mesh, *scene.surface, insideOptions);
 
   if (options.json) {
     nlohmann::ordered_json out;
@@ -250,6 +258,17 @@ ExitStatus runInfo(const InfoOptions& options) {
     for (const TuftRange& range : scene.mesh.tufts) rings += (range.vertexCount - 2) / sides;
     out["sides"] = sides;
     out["rings"] = rings;
+    // Hair inside the head (tuft/inside.h): vertices deeper in it than their tube's radius.
+    nlohmann::ordered_json insideTufts = nlohmann::ordered_json::array();
+    for (const TuftInside& t : inside.tufts)
+      insideTufts.push_back({{"id", t.tuftId},
+                             {"points", t.inside},
+                             {"worstDepth", t.worstDepth},
+                             {"worstArcFraction", t.worstArcFraction}});
+    out["inside"] = {{"points", inside.inside},
+                     {"fraction", inside.fraction()},
+                     {"worstDepth", inside.worstDepth},
+                     {"tufts", insideTufts}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -275,6 +294,14 @@ ExitStatus runInfo(const InfoOptions& options) {
               << formatNumber(bounds.max.x, 6) << ", y " << formatNumber(bounds.min.y, 6) << " .. "
               << formatNumber(bounds.max.y, 6) << ", z " << formatNumber(bounds.min.z, 6) << " .. "
               << formatNumber(bounds.max.z, 6) << "\n";
+  }
+  if (inside.inside == 0) {
+    std::cout << "inside head: none\n";
+  } else {
+    std::cout << "inside head: " << formatNumber(100.0 * inside.fraction(), 3)
+              << "% of the points (" << inside.inside << " in " << inside.tufts.size()
+              << (inside.tufts.size() == 1 ? " tuft" : " tufts") << "), up to "
+              << formatNumber(inside.worstDepth, 3) << " deeper than the tube's radius\n";
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include "mainwindow.h"
 
 #include "document.h"
+#include "fillpreview.h"
 #include "hairview.h"
 #include "panels.h"
 #include "recovery.h"
@@ -46,6 +47,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   setObjectName("mainWindow");
   setCentralWidget(view_);
   view_->setHair(document_->hairPolyData());
+  fillPreview_ = std::make_unique<FillPreview>(view_->renderer());
   buildActions();
   buildMenus();
   buildDocks();
@@ -176,6 +178,14 @@ void MainWindow::buildDocks() {
   connect(tuftPanel_, &TuftPanel::editingFinished, this, [this] { ++editSession_; });
 
   connect(fillPanel_, &FillPanel::edited, this, &MainWindow::editSelectedFill);
+  connect(fillPanel_, &FillPanel::edited, this, [this] {
+    if (choosingFill_) updateFillPreview();
+  });
+  connect(fillPanel_, &FillPanel::endsChosen, this, [this] {
+    choosingFill_ = true;
+    updateFillPreview();
+  });
+  connect(fillPanel_, &FillPanel::fullCircleConfirmed, this, &MainWindow::confirmFullCircle);
   connect(fillPanel_, &FillPanel::editingFinished, this, [this] { ++editSession_; });
   connect(fillPanel_, &FillPanel::createRequested, this,
           [this] { createFill(fillPanel_->values()); });
@@ -219,6 +229,7 @@ void MainWindow::projectChanged() {
   tools_->refresh();
   if (tree_->rebuild(*document_)) tree_->showSelection(tools_->selection());
   updatePanels();
+  updateFillPreview();
   updateCounts();
   updateTitle();
   const qint64 widgets = clock.elapsed();
@@ -248,6 +259,9 @@ void MainWindow::projectChanged() {
 void MainWindow::selectionChanged() {
   tree_->showSelection(tools_->selection());
   updatePanels();
+  // Another selection ends the choice of a fill's ends (a new fill selects itself).
+  choosingFill_ = false;
+  updateFillPreview();
 }
 
 std::int32_t MainWindow::selectedFillId() const {

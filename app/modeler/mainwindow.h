@@ -28,6 +28,7 @@ namespace tuft::modeler {
 class DefaultsPanel;
 class Document;
 class FillPanel;
+class FillPreview;
 class HairView;
 class Recovery;
 class TuftPanel;
@@ -54,6 +55,8 @@ public:
   ToolController* tools() const { return tools_; }
   TuftPanel* tuftPanel() const { return tuftPanel_; }
   FillPanel* fillPanel() const { return fillPanel_; }
+  //! The 3D view's preview of the span the fill panel's choices cover (mainwindow_fill.cpp).
+  FillPreview* fillPreview() const { return fillPreview_.get(); }
   DefaultsPanel* defaultsPanel() const { return defaultsPanel_; }
   TuftTree* tuftTree() const { return tree_; }
   //! A menu action by its object name (e.g. "undo", "draw", "view-front").
@@ -126,6 +129,14 @@ private:
   //! change.
   void editSelectedFill(const QString& control);
   std::int32_t selectedFillId() const;
+  //! The fill panel's choices (mainwindow_fill.cpp): whether a choice of the selected fill's
+  //! ends makes it a full circle that the user has not confirmed (it is then not made).
+  bool unconfirmedFullCircle(const tuft::Fill& current, const tuft::Fill& values) const;
+  //! The preview of the span and the panel's note while Start, End or Direction are being
+  //! chosen (from the first choice until a fill is made or the selection changes).
+  void updateFillPreview();
+  //! The panel's Go once around: the selected fill made a full circle from its Start tuft.
+  void confirmFullCircle();
   void addRecent(const QString& path);
   void updateRecentMenu();
   void openDialog();
@@ -152,6 +163,9 @@ private:
   bool recoveryDirty_ = false;
   int editSession_ = 0;
   QString lastError_;
+  std::unique_ptr<FillPreview> fillPreview_;
+  bool choosingFill_ = false;        // the preview is shown (see updateFillPreview)
+  bool fullCircleConfirmed_ = false; // during confirmFullCircle
 };
 
 } // namespace tuft::modeler

@@ -5,6 +5,7 @@
 #include "mainwindow.h"
 
 #include "document.h"
+#include "fillpreview.h"
 #include "panels.h"
 #include "progress.h"
 
@@ -57,6 +58,19 @@ void MainWindow::editSelectedFill(const QString& control) {
   edited.seed = values.seed;
   edited.resample = values.resample;
   edited.followScalp = values.followScalp;
+  edited.direction = values.direction;
+  // Start and End made the same tuft on the way to other ends: the ends wait for the next
+  // choice or for Go once around (mainwindow_fill.cpp), the other values are edited.
+  if (unconfirmedFullCircle(*current, values)) {
+    edited.start = current->start;
+    edited.end = current->end;
+  }
+  if (const QString refused = fillRefusal(document_->project(), *document_->head().surface, edited);
+      !refused.isEmpty()) {
+    reportError(tr("Change fill"), refused);
+    updatePanels(); // the panel shows the refused value: put the fill's back
+    return;
+  }
   // Only the steps of one slider drag or spin box edit merge into one undo step; a tick or a
   // choice is a step of its own.
   const QString key = control.isEmpty()
@@ -70,6 +84,12 @@ bool MainWindow::createFill(const Fill& values) {
   const Project& project = document_->project();
   if (!project.findTuft(values.start) || !project.findTuft(values.end)) {
     reportError(tr("New fill"), tr("Choose a start and an end tuft for the fill first"));
+    return false;
+  }
+  // Refused in the panel's words (Start, End, Resample), not the file format's.
+  if (const QString refused = fillRefusal(project, *document_->head().surface, values);
+      !refused.isEmpty()) {
+    reportError(tr("New fill"), refused);
     return false;
   }
   EditResult made;

@@ -393,8 +393,9 @@ FillPanel::FillPanel(QWidget* parent)
       random_(new QCheckBox(tr("Random placement"))), seed_(new QSpinBox),
       resample_(new QCheckBox(tr("Resample to one point count"))),
       followScalp_(new QCheckBox(tr("Crown and neck tufts follow the scalp"))),
-      create_(new QPushButton(tr("New fill"))), delete_(new QPushButton(tr("Delete"))),
-      bake_(new QPushButton(tr("Bake"))) {
+      direction_(new QComboBox), note_(new QLabel),
+      fullCircle_(new QPushButton(tr("Go once around"))), create_(new QPushButton(tr("New fill"))),
+      delete_(new QPushButton(tr("Delete"))), bake_(new QPushButton(tr("Bake"))) {
   info_->setWordWrap(true);
   seed_->setRange(0, std::numeric_limits<int>::max());
   mW_->setToolTip(tr("m_W: density around the head, between the two tufts"));
@@ -407,14 +408,32 @@ FillPanel::FillPanel(QWidget* parent)
                               "into a narrow nape)"));
   create_->setToolTip(tr("Make a new fill between the chosen tufts"));
   bake_->setToolTip(tr("Turn this fill's tufts into ordinary, editable tufts"));
+  // Counter-clockwise seen from above is the paper's rule (4.1) and the file format's default.
+  direction_->addItem(tr("Counter-clockwise (seen from above)"),
+                      static_cast<int>(FillDirection::CounterClockwise));
+  direction_->addItem(tr("Clockwise (seen from above)"),
+                      static_cast<int>(FillDirection::Clockwise));
+  direction_->addItem(tr("The shorter way"), static_cast<int>(FillDirection::Shorter));
+  direction_->setToolTip(tr("Which way round the head the fill goes from the Start tuft to the "
+                            "End tuft; the view shows the span while you choose"));
+  note_->setWordWrap(true);
+  note_->hide();
+  fullCircle_->setToolTip(tr("Make this fill go once around the head from its Start tuft"));
+  fullCircle_->hide();
   mW_->setValue(50);
   mU_->setValue(1);
   mD_->setValue(1);
   seed_->setValue(1);
+  // New fills made here follow the scalp: rigid crown and neck tufts stand off a real head
+  // (docs/generator.md, "Following the scalp"); the file format's default stays the paper's.
+  followScalp_->setChecked(true);
   auto* form = new QFormLayout(this);
   form->addRow(info_);
   form->addRow(tr("Start tuft"), start_);
   form->addRow(tr("End tuft"), end_);
+  form->addRow(tr("Direction"), direction_);
+  form->addRow(note_);
+  form->addRow(fullCircle_);
   form->addRow(tr("m_W"), mW_);
   form->addRow(tr("m_U"), mU_);
   form->addRow(tr("m_D"), mD_);
@@ -439,6 +458,10 @@ FillPanel::FillPanel(QWidget* parent)
   const auto oneShot = [this] { emit edited(QString()); };
   connect(start_, qOverload<int>(&QComboBox::activated), this, oneShot);
   connect(end_, qOverload<int>(&QComboBox::activated), this, oneShot);
+  connect(direction_, qOverload<int>(&QComboBox::activated), this, oneShot);
+  for (QComboBox* box : {start_, end_, direction_})
+    connect(box, qOverload<int>(&QComboBox::activated), this, &FillPanel::endsChosen);
+  connect(fullCircle_, &QPushButton::clicked, this, &FillPanel::fullCircleConfirmed);
   connect(random_, &QCheckBox::toggled, this, oneShot);
   connect(resample_, &QCheckBox::toggled, this, oneShot);
   connect(followScalp_, &QCheckBox::toggled, this, oneShot);
@@ -492,6 +515,7 @@ void FillPanel::setFill(const Fill* fill, const QString& summary) {
   info_->setText(text);
   selectId(start_, fill->start);
   selectId(end_, fill->end);
+  selectId(direction_, static_cast<int>(fill->direction));
   mW_->setValue(fill->mW);
   mU_->setValue(fill->mU);
   mD_->setValue(fill->mD);
@@ -517,7 +541,19 @@ Fill FillPanel::values() const {
   fill.seed = static_cast<std::uint32_t>(seed_->value());
   fill.resample = resample_->isChecked();
   fill.followScalp = followScalp_->isChecked();
+  if (direction_->currentData().isValid())
+    fill.direction = static_cast<FillDirection>(direction_->currentData().toInt());
   return fill;
+}
+
+void FillPanel::setNote(const QString& text, bool warning) {
+  note_->setText(text);
+  note_->setStyleSheet(warning ? "color: #c62828; font-weight: bold" : QString());
+  note_->setVisible(!text.isEmpty());
+}
+
+void FillPanel::offerFullCircle(bool offer) {
+  fullCircle_->setVisible(offer);
 }
 
 namespace {

@@ -188,6 +188,19 @@ public:
   QSpinBox* seedBox() const { return seed_; }
   QCheckBox* resampleBox() const { return resample_; }
   QCheckBox* followScalpBox() const { return followScalp_; }
+  //! Which way round the head from Start to End (tuft::FillDirection, as the items' data).
+  QComboBox* directionBox() const { return direction_; }
+  //! What the view's preview of the chosen span says: the tufts it makes, a face crossing, a
+  //! refusal, a Start and End that are the same tuft.
+  QLabel* noteLabel() const { return note_; }
+  //! Offered while the selected fill's Start and End have just been made the same tuft: makes
+  //! the fill go once around the head (never made without it: a pick on the way to other ends
+  //! must not make a full circle).
+  QPushButton* fullCircleButton() const { return fullCircle_; }
+  //! Shows `text` under the choices (empty hides it), in the warning colour when `warning`.
+  void setNote(const QString& text, bool warning);
+  //! Shows or hides fullCircleButton().
+  void offerFullCircle(bool offer);
   QPushButton* createButton() const { return create_; }
   QPushButton* deleteButton() const { return delete_; }
   QPushButton* bakeButton() const { return bake_; }
@@ -197,6 +210,10 @@ signals:
   //! whose steps these are ("mW", "mU", "mD", "seed"); empty for a tick or a choice.
   void edited(const QString& control);
   void editingFinished();
+  //! The user chose a Start, End or Direction (after the edited() it makes).
+  void endsChosen();
+  //! The user pressed fullCircleButton().
+  void fullCircleConfirmed();
   void createRequested();
   void deleteRequested();
   void bakeRequested();
@@ -214,6 +231,9 @@ private:
   QSpinBox* seed_;
   QCheckBox* resample_;
   QCheckBox* followScalp_;
+  QComboBox* direction_;
+  QLabel* note_;
+  QPushButton* fullCircle_;
   QPushButton* create_;
   QPushButton* delete_;
   QPushButton* bake_;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <utility>
 
 namespace tuft {
@@ -215,7 +216,12 @@ Project bakeAllFills(const Project& project, const HeadSurface& head) {
   Hairstyle style = expandHairstyle(project, head);
   Project baked = project;
   baked.fills.clear();
-  baked.tufts = std::move(style.tufts);
+  // The user's own tufts as the project has them (a stroke kept outside the head keeps the
+  // points it was drawn with, and its option), then every generated one.
+  baked.tufts.insert(
+      baked.tufts.end(),
+      std::make_move_iterator(style.tufts.begin() + static_cast<std::ptrdiff_t>(style.userTufts)),
+      std::make_move_iterator(style.tufts.end()));
   return baked;
 }
 

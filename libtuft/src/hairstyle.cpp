@@ -4,6 +4,8 @@
 #include "tuft/hairstyle.h"
 
 #include "tuft/error.h"
+#include "tuft/keep_outside.h"
+#include "tuft/sweep.h"
 
 #include <algorithm>
 #include <string>
@@ -89,10 +91,16 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
     style.fills.push_back(summary);
 
     style.tufts.reserve(style.tufts.size() + made);
+    if (fill.keepOutside)
+      for (auto* part : {&result.around, &result.crown, &result.neck})
+        for (Tuft& t : *part) t.keepOutside = fill.keepOutside;
     appendNumbered(result.around, nextId, style.tufts);
     appendNumbered(result.crown, nextId, style.tufts);
     appendNumbered(result.neck, nextId, style.tufts);
   }
+  // The strokes as they are swept (docs/method.md, "Keeping hair outside the head"); the
+  // fills above read the user's own.
+  keepTuftsOutside(style.tufts, 0, head, project.settings);
   return style;
 }
 

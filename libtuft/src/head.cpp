@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 
 namespace tuft {
 
@@ -302,15 +303,82 @@ inline bool intersect(const Ray& r, const PackedTriangle& tri, double& t) {
   return t > 0.0;
 }
 
+// The pseudo-normals of one packed triangle (Baerentzen and Aanaes 2005): the sign of a
+// signed distance is that of (p - q).n with n the pseudo-normal of the feature q lies on.
+struct TrianglePseudoNormals {
+  Vec3 face{0.0};             //!< unit face normal
+  std::array<Vec3, 3> edge{}; //!< edges v0v1, v1v2, v2v0: sum of the adjacent face normals
+  std::array<std::uint32_t, 3> vertex{}; //!< corners, for the vertex pseudo-normals
+};
+
+// The feature of a triangle that a closest point lies on.
+enum class Feature { Face, Vertex0, Vertex1, Vertex2, Edge01, Edge12, Edge20 };
+
+// The point of triangle (a, b, c) nearest to p, and its feature (Ericson, Real-Time Collision
+// Detection, 5.1.5: Voronoi regions tested in turn).
+Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                       Feature& feature) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) {
+    feature = Feature::Vertex0;
+    return a;
+  }
+  const Vec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) {
+    feature = Feature::Vertex1;
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    feature = Feature::Edge01;
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const Vec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) {
+    feature = Feature::Vertex2;
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    feature = Feature::Edge20;
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    feature = Feature::Edge12;
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  feature = Feature::Face;
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Squared distance from p to a node's box (0 inside it).
+inline double boxDistance2(const Vec3& p, const Node& n) {
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = p[i] < n.lo[i] ? n.lo[i] - p[i] : p[i] > n.hi[i] ? p[i] - n.hi[i] : 0.0;
+    d2 += d * d;
+  }
+  return d2;
+}
+
 } // namespace
 
 struct HeadSurface::Impl {
   HeadMesh mesh;
   std::vector<Node> nodes;
   std::vector<PackedTriangle> tris;
+  std::vector<TrianglePseudoNormals> pseudo; //!< one per entry of tris, in its order
+  std::vector<Vec3> vertexNormals;           //!< angle-weighted, one per mesh vertex
 
   void build();
+  void buildPseudoNormals();
   std::optional<SurfaceHit> query(const Vec3& origin, const Vec3& dir, bool farthest) const;
+  NearestSurfacePoint nearest(const Vec3& p) const;
 };
 
 void HeadSurface::Impl::build() {
@@ -462,6 +530,103 @@ void HeadSurface::Impl::build() {
   tris = std::move(sorted);
 }
 
+void HeadSurface::Impl::buildPseudoNormals() {
+  // Angle-weighted vertex normals and, per edge, the sum of the unit normals of the faces
+  // that share it; both over the triangles of the tree (those of non-zero area).
+  vertexNormals.assign(mesh.vertices.size(), Vec3(0.0));
+  pseudo.assign(tris.size(), TrianglePseudoNormals());
+  std::unordered_map<std::uint64_t, Vec3> edgeSums;
+  edgeSums.reserve(tris.size() * 2);
+  const auto edgeKey = [](std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+  };
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const auto& t = mesh.triangles[tris[i].index];
+    TrianglePseudoNormals& n = pseudo[i];
+    n.vertex = t;
+    n.face = glm::normalize(glm::cross(tris[i].e1, tris[i].e2));
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& corner = mesh.vertices[t[k]];
+      const Vec3 u = mesh.vertices[t[(k + 1) % 3]] - corner;
+      const Vec3 w = mesh.vertices[t[(k + 2) % 3]] - corner;
+      const double lu = glm::length(u), lw = glm::length(w);
+      if (lu > 0 && lw > 0)
+        vertexNormals[t[k]] +=
+            std::acos(std::clamp(glm::dot(u, w) / (lu * lw), -1.0, 1.0)) * n.face;
+      edgeSums[edgeKey(t[k], t[(k + 1) % 3])] += n.face;
+    }
+  }
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      pseudo[i].edge[k] = edgeSums[edgeKey(pseudo[i].vertex[k], pseudo[i].vertex[(k + 1) % 3])];
+}
+
+NearestSurfacePoint HeadSurface::Impl::nearest(const Vec3& p) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    throw InvalidInput("head distance: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                       ", " + std::to_string(p.z) + ") is not finite");
+  NearestSurfacePoint best;
+  if (nodes.empty()) return best; // validateHead leaves at least one triangle of some area
+  double bestD2 = std::numeric_limits<double>::infinity();
+  std::size_t bestTri = 0;
+  Feature bestFeature = Feature::Face;
+  // Depth first, the nearer child first, skipping every box farther than the best so far.
+  std::uint32_t stack[kStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes[stack[--top]];
+    if (boxDistance2(p, node) >= bestD2) continue;
+    if (node.count > 0) {
+      for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+        const PackedTriangle& t = tris[i];
+        Feature feature;
+        const Vec3 q = closestOnTriangle(p, t.v0, t.v0 + t.e1, t.v0 + t.e2, feature);
+        const Vec3 d = p - q;
+        const double d2 = glm::dot(d, d);
+        if (d2 < bestD2) {
+          bestD2 = d2;
+          bestTri = i;
+          bestFeature = feature;
+          best.point = q;
+        }
+      }
+      continue;
+    }
+    std::uint32_t a = node.first, b = node.first + 1;
+    if (boxDistance2(p, nodes[b]) < boxDistance2(p, nodes[a])) std::swap(a, b);
+    stack[top++] = b; // popped after the nearer one
+    stack[top++] = a;
+  }
+  const TrianglePseudoNormals& n = pseudo[bestTri];
+  Vec3 normal = n.face;
+  switch (bestFeature) {
+  case Feature::Face:
+    normal = n.face;
+    break;
+  case Feature::Vertex0:
+  case Feature::Vertex1:
+  case Feature::Vertex2:
+    normal = vertexNormals[n.vertex[static_cast<int>(bestFeature) - 1]];
+    break;
+  case Feature::Edge01:
+    normal = n.edge[0];
+    break;
+  case Feature::Edge12:
+    normal = n.edge[1];
+    break;
+  case Feature::Edge20:
+    normal = n.edge[2];
+    break;
+  }
+  const double length = glm::length(normal);
+  best.normal = length > 0 ? normal / length : n.face;
+  const double distance = std::sqrt(bestD2);
+  best.signedDistance = glm::dot(p - best.point, best.normal) < 0 ? -distance : distance;
+  best.triangle = tris[bestTri].index;
+  return best;
+}
+
 std::optional<SurfaceHit> HeadSurface::Impl::query(const Vec3& origin, const Vec3& dir,
                                                    bool farthest) const {
   const double length = glm::length(dir);
@@ -533,6 +698,7 @@ HeadSurface::HeadSurface(const HeadMesh& head) : impl_(std::make_unique<Impl>())
   validateHead(head, head.name.empty() ? "head" : head.name);
   impl_->mesh = head;
   impl_->build();
+  impl_->buildPseudoNormals();
 }
 
 HeadSurface::~HeadSurface() = default;
@@ -549,6 +715,10 @@ std::optional<SurfaceHit> HeadSurface::lastHit(const Vec3& origin, const Vec3& d
 
 std::optional<SurfaceHit> HeadSurface::scalpPoint(const Vec3& direction) const {
   return impl_->query(impl_->mesh.center, direction, true);
+}
+
+NearestSurfacePoint HeadSurface::nearest(const Vec3& p) const {
+  return impl_->nearest(p);
 }
 
 const Vec3& HeadSurface::center() const {

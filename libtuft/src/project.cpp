@@ -28,13 +28,14 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
 bool Tuft::operator==(const Tuft& o) const {
   return id == o.id && name == o.name && points == o.points && d == o.d && p == o.p &&
          profile == o.profile && color == o.color && fill == o.fill &&
-         profileCurve == o.profileCurve && style == o.style;
+         profileCurve == o.profileCurve && style == o.style && keepOutside == o.keepOutside;
 }
 
 bool Fill::operator==(const Fill& o) const {
   return id == o.id && name == o.name && start == o.start && end == o.end && mW == o.mW &&
          mU == o.mU && mD == o.mD && random == o.random && seed == o.seed &&
-         resample == o.resample && followScalp == o.followScalp && direction == o.direction;
+         resample == o.resample && followScalp == o.followScalp && direction == o.direction &&
+         keepOutside == o.keepOutside;
 }
 
 bool Project::operator==(const Project& o) const {

@@ -109,6 +109,7 @@ public:
                    {"flatness", &scalar},
                    {"twist", &scalar},
                    {"curl", &curl},
+                   {"keepOutside", &scalar}});
     fill = object({{"id", &scalar},
                    {"name", &scalar},
                    {"start", &scalar},
@@ -121,6 +122,7 @@ public:
                    {"resample", &scalar},
                    {"followScalp", &scalar},
                    {"direction", &scalar},
+                   {"keepOutside", &scalar}});
     tufts.element = &tuft;
     fills.element = &fill;
     root = object({{"format", &scalar},
@@ -413,6 +415,8 @@ private:
     if (const Json* fill = find(value, "fill"))
       tuft.fill = static_cast<std::int32_t>(integer(*fill, member(path, "fill"), kIdRange));
     readStyle(value, path, tuft);
+    if (const Json* margin = find(value, "keepOutside"))
+      tuft.keepOutside = number(*margin, member(path, "keepOutside"));
     return tuft;
   }
 
@@ -499,6 +503,8 @@ private:
                         describe(*direction));
       fill.direction = *known;
     }
+    if (const Json* margin = find(value, "keepOutside"))
+      fill.keepOutside = number(*margin, member(path, "keepOutside"));
     return fill;
   }
 
@@ -589,6 +595,7 @@ std::string serializeProject(const Project& project) {
     tuft["color"] = colorText(t.color);
     if (t.fill) tuft["fill"] = *t.fill;
     writeStyle(t, tuft);
+    if (t.keepOutside) tuft["keepOutside"] = *t.keepOutside;
     tufts.push_back(std::move(tuft));
   }
   root["tufts"] = std::move(tufts);
@@ -609,6 +616,7 @@ std::string serializeProject(const Project& project) {
     if (f.followScalp) fill["followScalp"] = true;
     if (f.direction != FillDirection::CounterClockwise)
       fill["direction"] = fillDirectionName(f.direction);
+    if (f.keepOutside) fill["keepOutside"] = *f.keepOutside;
     fills.push_back(std::move(fill));
   }
   root["fills"] = std::move(fills);

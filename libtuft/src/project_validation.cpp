@@ -2,6 +2,7 @@
 
 #include "json_io.h"
 #include "tuft/error.h"
+#include "tuft/keep_outside.h"
 
 #include <glm/geometric.hpp>
 
@@ -200,6 +201,8 @@ void Rules::tuft(const Tuft& tuft, std::size_t index) {
   if (tuft.fill) integer(*tuft.fill, kIdRange, member(path, "fill"));
   profileCurve(tuft, path);
   style(tuft.style, path);
+  if (tuft.keepOutside)
+    realRange(*tuft.keepOutside, 0.0, kMaxOutsideMargin, "0..10", member(path, "keepOutside"));
 }
 
 // The profile curve (docs/styles.md): kept while another profile is chosen, so that an editor
@@ -244,6 +247,8 @@ void Rules::fill(const Fill& fill, std::size_t index) {
   integer(fill.mW, kParameterRange, member(path, "mW"));
   integer(fill.mU, kParameterRange, member(path, "mU"));
   integer(fill.mD, kParameterRange, member(path, "mD"));
+  if (fill.keepOutside)
+    realRange(*fill.keepOutside, 0.0, kMaxOutsideMargin, "0..10", member(path, "keepOutside"));
   if (!fillDirectionFromName(fillDirectionName(fill.direction)))
     fail(member(path, "direction"), "not a known fill direction");
 }

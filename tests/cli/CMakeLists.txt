@@ -51,6 +51,30 @@ tuft_add_cli_test(NAME cli.tiny.info.figures
 tuft_add_cli_test(NAME cli.tiny.info.json.figures
   ARGS info ${tiny} --json
   EXPECT_STDOUT "\"name\": \"tiny\",.*\"userTufts\": 2,\n  \"fills\": \\[\n    {\n      \"id\": 1,\n      \"name\": \"back\",\n      \"around\": 2,\n      \"crown\": 0,\n      \"neck\": 4\n    }\n  \\],\n  \"totalTufts\": 8,")
+# Hair inside the head (docs/method.md, "Hair inside the head"): the samples kept outside the
+# head have none; Fig. 11 (e), the paper's rigid rotation into the nape, has some.
+foreach(sample anime-bob anime-fill styles-curls styles-hairstyle styles-shapes styles-twists)
+  tuft_add_cli_test(NAME cli.${sample}.info.inside
+    ARGS info ${TUFT_TEST_DATA_DIR}/samples/${sample}.tuft.json
+    EXPECT_STDOUT "\ninside head: none\n$")
+endforeach()
+tuft_add_cli_test(NAME cli.fig11e.info.inside
+  ARGS info ${TUFT_TEST_DATA_DIR}/samples/fig11e.tuft.json
+  EXPECT_STDOUT "\ninside head: 9\\.21% of the points \\(493 in 8 tufts\\), up to 4\\.84 deeper than the tube's radius\n$")
+# On the sphere: one tuft over the head, one whose stroke goes through it (12 of its swept
+# points, 0.93 % of all, up to 0.40 deeper than the tube's radius); kept outside, none.
+tuft_add_cli_test(NAME cli.through-head.info.inside
+  ARGS info ${projects}/through-head.tuft.json
+  EXPECT_STDOUT "\ninside head: 0\\.932% of the points \\(12 in 1 tuft\\), up to 0\\.403 deeper than the tube's radius\n$")
+tuft_add_cli_test(NAME cli.through-head.info.json.inside
+  ARGS info ${projects}/through-head.tuft.json --json
+  EXPECT_STDOUT "\n  \"inside\": {\n    \"points\": 12,\n    \"fraction\": 0\\.0093167[0-9]*,\n    \"worstDepth\": 0\\.40255[0-9]*,\n    \"tufts\": \\[\n      {\n        \"id\": 2,\n        \"points\": 12,")
+tuft_add_cli_test(NAME cli.kept-outside.info.inside
+  ARGS info ${projects}/kept-outside.tuft.json
+  EXPECT_STDOUT "\ninside head: none\n$")
+tuft_add_cli_test(NAME cli.kept-outside.info.json.inside
+  ARGS info ${projects}/kept-outside.tuft.json --json
+  EXPECT_STDOUT "\n  \"inside\": {\n    \"points\": 0,\n    \"fraction\": 0\\.0,\n    \"worstDepth\": 0\\.0,\n    \"tufts\": \\[\\]\n  }\n}\n$")
 # Baking keeps the head file findable: a copy of the project is baked into the folder above
 # it, so head.path becomes "tiny-copy/sphere-head.obj". The baked project loads again, with
 # the 6 generated tufts as plain tufts and no fill.

@@ -57,6 +57,7 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
     test_modeler_drawing.cpp
     test_modeler_editing.cpp
     test_modeler_files.cpp
+    test_modeler_fill_direction.cpp
     test_modeler_styles.cpp
   SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp
   LIBS tuft_modeler

@@ -50,6 +50,7 @@ int main(int argc, char* argv[]) {
   classes.push_back(makeDrawingTest());
   classes.push_back(makeEditingTest());
   classes.push_back(makeFilesTest());
+  classes.push_back(makeFillDirectionTest());
   classes.push_back(makeStylesTest());
 
   // The arguments that name a test function go to its class; the others (QTest's options and

@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QMouseEvent>
@@ -258,6 +259,9 @@ std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
   if (a == 0 || b == 0) return {};
   FillPanel* panel = window.fillPanel();
   chooseFillEnds(*panel, a, b);
+  // The paper's rigid crown and neck tufts, as the baseline picture shows them (new fills in
+  // the modeler follow the scalp by default).
+  panel->followScalpBox()->setChecked(false);
   panel->mWControl()->spinBox()->setValue(60);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
   states.push_back(window.document()->project());

@@ -148,6 +148,7 @@ private slots:
 std::unique_ptr<QObject> makeDrawingTest(); //!< test_modeler_drawing.cpp
 std::unique_ptr<QObject> makeEditingTest(); //!< test_modeler_editing.cpp
 std::unique_ptr<QObject> makeFilesTest();   //!< test_modeler_files.cpp
+std::unique_ptr<QObject> makeFillDirectionTest(); //!< test_modeler_fill_direction.cpp
 std::unique_ptr<QObject> makeStylesTest();  //!< test_modeler_styles.cpp
 
 } // namespace tuft::modeler::testing

@@ -118,6 +118,9 @@ void EditingTest::fillMadeThroughPanelsAppears() {
   chooseFillEnds(*panel, a, b);
   panel->mWControl()->slider()->setValue(80);
   panel->mUControl()->spinBox()->setValue(30);
+  // The paper's rigid crown tufts first (new fills follow the scalp by default).
+  QVERIFY(panel->followScalpBox()->isChecked());
+  panel->followScalpBox()->setChecked(false);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
 
   QCOMPARE(document->project().fills.size(), std::size_t(1));

@@ -38,7 +38,9 @@ struct Hairstyle {
 };
 
 //! Runs every fill of `project` on `head`. Throws InvalidInput naming the fill
-//! ("fills[2]: ...") when one cannot be generated.
+//! ("fills[2]: ...") when one cannot be generated. A tuft with keepOutside (its own or its
+//! fill's) comes out with its points kept outside the head (keep_outside.h); the fills read
+//! the user tufts as drawn.
 Hairstyle expandHairstyle(const Project& project, const HeadSurface& head);
 
 //! Sweep input of every tuft of a hairstyle.

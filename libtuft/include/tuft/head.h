@@ -55,6 +55,17 @@ struct SurfaceHit {
   std::uint32_t triangle = 0; //!< index of the triangle hit
 };
 
+//! The point of the head surface nearest to a point, and the side of the surface it lies on.
+struct NearestSurfacePoint {
+  Vec3 point{0.0}; //!< the nearest point of the surface
+  //! Unit outward normal there: the angle-weighted pseudo-normal of the face, edge or corner
+  //! the point lies on (Baerentzen and Aanaes 2005), whose side is right on edges and corners
+  //! too.
+  Vec3 normal{0.0};
+  double signedDistance = 0;  //!< distance to `point`: negative inside the head, positive outside
+  std::uint32_t triangle = 0; //!< index of the triangle it lies on
+};
+
 //! Ray queries on a head, accelerated by a bounding volume hierarchy built once. The queries
 //! keep no state, so one HeadSurface may be queried from several threads at once.
 class HeadSurface {
@@ -70,6 +81,11 @@ public:
   std::optional<SurfaceHit> lastHit(const Vec3& origin, const Vec3& dir) const;
   //! The point where the ray from H through `direction` leaves the head (lastHit from H).
   std::optional<SurfaceHit> scalpPoint(const Vec3& direction) const;
+  //! The surface point nearest to `p` (of the triangles of non-zero area) and the signed
+  //! distance: the sign is exact for a closed, outward-oriented mesh such as the bundled heads;
+  //! on an open mesh it is the side of the nearest face. Throws InvalidInput for a point that
+  //! is not finite.
+  NearestSurfacePoint nearest(const Vec3& p) const;
 
   const Vec3& center() const;
   const HeadMesh& mesh() const;

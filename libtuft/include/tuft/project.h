@@ -54,6 +54,9 @@ struct Tuft {
   std::optional<std::int32_t> fill;            //!< the fill that made it, for baked tufts
   std::vector<double> profileCurve;            //!< ProfileShape::Curve's values (docs/styles.md)
   TuftStyle style;                             //!< cross-section, twist and curl
+  //! Keep the stroke outside the head by this margin (world units; docs/method.md, "Keeping
+  //! hair outside the head"); unset = the stroke as drawn, the paper's behaviour.
+  std::optional<double> keepOutside;
   bool operator==(const Tuft& o) const;
 };
 
@@ -84,6 +87,7 @@ struct Fill {
   bool followScalp = false; //!< crown and neck tufts keep each point's height above the scalp
                             //!< (instead of the paper's rigid rotation about H)
   FillDirection direction = FillDirection::CounterClockwise; //!< which way round from T_A
+  std::optional<double> keepOutside; //!< the generated tufts' Tuft::keepOutside; unset = off
   bool operator==(const Fill& o) const;
 };
 
