@@ -444,3 +444,95 @@ foreach(pair
     NO_FILE ${dir}/out.png LABELS hostile)
   set_tests_properties(hostile.baseline-${defect}.render PROPERTIES TIMEOUT 30)
 endforeach()
+
+# --- Memory without bound and valid inputs that failed (docs/reliability.md, "Limits") ----------
+# tuft_hostile_bounded(<case> CAP <bytes> COMMAND <export|bake|info> PROJECT <file>
+#                      [FILES <name>=<source>...] [EXPECT_EXIT <status>] STDERR <regex>)
+# tuft_hostile_case under an address-space cap of CAP bytes (prlimit, as tuft_hostile_capped):
+# each of these asked for gigabytes before the limit that refuses it was checked, and must now
+# be refused (or done) within the cap. Left out where prlimit is (the sanitizer tree).
+function(tuft_hostile_bounded case)
+  cmake_parse_arguments(ARG "" "CAP;COMMAND;PROJECT;EXPECT_EXIT;STDERR" "FILES" ${ARGN})
+  if(NOT TUFT_PRLIMIT)
+    return()
+  endif()
+  if(NOT DEFINED ARG_EXPECT_EXIT)
+    set(ARG_EXPECT_EXIT 2)
+  endif()
+  set(name hostile.${case}.${ARG_COMMAND})
+  set(dir ${work}/${case}.${ARG_COMMAND})
+  set(files ${case}.tuft.json=${ARG_PROJECT} ${ARG_FILES})
+  string(REPLACE ";" "|" files "${files}")
+  set(args "${ARG_COMMAND}|${dir}/${case}.tuft.json")
+  set(check "")
+  set(allowed "")
+  if(ARG_COMMAND STREQUAL "export" OR ARG_COMMAND STREQUAL "bake")
+    set(output out.vtp)
+    if(ARG_COMMAND STREQUAL "bake")
+      set(output out.tuft.json)
+    endif()
+    string(APPEND args "|-o|${dir}/${output}")
+    if(ARG_EXPECT_EXIT EQUAL 0)
+      set(check "-DEXPECT_FILE=${dir}/${output}")
+      set(allowed ${output})
+    else()
+      set(check "-DNO_FILE=${dir}/${output}")
+    endif()
+  endif()
+  add_test(NAME ${name}.prepare COMMAND ${CMAKE_COMMAND}
+    "-DDIR=${dir}" "-DFILES=${files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/prepare_case.cmake)
+  add_test(NAME ${name}
+    COMMAND ${TUFT_PRLIMIT} --as=${ARG_CAP} ${CMAKE_COMMAND}
+      "-DTUFT=$<TARGET_FILE:tuft>" "-DARGS=${args}"
+      "-DEXPECT_EXIT=${ARG_EXPECT_EXIT}" "-DEXPECT_STDERR=${ARG_STDERR}" ${check}
+      -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
+  add_test(NAME ${name}.unchanged COMMAND ${CMAKE_COMMAND}
+    "-DDIR=${dir}" "-DFILES=${files}" "-DALLOWED=${allowed}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
+  set_tests_properties(${name}.prepare PROPERTIES FIXTURES_SETUP ${name} LABELS hostile)
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${name} LABELS "cli;hostile"
+    TIMEOUT 300)
+  set_tests_properties(${name}.unchanged PROPERTIES FIXTURES_REQUIRED ${name} DEPENDS ${name}
+    LABELS hostile)
+endfunction()
+
+set(memory ${CMAKE_CURRENT_SOURCE_DIR}/memory)
+set(scaled ${CMAKE_CURRENT_SOURCE_DIR}/scaled)
+# 40 MB of nested empty arrays under an unknown key: the old document reader built all of it
+# (31 times the file); the value of an unknown key is now only checked for syntax.
+string(REPEAT "[[[[[[[[]]]]]]]]," 2350000 nested)
+tuft_hostile_write(unknown-key-nested.tuft.json
+  "{\"format\": \"tuft-project\", \"version\": 1, \"junk\": [${nested}[]]}\n")
+unset(nested)
+project_message(m unknown-key-nested "junk: unknown key \\(expected one of: format, version, name, head, settings, tufts, fills\\)")
+tuft_hostile_bounded(unknown-key-nested CAP 671088640 COMMAND info
+  PROJECT ${generated}/unknown-key-nested.tuft.json STDERR "${m}")
+# A 20 KB project: five fills once around a tuft of 1000 control points, each within the
+# count of tufts per fill, together 62 000 tufts and 6 billion triangles. The strokes alone
+# took 1.5 GB (and the sweep's samples gigabytes more) before the triangle limit was checked.
+tuft_hostile_bounded(fill-triangles CAP 671088640 COMMAND export
+  PROJECT ${memory}/fill-triangles.tuft.json FILES heads/sphere.obj=${sources}/heads/sphere.obj
+  STDERR "^tuft: [^\n]*fill-triangles\\.tuft\\.json: fills\\[0\\]: the fill would make 6220 tufts of 1000 control points around the head alone, at least 596970720 triangles \\(settings\\.sides, settings\\.sampling\\), at most 50000000 are allowed. lower mW\n$")
+# Five fills of 84-point tufts at 3 sides, within every count: baked, 47 000 tufts and 270 MiB
+# of text, which the program then refused to load. Refused before the text is made.
+tuft_hostile_bounded(bake-too-large CAP 1073741824 COMMAND bake
+  PROJECT ${memory}/bake-too-large.tuft.json FILES heads/sphere.obj=${sources}/heads/sphere.obj
+  STDERR "^tuft: [^\n]*/out\\.tuft\\.json: the project would be at least 266 MiB as a file, more than the 256 MiB of a project file \\(it could not be loaded again\\)\n$")
+# One fill more than kMaxFills (3 MB): counted, not built.
+string(REPEAT "{\"id\": 1, \"start\": 1, \"end\": 1}," 100000 fills)
+tuft_hostile_write(too-many-fills.tuft.json
+  "{\"format\": \"tuft-project\", \"version\": 1, ${sphere_head},\n"
+  " \"tufts\": [{\"id\": 1, \"points\": [[0, 0, 11], [0, 0, 12]]}],\n"
+  " \"fills\": [${fills}{\"id\": 1, \"start\": 1, \"end\": 1}]}\n")
+unset(fills)
+project_message(m too-many-fills "fills: 100001 fills, at most 100000 are allowed")
+tuft_hostile_case(too-many-fills PROJECT ${generated}/too-many-fills.tuft.json COMMANDS info
+  STDERR "${m}")
+# The sphere of radius 10 and its project in other units (make_scaled.py): a perfect sphere of
+# radius 1e6 or 1e-7 was "not a sphere: the upper vertices lie in a plane" (one tolerance for
+# lengths squared and for numbers without a unit). Both are fitted and exported.
+foreach(radius 1e6 1e-7)
+  tuft_hostile_case(sphere-radius-${radius} PROJECT ${scaled}/sphere-${radius}.tuft.json
+    FILES heads/sphere-${radius}.obj=${scaled}/sphere-${radius}.obj COMMANDS export
+    EXPECT_EXIT 0 STDERR "^$")
+endforeach()
