@@ -115,9 +115,9 @@ ExitStatus runExport(const ExportOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   vtk::Scene scene = vtk::loadSceneUnswept(options.project);
-  vtk::sweepScene(scene, exportSweep(scene, options));
   inputs.add(headFile(scene.project.head, options.project), "the head");
   checkOutputPath(options.output);
+  vtk::sweepScene(scene, exportSweep(scene, options));
   if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
     // The budget's counts come from the sweep's own sampling; this would be a defect.
     throw Error("the sweep made " + std::to_string(scene.mesh.triangleCount()) +
@@ -164,9 +164,9 @@ ExitStatus runRender(const RenderCommandOptions& options) {
     baseline = vtk::readPng(options.baseline);
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
-  std::string why;
   inputs.add(headFile(scene.project.head, options.project), "the head");
   checkOutputPath(options.output);
+  std::string why;
   if (!vtk::displayAvailable(&why)) {
     // The library says what is wrong; what to do about it is the command line's to say.
     throw IoError("cannot render " + options.project + ": " + why +
@@ -312,6 +312,8 @@ ExitStatus runBake(const BakeOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   const Project project = loadProject(options.project);
+  inputs.add(headFile(project.head, options.project), "the head");
+  checkOutputPath(options.output);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 
   const std::string projectDir = folder.empty() ? "." : folder.string();
@@ -326,5 +328,3 @@ ExitStatus runBake(const BakeOptions& options) {
 }
 
 } // namespace tuft::cli
-  inputs.add(headFile(project.head, options.project), "the head");
-  checkOutputPath(options.output);

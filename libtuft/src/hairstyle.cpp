@@ -42,14 +42,14 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
   }
   // Generated ids follow the largest user id so that baking keeps every id.
   std::int32_t nextId = largestId + 1;
-
-  for (std::size_t i = 0; i < project.fills.size(); ++i) {
   // The fewest triangles the tufts so far make (minimumTuftTriangles), checked after each
   // fill, so that fills that each stay within the limit cannot together ask for gigabytes of
   // strokes that the sweep would refuse (docs/reliability.md, "Limits").
   std::uint64_t fewest = 0;
   for (const Tuft& t : project.tufts)
     fewest += minimumTuftTriangles(t.points.size(), project.settings.sweep);
+
+  for (std::size_t i = 0; i < project.fills.size(); ++i) {
     const Fill& fill = project.fills[i];
     const std::string where = "fills[" + std::to_string(i) + "]: ";
     const auto start = byId.find(fill.start);
@@ -63,10 +63,10 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
     try {
       result = generateFill(fill, project.tufts[start->second], project.tufts[end->second], head,
                             project.settings);
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(where + e.what());
     } catch (const LimitExceeded& e) { // stays one, for the budget's search (budget.h)
       throw LimitExceeded(where + e.what());
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + e.what());
     }
 
     const std::size_t made = result.around.size() + result.crown.size() + result.neck.size();
@@ -75,8 +75,6 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
                          std::to_string(style.tufts.size() + made) +
                          " tufts, more than the limit of " + std::to_string(kMaxTufts));
 
-    FillSummary summary;
-    summary.fillId = fill.id;
     for (const auto* part : {&result.around, &result.crown, &result.neck})
       for (const Tuft& t : *part)
         fewest += minimumTuftTriangles(t.points.size(), project.settings.sweep);
@@ -85,6 +83,8 @@ Hairstyle expandHairstyle(const Project& project, const HeadSurface& head) {
                           " triangles (settings.sides, settings.sampling), at most " +
                           std::to_string(kMaxHairTriangles) + " are allowed");
 
+    FillSummary summary;
+    summary.fillId = fill.id;
     summary.around = static_cast<int>(result.around.size());
     summary.crown = static_cast<int>(result.crown.size());
     summary.neck = static_cast<int>(result.neck.size());

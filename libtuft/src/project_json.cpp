@@ -203,9 +203,9 @@ public:
     }
     if (const Json* fills = find(root, "fills")) {
       array(*fills, "fills");
+      rules_.fillCount(json_io::elementCount(*fills));
       project.fills.reserve(fills->size());
       for (std::size_t i = 0; i < fills->size(); ++i) {
-      rules_.fillCount(json_io::elementCount(*fills));
         project.fills.push_back(readFill((*fills)[i], element("fills", i)));
         rules_.fill(project.fills.back(), i);
       }

@@ -164,13 +164,13 @@ void Rules::tuftCount(std::size_t count) const {
          std::to_string(count) + " tufts, at most " + std::to_string(kMaxTufts) + " are allowed");
 }
 
-void Rules::pointCount(std::size_t count, const std::string& path) const {
 void Rules::fillCount(std::size_t count) const {
   if (count > kMaxFills)
     fail("fills",
          std::to_string(count) + " fills, at most " + std::to_string(kMaxFills) + " are allowed");
 }
 
+void Rules::pointCount(std::size_t count, const std::string& path) const {
   if (count < 2) fail(path, "a tuft needs at least 2 control points");
   if (count > kMaxControlPoints)
     fail(path, std::to_string(count) + " control points, at most " +
@@ -334,8 +334,8 @@ void validateProject(const Project& project, const std::string& source,
   rules.settings(project.settings);
   rules.tuftCount(project.tufts.size());
   for (std::size_t i = 0; i < project.tufts.size(); ++i) rules.tuft(project.tufts[i], i);
+  rules.fillCount(project.fills.size());
   for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
 }
 
 } // namespace tuft
-  rules.fillCount(project.fills.size());

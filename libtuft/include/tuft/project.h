@@ -137,6 +137,6 @@ TuftGeometry tuftGeometry(const Tuft& tuft, const ProjectSettings& settings);
 //! Limits, enforced with a clear error.
 constexpr std::size_t kMaxControlPoints = 1000; //!< per tuft
 constexpr std::size_t kMaxTufts = 100000;       //!< per project (user and generated)
+constexpr std::size_t kMaxFills = 100000;       //!< per project (each makes tufts of kMaxTufts)
 
 } // namespace tuft
-constexpr std::size_t kMaxFills = 100000;       //!< per project (each makes tufts of kMaxTufts)
