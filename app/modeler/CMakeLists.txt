@@ -7,7 +7,7 @@ add_library(tuft_modeler STATIC
   commands.cpp commands.h
   document.cpp document.h
   fillpreview.cpp fillpreview.h
-  hairview.cpp hairview.h hairview_input.cpp
+  hairview.cpp hairview.h hairview_input.cpp hairview_lod.cpp hairview_lod.h
   mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_fill.cpp mainwindow_files.cpp
   mainwindow_menus.cpp
   panels.cpp panels.h

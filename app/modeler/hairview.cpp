@@ -1,7 +1,7 @@
 //! \file hairview.cpp
-//! The modeler's 3D view: its actors (head, hair, highlight, handles, draft, projection plane),
-//! the toon look and the camera. Rays, picks and the input handed to the tools are in
-//! hairview_input.cpp.
+//! The modeler's 3D view: its actors (head, hair and its coarse level of detail, the
+//! selection's outline, handles, draft, projection plane), the toon look and the camera. Rays,
+//! picks and the input handed to the tools are in hairview_input.cpp.
 
 #include "hairview.h"
 
@@ -30,6 +30,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -50,6 +51,9 @@ namespace {
 // The look of head and hair, background and lights is tuft/vtk/look.h, shared with
 // `tuft render`; these are the modeler's own overlays.
 constexpr tuft::vtk::Rgb kHighlightColor{1.0, 0.62, 0.15};
+// The selection's outline, in pixels: wider than the toon outline (2 px) so that it shows
+// around it.
+constexpr double kSelectionOutlineWidth = 4.0;
 constexpr tuft::vtk::Rgb kPreviewColor{0.45, 0.75, 1.0};
 constexpr std::array<unsigned char, 3> kRootHandle{230, 50, 50};
 constexpr std::array<unsigned char, 3> kPointHandle{255, 215, 60};
@@ -182,14 +186,27 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
 
   hairData_ = vtkSmartPointer<vtkPolyData>::New();
   hairActor_ = makeActor(hairData_);
+  hairMapper_ = static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper());
   // The document's hair carries its tufts' colours (Document adds tuftColors).
-  tuft::vtk::useTuftColors(static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper()));
+  tuft::vtk::useTuftColors(hairMapper_);
   tuft::vtk::applyHairMaterial(hairActor_->GetProperty());
+  // The coarse level of detail, drawn by the same actor (its material and toon shaders) while
+  // the camera moves and a full frame is too slow (frameStarting).
+  lodFilter_ = vtkSmartPointer<CoarseHairFilter>::New();
+  lodFilter_->SetInputData(hairData_);
+  lodMapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  lodMapper_->SetInputConnection(lodFilter_->GetOutputPort());
+  lodMapper_->ScalarVisibilityOff();
+  tuft::vtk::useTuftColors(lodMapper_);
   renderer_->AddActor(hairActor_);
+  interactor()->SetDesiredUpdateRate(kInteractiveUpdateRate);
 
-  highlightActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kHighlightColor);
-  highlightActor_->PickableOff();
-  highlightActor_->GetProperty()->SetAmbient(0.35);
+  // The selection is an outline around the selected tufts (the inverted hull of the toon
+  // look, toon.h), so that their own colour stays in view.
+  selectionOutline_.outlineWidth = kSelectionOutlineWidth;
+  selectionOutline_.outlineColor = {kHighlightColor[0], kHighlightColor[1], kHighlightColor[2]};
+  highlightActor_ =
+      tuft::vtk::makeOutlineActor(vtkSmartPointer<vtkPolyData>::New(), 1, 1, selectionOutline_);
   renderer_->AddActor(highlightActor_);
 
   previewActor_ = makeActor(vtkSmartPointer<vtkPolyData>::New(), kPreviewColor);
@@ -274,6 +291,13 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   });
   window->AddObserver(vtkCommand::EndEvent, end);
 
+  auto starting = vtkSmartPointer<vtkCallbackCommand>::New();
+  starting->SetClientData(this);
+  starting->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<HairView*>(client)->frameStarting();
+  });
+  window->AddObserver(vtkCommand::StartEvent, starting);
+
   setStandardView("three-quarter");
 }
 
@@ -282,7 +306,30 @@ HairView::~HairView() {
   planeWidget_->SetInteractor(nullptr);
 }
 
+void HairView::frameStarting() {
+  // The interactor style sets the window's DesiredUpdateRate to the interactor's for a drag
+  // and back to its StillUpdateRate after it: a frame at more than the still rate is one of
+  // a camera move. It draws the coarse hair when a full frame is slower than that rate allows.
+  vtkRenderWindow* window = renderWindow();
+  const double rate = window->GetDesiredUpdateRate();
+  const bool moving = rate > interactor()->GetStillUpdateRate();
+  const bool coarse = levelOfDetail_ && moving && lastFullFrameSeconds_ * rate > 1.0;
+  vtkPolyDataMapper* mapper = coarse ? lodMapper_.Get() : hairMapper_.Get();
+  if (hairActor_->GetMapper() != mapper) hairActor_->SetMapper(mapper);
+  if (hairOutline_) {
+    hairOutline_->SetVisibility(!coarse);
+    coarseOutline_->SetVisibility(coarse);
+  }
+  lastFrameCoarse_ = coarse;
+  frameClock_.start();
+}
+
 void HairView::frameFinished() {
+  if (!lastFrameCoarse_ && frameClock_.isValid()) {
+    // The whole frame, the rasteriser's work included (Mesa draws when the frame is flushed).
+    renderWindow()->WaitForCompletion();
+    lastFullFrameSeconds_ = static_cast<double>(frameClock_.nsecsElapsed()) / 1e9;
+  }
   if (firstFrame_ >= 0) return;
   // Only frames with something in them count (the first paint can come before the head).
   if (headData_->GetNumberOfCells() == 0 && hairData_->GetNumberOfCells() == 0) return;
@@ -307,7 +354,8 @@ void HairView::setHead(vtkPolyData* head) {
 
 void HairView::setHair(vtkPolyData* hair) {
   hairData_ = hair;
-  static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper())->SetInputData(hairData_);
+  hairMapper_->SetInputData(hairData_);
+  lodFilter_->SetInputData(hairData_);
   if (hairOutline_) static_cast<vtkPolyDataMapper*>(hairOutline_->GetMapper())->SetInputData(hair);
   hairChanged();
 }
@@ -322,16 +370,9 @@ void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
     mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
     return;
   }
-  // Pushed out along the normals by a few percent of each tuft's radius: drawn on the very
-  // triangles of the hair it would fight with them for the depth buffer.
   HairMesh merged;
   for (const HairMesh* t : tufts)
     if (t) appendTuft(merged, *t, t->tufts.empty() ? 0 : t->tufts.front().tuftId, Color{});
-  float largest = 0;
-  for (float r : merged.radius) largest = std::max(largest, r);
-  const float lift = 0.04f * largest;
-  for (std::size_t i = 0; i < merged.positions.size(); ++i)
-    merged.positions[i] += merged.normals[i] * lift;
   mapper->SetInputData(tuft::vtk::hairToPolyData(merged, ""));
 }
 
@@ -429,24 +470,65 @@ void HairView::setToon(bool toon) {
     tuft::vtk::applyToonShading(hairActor_, toonOptions_);
     headOutline_ = tuft::vtk::makeOutlineActor(headData_, size[0], size[1], toonOptions_);
     hairOutline_ = tuft::vtk::makeOutlineActor(hairData_, size[0], size[1], toonOptions_);
+    // The coarse hair's outline, shown instead while the coarse hair is drawn.
+    coarseOutline_ = tuft::vtk::makeOutlineActor(hairData_, size[0], size[1], toonOptions_);
+    static_cast<vtkPolyDataMapper*>(coarseOutline_->GetMapper())
+        ->SetInputConnection(lodFilter_->GetOutputPort());
+    coarseOutline_->VisibilityOff();
     renderer_->AddActor(headOutline_);
     renderer_->AddActor(hairOutline_);
+    renderer_->AddActor(coarseOutline_);
   } else {
     tuft::vtk::removeToonShading(headActor_);
     tuft::vtk::removeToonShading(hairActor_);
     renderer_->RemoveActor(headOutline_);
     renderer_->RemoveActor(hairOutline_);
+    renderer_->RemoveActor(coarseOutline_);
     headOutline_ = nullptr;
     hairOutline_ = nullptr;
+    coarseOutline_ = nullptr;
   }
   updateVisibility();
 }
 
+vtkIdType HairView::coarseHairTriangles() const {
+  vtkPolyData* coarse = lodFilter_->GetOutput();
+  return coarse ? coarse->GetNumberOfCells() : 0;
+}
+
+HairView::OrbitTiming HairView::timeOrbit(int frames) {
+  OrbitTiming timing;
+  vtkRenderWindow* window = renderWindow();
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  window->SetDesiredUpdateRate(interactor()->GetDesiredUpdateRate());
+  for (int i = 0; i < frames; ++i) {
+    QElapsedTimer clock;
+    clock.start();
+    camera->Azimuth(2.0);
+    render();
+    window->WaitForCompletion();
+    timing.frameMs.push_back(static_cast<double>(clock.nsecsElapsed()) / 1e6);
+    if (lastFrameCoarse_) ++timing.coarseFrames;
+  }
+  window->SetDesiredUpdateRate(interactor()->GetStillUpdateRate());
+  camera->Azimuth(-2.0 * frames);
+  render();
+  return timing;
+}
+
+void HairView::setLevelOfDetail(bool on) {
+  levelOfDetail_ = on;
+  interactor()->SetDesiredUpdateRate(on ? kInteractiveUpdateRate
+                                        : interactor()->GetStillUpdateRate());
+}
+
 void HairView::updateToonViewport() {
-  if (!toon_) return;
   const int* size = renderer_->GetSize();
+  tuft::vtk::setOutlineViewport(highlightActor_, size[0], size[1], selectionOutline_);
+  if (!toon_) return;
   tuft::vtk::setOutlineViewport(headOutline_, size[0], size[1], toonOptions_);
   tuft::vtk::setOutlineViewport(hairOutline_, size[0], size[1], toonOptions_);
+  tuft::vtk::setOutlineViewport(coarseOutline_, size[0], size[1], toonOptions_);
 }
 
 void HairView::setStandardView(const std::string& view) {

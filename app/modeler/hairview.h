@@ -1,20 +1,25 @@
 #pragma once
 //! \file hairview.h
 //! The 3D view of the modeler: a QVTKOpenGLNativeWidget that shows the head and the hair
-//! (one actor each), the selection highlight, control-point handles, the tuft being drawn and
+//! (one actor each; the hair with a coarse level of detail for camera moves),
+//! the selection's outline, control-point handles, the tuft being drawn and
 //! its projection plane (vtkImplicitPlaneWidget2); answers picking and ray queries; and
 //! hands mouse and key input to the current tool before VTK's trackball camera gets it.
+
+#include "hairview_lod.h"
 
 #include "tuft/mesh.h"
 #include "tuft/types.h"
 #include "tuft/vtk/toon.h"
 
+#include <QElapsedTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
 #include <vtkImageData.h>
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -74,7 +79,8 @@ public:
   //! The hair's content changed: picking rebuilds its locator on the next pick.
   void hairChanged();
 
-  //! Tufts drawn highlighted on top of the hair (their swept meshes); empty for none.
+  //! Tufts outlined as selected (their swept meshes): a silhouette in the selection colour
+  //! around them, their own colour left as it is; empty for none.
   void setHighlight(const std::vector<const tuft::HairMesh*>& tufts);
   //! Control-point handles (the first is the root, drawn red) joined by the control polygon;
   //! `active` (-1 for none) is drawn larger. Empty hides them.
@@ -104,6 +110,34 @@ public:
   bool handlesVisible() const { return handlesVisible_; }
   bool planeVisible() const { return planeVisible_; }
   bool toon() const { return toon_; }
+
+  //! Whether the hair may be drawn at its coarse level of detail (hairview_lod.h) while the
+  //! camera moves: a frame drawn at the render window's interactive rate (what
+  //! vtkInteractorStyle sets from the interactor's DesiredUpdateRate for the length of a drag)
+  //! draws the coarse hair when the last full frame took longer than 1 / that rate. On by
+  //! default; off, every frame is the full mesh (the DesiredUpdateRate is then the
+  //! StillUpdateRate).
+  void setLevelOfDetail(bool on);
+  bool levelOfDetail() const { return levelOfDetail_; }
+  //! Whether the last frame drew the coarse hair.
+  bool lastFrameCoarse() const { return lastFrameCoarse_; }
+  //! The interactor's DesiredUpdateRate (frames a second) with the level of detail on.
+  static constexpr double kInteractiveUpdateRate = 15.0;
+  //! The coarse hair's filter (its output and run count are for the tests).
+  CoarseHairFilter* coarseHairFilter() const { return lodFilter_; }
+  //! Triangles of the hair and of its coarse level of detail (as last made).
+  vtkIdType hairTriangles() const { return hairData_->GetNumberOfCells(); }
+  vtkIdType coarseHairTriangles() const;
+
+  //! Frame times of a camera turn drawn as a camera drag draws it.
+  struct OrbitTiming {
+    std::vector<double> frameMs; //!< each frame, from the camera move to the frame finished
+    int coarseFrames = 0;        //!< frames that drew the coarse hair
+  };
+  //! Turns the camera 2 degrees about the view up `frames` times, each frame rendered at the
+  //! interactor's DesiredUpdateRate (what vtkInteractorStyle sets while a drag lasts) and
+  //! waited for (glFinish), then turns it back and draws one still frame.
+  OrbitTiming timeOrbit(int frames);
 
   //! One of tuft::vtk::renderViews(): "front", "back", "left", "right", "top",
   //! "three-quarter"; fits head and hair. Unknown names are ignored.
@@ -154,14 +188,23 @@ private:
   void updateVisibility();
   void placePlane();
   void frameFinished();
+  void frameStarting();
 
   ViewInput* input_ = nullptr;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderer> overlay_;
   vtkSmartPointer<vtkActor> headActor_;
   vtkSmartPointer<vtkActor> hairActor_;
+  vtkSmartPointer<vtkPolyDataMapper> hairMapper_;
+  vtkSmartPointer<vtkPolyDataMapper> lodMapper_;
+  double lastFullFrameSeconds_ = 0.0; //!< wall clock, the frame waited for
+  QElapsedTimer frameClock_;          //!< since the start of the frame being drawn
+  vtkSmartPointer<CoarseHairFilter> lodFilter_;
+  bool levelOfDetail_ = true;
+  bool lastFrameCoarse_ = false;
   vtkSmartPointer<vtkActor> headOutline_;
   vtkSmartPointer<vtkActor> hairOutline_;
+  vtkSmartPointer<vtkActor> coarseOutline_;
   vtkSmartPointer<vtkActor> highlightActor_;
   vtkSmartPointer<vtkActor> handleActor_;
   vtkSmartPointer<vtkActor> polygonActor_;
@@ -186,6 +229,7 @@ private:
   bool planeVisible_ = true;
   bool toon_ = false;
   tuft::vtk::ToonOptions toonOptions_;
+  tuft::vtk::ToonOptions selectionOutline_;
   double handleRadius_ = 0.1;
 
   // Click detection: a press and release with no movement in between.

@@ -1,6 +1,6 @@
 //! tuft-modeler [PROJECT]: the desktop modeler. Without a project it opens the bundled
-//! sample hairstyle (data/samples/anime-bob.tuft.json) when there is one, else an empty
-//! project on the builtin mannequin head.
+//! sample hairstyle (data/samples/anime-bob.tuft.json) as an untitled copy when there is one,
+//! else an empty project on the builtin mannequin head.
 
 #include "mainwindow.h"
 
@@ -18,9 +18,54 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+// Whether the command line asks only for the help or the version text (QCommandLineParser's
+// own options), which needs no window.
+bool asksForTextOnly(int argc, char* argv[]) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--") == 0) return false;
+    for (const char* option : {"-h", "--help", "-?", "--help-all", "-v", "--version"})
+      if (std::strcmp(argv[i], option) == 0) return true;
+  }
+  return false;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+// --orbit-benchmark: the camera turned as a drag turns it, with the level of detail and
+// without (docs/performance.md, "Orbiting in the modeler").
+void printOrbitBenchmark(tuft::modeler::HairView& view, int frames) {
+  view.setLevelOfDetail(true);
+  view.timeOrbit(2); // the coarse mesh made and uploaded, the shaders compiled
+  const tuft::modeler::HairView::OrbitTiming on = view.timeOrbit(frames);
+  view.setLevelOfDetail(false);
+  const tuft::modeler::HairView::OrbitTiming off = view.timeOrbit(frames);
+  view.setLevelOfDetail(true);
+  const double onMs = median(on.frameMs), offMs = median(off.frameMs);
+  std::fprintf(stderr,
+               "tuft-modeler: orbit of %d frames, hair %lld triangles (coarse %lld): level of "
+               "detail on: median %.1f ms (%.1f frames/s), %d coarse frames; off: median %.1f ms "
+               "(%.1f frames/s), %d coarse frames; off / on %.2f\n",
+               frames, static_cast<long long>(view.hairTriangles()),
+               static_cast<long long>(view.coarseHairTriangles()), onMs, 1000.0 / onMs,
+               on.coarseFrames, offMs, 1000.0 / offMs, off.coarseFrames, offMs / onMs);
+}
+
+} // namespace
 
 int main(int argc, char* argv[]) {
+  // --help and --version print and exit: Qt's offscreen platform serves them, so that they
+  // work without an X display (the xcb platform would abort before printing anything).
+  if (asksForTextOnly(argc, argv)) qputenv("QT_QPA_PLATFORM", "offscreen");
   QElapsedTimer clock;
   clock.start();
   // Before the QApplication: every OpenGL context Qt makes must suit VTK.
@@ -54,6 +99,11 @@ int main(int argc, char* argv[]) {
                                 "NAME");
   const QCommandLineOption toon("toon", "Start with toon shading.");
   const QCommandLineOption draw("draw", "Start with the draw tool.");
+  const QCommandLineOption orbit(
+      "orbit-benchmark",
+      "Once the first frame is drawn, turn the camera for FRAMES frames as a camera drag does, "
+      "with the level of detail and without it; print the frame times to stderr and quit.",
+      "FRAMES");
   parser.addOption(timing);
   parser.addOption(noRecovery);
   parser.addOption(quitAfterFirstFrame);
@@ -63,6 +113,7 @@ int main(int argc, char* argv[]) {
   parser.addOption(view);
   parser.addOption(toon);
   parser.addOption(draw);
+  parser.addOption(orbit);
   parser.process(app);
 
   tuft::modeler::MainWindowOptions options;
@@ -85,6 +136,15 @@ int main(int argc, char* argv[]) {
         QApplication::exit(saved ? 0 : 1);
       });
     });
+  } else if (parser.isSet(orbit)) {
+    const int frames = std::max(2, parser.value(orbit).toInt());
+    QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &window,
+                     [&window, frames] {
+                       QTimer::singleShot(200, &window, [&window, frames] {
+                         printOrbitBenchmark(*window.view(), frames);
+                         QApplication::exit(0);
+                       });
+                     });
   } else if (parser.isSet(quitAfterFirstFrame)) {
     QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &app,
                      [] { QTimer::singleShot(0, qApp, &QApplication::quit); });

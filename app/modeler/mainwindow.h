@@ -19,6 +19,7 @@
 class QAction;
 class QLabel;
 class QMenu;
+class QScrollArea;
 class QTimer;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -41,7 +42,16 @@ struct MainWindowOptions {
   bool interactive = true; //!< errors and questions in message boxes; false: errors go to
                            //!< lastError() and the status bar, questions get their default answer
   bool timing = false;     //!< print timings (first frame, each rebuild) to stderr
+  int statusMessageMs = 6000; //!< how long a status message stays before the status bar
+                              //!< says again what the current state expects
 };
+
+//! Whether `path` is one of the bundled samples (data/samples): those open as untitled copies.
+bool isBundledSample(const QString& path);
+//! Why `path` is not a tuft project, in words (a PNG picture, a PLY mesh, a binary file, text
+//! that is no JSON object), judged from its first bytes; empty when it may be one (or cannot
+//! be read: the project reader names that).
+QString notAProjectFile(const QString& path);
 
 //! The main window.
 class MainWindow : public QMainWindow {
@@ -61,8 +71,14 @@ public:
   TuftTree* tuftTree() const { return tree_; }
   //! A menu action by its object name (e.g. "undo", "draw", "view-front").
   QAction* action(const QString& name) const;
-  //! What the status bar says about the current tool.
+  //! What the status bar says: the last message while it lasts, then the current state.
   QString statusText() const;
+  //! What the status bar says once messages have timed out: what the current tool and
+  //! selection expect next.
+  QString stateText() const;
+  //! Shows `message` in the status bar for options().statusMessageMs, then the state again;
+  //! an empty message shows the state at once.
+  void showStatus(const QString& message);
   //! The last error shown.
   const QString& lastError() const { return lastError_; }
 
@@ -99,6 +115,9 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  //! Undo and redo keys in a spin box of this window: its typed value is committed, then the
+  //! window's undo or redo runs (a spin box would otherwise take them for its own text).
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void buildActions();
@@ -110,6 +129,8 @@ private:
   void updatePanels();
   void updateTitle();
   void updateCounts();
+  //! The state in the status bar, unless a message is still showing.
+  void showState();
   bool maybeDiscard();
   void reportError(const QString& title, const QString& message);
   //! Makes the project `edit` returns the current one as one undo step named `text` (none when
@@ -155,6 +176,8 @@ private:
   FillPanel* fillPanel_;
   QLabel* statusLabel_;
   QLabel* countLabel_;
+  QTimer* statusTimer_ = nullptr;
+  QScrollArea* propertyScroll_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   std::vector<QAction*> actions_;
   std::unique_ptr<Recovery> recovery_;

@@ -99,7 +99,7 @@ bool MainWindow::createFill(const Fill& values) {
       }))
     return false;
   tools_->select({Selection::Kind::Fill, made.id});
-  statusLabel_->setText(
+  showStatus(
       tr("Fill %1 made %2 tufts").arg(made.id).arg(document_->generatedTufts(made.id).size()));
   return true;
 }
@@ -110,7 +110,7 @@ bool MainWindow::deleteSelection() {
   if (s.kind == Selection::Kind::Fill && project.findFill(s.id)) {
     if (!applyChange(tr("Delete fill"), [&] { return deleteFill(project, s.id); })) return false;
     tools_->select({});
-    statusLabel_->setText(tr("Fill %1 deleted").arg(s.id));
+    showStatus(tr("Fill %1 deleted").arg(s.id));
     return true;
   }
   if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) {
@@ -128,7 +128,7 @@ bool MainWindow::deleteSelection() {
     return false;
   tools_->select({});
   const auto removedFills = static_cast<int>(deleted.removedFills.size());
-  statusLabel_->setText(
+  showStatus(
       removedFills
           ? tr("Tuft %1 deleted, with the %2 fill(s) that used it").arg(s.id).arg(removedFills)
           : tr("Tuft %1 deleted").arg(s.id));

@@ -10,16 +10,70 @@
 #include "recovery.h"
 
 #include "tuft/error.h"
+#include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
 #include "tuft/vtk/writers.h"
 
 #include <QCloseEvent>
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
 #include <QStatusBar>
 
 namespace tuft::modeler {
+
+bool isBundledSample(const QString& path) {
+  const QString samples =
+      QDir(QString::fromStdString(vtk::dataDirectory() + "/samples")).canonicalPath();
+  const QString file = QFileInfo(path).canonicalFilePath();
+  return !samples.isEmpty() && !file.isEmpty() && file.startsWith(samples + "/");
+}
+
+QString notAProjectFile(const QString& path) {
+  QFile file(path);
+  // An unreadable or missing file: the reader's own message names it.
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  const QByteArray head = file.read(512);
+  const QString name = QFileInfo(path).fileName();
+  // Signatures of the files most often picked by mistake: pictures, the head meshes the
+  // modeler imports (File > Import Head), exported hair and archives.
+  struct Signature {
+    QByteArray start;
+    const char* what;
+  };
+  const Signature signatures[] = {
+      {QByteArray("\x89PNG\r\n\x1a\n", 8), QT_TR_NOOP("a PNG picture")},
+      {QByteArray("\xff\xd8\xff", 3), QT_TR_NOOP("a JPEG picture")},
+      {"GIF8", QT_TR_NOOP("a GIF picture")},
+      {"BM", QT_TR_NOOP("a BMP picture")},
+      {"%PDF", QT_TR_NOOP("a PDF document")},
+      {QByteArray("PK\x03\x04", 4), QT_TR_NOOP("a ZIP archive")},
+      {"ply", QT_TR_NOOP("a PLY mesh (import it with File > Import Head)")},
+      {"solid", QT_TR_NOOP("an STL mesh (import it with File > Import Head)")},
+      {"<?xml", QT_TR_NOOP("an XML file (a .vtp mesh? import it with File > Import Head)")},
+      {"<VTKFile", QT_TR_NOOP("a VTK XML mesh (import it with File > Import Head)")},
+      {"glTF", QT_TR_NOOP("a binary glTF scene")},
+      {"Kaydara FBX", QT_TR_NOOP("an FBX scene")},
+  };
+  for (const Signature& s : signatures) {
+    if (head.startsWith(s.start))
+      return QObject::tr("%1 is %2, not a tuft project (a .tuft.json file)")
+          .arg(name, QObject::tr(s.what));
+  }
+  // A project is one JSON object: its first character that is not white space is "{".
+  const QByteArray text = head.trimmed();
+  if (head.isEmpty()) return QObject::tr("%1 is empty, not a tuft project").arg(name);
+  if (!text.isEmpty() && text.front() != '{') {
+    const bool binary = head.contains('\0');
+    return QObject::tr("%1 is not a tuft project (a .tuft.json file): it is %2")
+        .arg(name, binary ? QObject::tr("a binary file")
+                          : QObject::tr("text that is not a JSON object (it does not start "
+                                        "with \"{\")"));
+  }
+  return {};
+}
 
 bool MainWindow::newProject() {
   std::unique_ptr<DocumentState> built;
@@ -40,6 +94,13 @@ bool MainWindow::newProject() {
 }
 
 bool MainWindow::openProject(const QString& path) {
+  // A picture, a head mesh or another file that is no project would only get the JSON
+  // parser's complaint about its first byte: say what it is instead.
+  const QString notProject = notAProjectFile(path);
+  if (!notProject.isEmpty()) {
+    reportError(tr("Open"), notProject);
+    return false;
+  }
   std::unique_ptr<DocumentState> built;
   try {
     runWithProgress(this, tr("Opening %1...").arg(QFileInfo(path).fileName()),
@@ -50,10 +111,15 @@ bool MainWindow::openProject(const QString& path) {
   }
   tools_->setTool(Tool::Select);
   tools_->select({});
-  document_->adopt(std::move(built), QFileInfo(path).absoluteFilePath());
+  // A bundled sample opens as an untitled copy: Save asks where to put it, so that the
+  // sample itself is never overwritten.
+  const bool sample = isBundledSample(path);
+  document_->adopt(std::move(built), sample ? QString() : QFileInfo(path).absoluteFilePath());
   view_->resetView();
   view_->scheduleRender();
-  statusLabel_->setText(tr("Opened %1").arg(path));
+  showStatus(sample ? tr("Opened the sample %1 as an untitled copy: Save asks where to keep it")
+                          .arg(QFileInfo(path).fileName())
+                    : tr("Opened %1").arg(path));
   return true;
 }
 
@@ -68,7 +134,7 @@ bool MainWindow::saveProjectAs(const QString& path) {
   }
   if (recovery_) recovery_->discard();
   recoveryDirty_ = false;
-  statusBar()->showMessage(tr("Saved %1").arg(target), 5000);
+  showStatus(tr("Saved %1").arg(target));
   return true;
 }
 
@@ -116,7 +182,7 @@ bool MainWindow::exportHair(const QString& path) {
   QStringList names;
   for (const std::string& file : written)
     names << QFileInfo(QString::fromStdString(file)).fileName();
-  statusBar()->showMessage(tr("Exported %1").arg(names.join(tr(" and "))), 5000);
+  showStatus(tr("Exported %1").arg(names.join(tr(" and "))));
   return true;
 }
 
@@ -127,7 +193,7 @@ bool MainWindow::saveScreenshot(const QString& path) {
     reportError(tr("Screenshot"), QString::fromStdString(e.what()));
     return false;
   }
-  statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  showStatus(tr("Saved %1").arg(path));
   return true;
 }
 
@@ -169,7 +235,7 @@ void MainWindow::offerRecovery() {
   Recovery::remove(file);
   view_->resetView();
   view_->scheduleRender();
-  statusLabel_->setText(tr("Recovered the unsaved changes; save them to keep them"));
+  showStatus(tr("Recovered the unsaved changes; save them to keep them"));
 }
 
 void MainWindow::writeRecovery() {
@@ -187,9 +253,10 @@ void MainWindow::writeRecovery() {
 bool MainWindow::maybeDiscard() {
   if (!document_->isModified()) return true;
   if (!options_.interactive) return true;
+  // Cancel is the default: an Enter pressed by habit neither overwrites a file nor loses work.
   const auto answer = QMessageBox::question(
       this, tr("Unsaved changes"), tr("The hairstyle has unsaved changes. Save them first?"),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) return save();
   return true;

@@ -67,10 +67,15 @@ void MainWindow::buildActions() {
   QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setObjectName("undo");
   undo->setShortcut(QKeySequence("Ctrl+Z"));
+  // The stack renames the action after every step ("Undo Draw tuft"): the menu shows that,
+  // the tool bar button keeps one short label (its tool tip names the step), so that the
+  // buttons after it never move under the pointer.
+  undo->setIconText(tr("Undo"));
   actions_.push_back(undo);
   QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setObjectName("redo");
   redo->setShortcuts({QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")});
+  redo->setIconText(tr("Redo"));
   actions_.push_back(redo);
   add("delete", tr("&Delete"), QKeySequence::Delete, [this] { deleteSelection(); });
   add("duplicate", tr("D&uplicate"), QKeySequence("Ctrl+D"), [this] { duplicateSelection(); });
@@ -173,6 +178,14 @@ void MainWindow::buildMenus() {
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("toolbar");
   bar->setMovable(false);
+  // A checked button (the current tool, toon shading on) in the selection colour: the
+  // style's own sunken frame is hard to tell from a raised one. Every state has the same
+  // border and padding, so that no button changes size (and moves the others) when toggled.
+  bar->setStyleSheet("QToolButton { border: 1px solid transparent; border-radius: 3px; "
+                     "padding: 3px 5px; }"
+                     "QToolButton:hover { border-color: palette(mid); }"
+                     "QToolButton:checked { background-color: palette(highlight); "
+                     "color: palette(highlighted-text); border-color: palette(shadow); }");
   for (const char* name : {"select", "draw"}) bar->addAction(action(name));
   bar->addSeparator();
   bar->addAction(action("undo"));

@@ -44,7 +44,7 @@ void ToolController::setTool(Tool tool) {
   if (tool_ == Tool::Draw)
     drawHint();
   else
-    emit status(tr("Select: click a tuft to select it; drag its handles to shape it"));
+    emit status({}); // the window says what the select tool expects
 }
 
 void ToolController::setDefaults(int d, int p, const Color& color) {
@@ -270,7 +270,7 @@ void ToolController::released(const QPoint&) {
   }
   showSelection();
   view_->scheduleRender();
-  emit status(tr("Select: click a tuft to select it; drag its handles to shape it"));
+  emit status({}); // the window says what the select tool expects
 }
 
 void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers) {

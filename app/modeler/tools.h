@@ -81,7 +81,8 @@ public:
   bool keyPressed(QKeyEvent* event) override;
 
 signals:
-  //! What the tool expects next, for the status bar.
+  //! What the tool expects next, for the status bar; empty: nothing beyond the current state
+  //! (the window's MainWindow::stateText).
   void status(const QString& message);
   void selectionChanged();
   void toolChanged(Tool tool);

@@ -59,6 +59,26 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
     test_modeler_files.cpp
     test_modeler_fill_direction.cpp
     test_modeler_styles.cpp
+    test_modeler_first_hour.cpp
   SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp
   LIBS tuft_modeler
   LABELS modeler)
+
+# `tuft-modeler --help` and `--version` print and exit with no X display: run_cli_test.cmake
+# (tests/cli) runs the modeler with DISPLAY unset and matches what it prints.
+foreach(option help version)
+  if(option STREQUAL "help")
+    set(expected "^Usage: [^\n]*tuft-modeler \\[options\\] \\[PROJECT\\]\n.*--no-recovery")
+  else()
+    set(expected "^tuft-modeler [0-9]+\\.[0-9]+")
+  endif()
+  add_test(NAME modeler.cli.${option}
+    COMMAND ${CMAKE_COMMAND}
+      "-DTUFT=$<TARGET_FILE:tuft-modeler>"
+      "-DARGS=--${option}"
+      "-DEXPECT_EXIT=0"
+      "-DEXPECT_STDOUT=${expected}"
+      "-DNO_DISPLAY=1"
+      -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
+  set_tests_properties(modeler.cli.${option} PROPERTIES LABELS "modeler;cli" TIMEOUT 60)
+endforeach()

@@ -52,6 +52,7 @@ int main(int argc, char* argv[]) {
   classes.push_back(makeFilesTest());
   classes.push_back(makeFillDirectionTest());
   classes.push_back(makeStylesTest());
+  classes.push_back(makeFirstHourTest());
 
   // The arguments that name a test function go to its class; the others (QTest's options and
   // their values, names no class has) to every class that runs, where QTest judges them.

@@ -145,10 +145,11 @@ private slots:
 
 // --- The test classes, one a topic file; modeler_main.cpp runs the one a function is in ---
 
-std::unique_ptr<QObject> makeDrawingTest(); //!< test_modeler_drawing.cpp
-std::unique_ptr<QObject> makeEditingTest(); //!< test_modeler_editing.cpp
-std::unique_ptr<QObject> makeFilesTest();   //!< test_modeler_files.cpp
+std::unique_ptr<QObject> makeDrawingTest();       //!< test_modeler_drawing.cpp
+std::unique_ptr<QObject> makeEditingTest();       //!< test_modeler_editing.cpp
+std::unique_ptr<QObject> makeFilesTest();         //!< test_modeler_files.cpp
 std::unique_ptr<QObject> makeFillDirectionTest(); //!< test_modeler_fill_direction.cpp
-std::unique_ptr<QObject> makeStylesTest();  //!< test_modeler_styles.cpp
+std::unique_ptr<QObject> makeStylesTest();        //!< test_modeler_styles.cpp
+std::unique_ptr<QObject> makeFirstHourTest();     //!< test_modeler_first_hour.cpp
 
 } // namespace tuft::modeler::testing
