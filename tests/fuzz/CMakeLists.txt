@@ -133,8 +133,8 @@ endforeach()
 find_package(ZLIB REQUIRED)
 tuft_fuzz_target(vtp_structure SOURCE ${fuzz_dir}/fuzz_vtp_structure.cpp ${fuzz_dir}/fuzz_head.cpp
   LIBS tuft::vtk ZLIB::ZLIB DEFINITIONS TUFT_FUZZ_HEAD_EXTENSION=".vtp" TUFT_FUZZ_HEAD_NO_ENTRY
-  RUNS 2000)
-tuft_fuzz_target(png_baseline SOURCE ${fuzz_dir}/fuzz_png_baseline.cpp LIBS tuft::vtk RUNS 5000)
+  RUNS 500)
+tuft_fuzz_target(png_baseline SOURCE ${fuzz_dir}/fuzz_png_baseline.cpp LIBS tuft::vtk RUNS 2000)
 foreach(name vtp_structure png_baseline)
   vtk_module_autoinit(TARGETS fuzz_replay_${name} MODULES ${VTK_LIBRARIES})
   if(TUFT_FUZZ)

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -132,7 +133,12 @@ void checkArray(const std::string& path, vtkXMLDataElement* e, double tuples, do
     fail("has " + std::to_string(components) + " components (NumberOfComponents), at most " +
          std::to_string(kMaxVtpComponents) + " are allowed");
   const double values = tuples * components;
-  const auto integer = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  // Any count the file gives, in full (a cast to an integer type could overflow).
+  const auto integer = [](double v) {
+    char text[400];
+    std::snprintf(text, sizeof text, "%.0f", v);
+    return std::string(text);
+  };
   const std::string declared =
       integer(tuples) + " tuples of " + std::to_string(components) + " components";
   const double memory = values * memoryBytes(e);
@@ -205,6 +211,23 @@ void checkVtp(const std::string& path) {
     // no use for one.
     const char* typeText = e->GetAttribute("type");
     vtkXMLDataElement* group = e->GetParent();
+    // vtkXMLReader::ReadXMLInformation crashes (SIGSEGV) on an array of field data whose type
+    // it does not know or that has none, for which CreateArray gives no array (found by
+    // fuzz_vtp_structure); every array the reader reads must have a type it knows.
+    static const char* const kGroups[] = {"FieldData", "PointData", "CellData", "Points",
+                                          "Verts",     "Lines",     "Strips",   "Polys"};
+    static const char* const kTypes[] = {"Int8",    "UInt8",  "Char",   "Int16",  "UInt16",
+                                         "Int32",   "UInt32", "Int64",  "UInt64", "Float32",
+                                         "Float64", "IdType", "String", "Bit"};
+    const auto among = [](const char* text, const auto& list) {
+      for (const char* item : list)
+        if (text && std::string(text) == item) return true;
+      return false;
+    };
+    if (group && among(group->GetName(), kGroups) && !among(typeText, kTypes))
+      fail(
+          "the data array \"" + printable(name) + "\" of <" + group->GetName() + "> has " +
+          (typeText ? "the unknown type \"" + printable(typeText) + "\"" : std::string("no type")));
     if (typeText && std::string(typeText) == "String" && group && group->GetName() &&
         (std::string(group->GetName()) == "PointData" ||
          std::string(group->GetName()) == "CellData"))

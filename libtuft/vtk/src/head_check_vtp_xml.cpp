@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstring>
 #include <string>
+#include <utility>
 
 namespace tuft::vtk::detail {
 
@@ -102,22 +103,19 @@ void XMLCALL doctype(void* data, const XML_Char*, const XML_Char*, const XML_Cha
 // The bytes VTK's parser gives expat (vtkXMLDataParser::ParseBuffer): the file up to the
 // first "<AppendedData" anywhere in it, that element's start tag up to its '>', then "/>" to
 // close it (or ">" after a "/") and "\n</VTKFile>\n"; the appended data are never parsed.
-std::string xmlPart(const std::string& data) {
+// Returned as the length of the file's part and what follows it.
+std::pair<std::size_t, std::string> xmlPart(const std::string& data) {
   static const std::string marker = "<AppendedData";
   const std::size_t at = data.find(marker);
-  if (at == std::string::npos) return data;
-  const std::size_t tagStart = at + marker.size();
-  const std::size_t tagEnd = std::min(data.find('>', tagStart), data.size());
-  std::string xml = data.substr(0, tagEnd);
-  if (xml.back() != '/') xml += '/';
-  xml += ">\n</VTKFile>\n";
-  return xml;
+  if (at == std::string::npos) return {data.size(), ""};
+  const std::size_t tagEnd = std::min(data.find('>', at + marker.size()), data.size());
+  return {tagEnd, std::string(data[tagEnd - 1] == '/' ? "" : "/") + ">\n</VTKFile>\n"};
 }
 
 } // namespace
 
 void checkVtpXml(const std::string& path, const std::string& data) {
-  const std::string xml = xmlPart(data);
+  const auto [length, ending] = xmlPart(data);
   XmlPass pass;
   pass.parser = XML_ParserCreate(nullptr);
   if (!pass.parser) throw InvalidInput(path + ": cannot be read as VTP: out of memory");
@@ -127,17 +125,18 @@ void checkVtpXml(const std::string& path, const std::string& data) {
   XML_SetDefaultHandlerExpand(pass.parser, otherMarkup);
   XML_SetStartDoctypeDeclHandler(pass.parser, doctype);
 
-  // In pieces of at most 256 MiB (expat takes an int length); a token split between two is
-  // scanned twice at most.
+  // In pieces of at most 256 MiB (expat takes an int length), the ending last; a token split
+  // between two pieces is scanned twice at most.
   constexpr std::size_t kPiece = std::size_t(1) << 28;
   XML_Status status = XML_STATUS_OK;
-  for (std::size_t pos = 0; status == XML_STATUS_OK;) {
-    const std::size_t size = std::min(kPiece, xml.size() - pos);
-    const bool last = pos + size == xml.size();
-    status = XML_Parse(pass.parser, xml.data() + pos, static_cast<int>(size), last);
+  for (std::size_t pos = 0; status == XML_STATUS_OK && pos < length;) {
+    const std::size_t size = std::min(kPiece, length - pos);
+    status = XML_Parse(pass.parser, data.data() + pos, static_cast<int>(size), XML_FALSE);
     pos += size;
-    if (last) break;
   }
+  if (status == XML_STATUS_OK)
+    status = XML_Parse(pass.parser, ending.data(), static_cast<int>(ending.size()), XML_TRUE);
+  const std::size_t xmlSize = length + ending.size();
   std::string reason = pass.reason;
   unsigned long line = pass.line;
   if (reason.empty() && status != XML_STATUS_OK) {
@@ -148,7 +147,7 @@ void checkVtpXml(const std::string& path, const std::string& data) {
     const XML_Index at = XML_GetCurrentByteIndex(pass.parser);
     const bool unclosed = error == XML_ERROR_UNCLOSED_TOKEN || error == XML_ERROR_PARTIAL_CHAR ||
                           error == XML_ERROR_UNCLOSED_CDATA_SECTION;
-    const XML_Index end = unclosed ? static_cast<XML_Index>(xml.size()) : at;
+    const XML_Index end = unclosed ? static_cast<XML_Index>(xmlSize) : at;
     if (end - pass.eventEnd > static_cast<XML_Index>(kMaxVtpMarkupBytes)) {
       reason = "an XML tag, comment or declaration longer than " +
                std::to_string(kMaxVtpMarkupBytes) + " bytes";
