@@ -450,6 +450,101 @@ endforeach()
 #                      [FILES <name>=<source>...] [EXPECT_EXIT <status>] STDERR <regex>)
 # tuft_hostile_case under an address-space cap of CAP bytes (prlimit, as tuft_hostile_capped):
 # each of these asked for gigabytes before the limit that refuses it was checked, and must now
+# --- Outputs and messages (docs/reliability.md, "Outputs") ---------------------------------------
+# tuft_hostile_output(<case> ARGS <arg>... [SYMLINKS|HARDLINKS|COPIES <name>=<x>...]
+#                     [FIFOS|FOLDERS <name>...] [ALLOWED <regex>...] EXPECT_EXIT <status>
+#                     [STDOUT <regex>] STDERR <regex>)
+# One ctest entry, hostile.output.<case> (output_case.cmake): tiny.tuft.json and its head
+# sphere-head.obj in a fresh folder (@DIR@ in ARGS), the command run once, then the folder must
+# be as it was. An output that is an input of the command, a FIFO, a device or a folder is
+# refused (status 2) before anything is written; messages are one line of printable text.
+function(tuft_hostile_output case)
+  cmake_parse_arguments(ARG "" "EXPECT_EXIT;STDOUT;STDERR"
+    "ARGS;SYMLINKS;HARDLINKS;COPIES;FIFOS;FOLDERS;ALLOWED" ${ARGN})
+  if(NOT DEFINED ARG_STDOUT)
+    set(ARG_STDOUT "^$")
+  endif()
+  foreach(list ARGS SYMLINKS HARDLINKS COPIES FIFOS FOLDERS ALLOWED)
+    string(REPLACE ";" "|" ${list} "${ARG_${list}}")
+  endforeach()
+  add_test(NAME hostile.output.${case} COMMAND ${CMAKE_COMMAND}
+    "-DTUFT=$<TARGET_FILE:tuft>" "-DDIR=${work}/output.${case}"
+    "-DPROJECTS=${TUFT_TEST_SOURCE_DIR}/cli/projects" "-DARGS=${ARGS}" "-DSYMLINKS=${SYMLINKS}"
+    "-DHARDLINKS=${HARDLINKS}" "-DCOPIES=${COPIES}" "-DFIFOS=${FIFOS}" "-DFOLDERS=${FOLDERS}"
+    "-DALLOWED=${ALLOWED}" "-DEXPECT_EXIT=${ARG_EXPECT_EXIT}" "-DEXPECT_STDOUT=${ARG_STDOUT}"
+    "-DEXPECT_STDERR=${ARG_STDERR}" -P ${CMAKE_CURRENT_SOURCE_DIR}/output_case.cmake)
+  set_tests_properties(hostile.output.${case} PROPERTIES LABELS "cli;hostile" TIMEOUT 120)
+endfunction()
+
+set(project @DIR@/tiny.tuft.json)
+set(reads "it is the project this command reads")
+# The project itself, directly, through a symbolic link, a hard link and another spelling.
+tuft_hostile_output(bake-over-project ARGS bake ${project} -o ${project}
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/tiny\\.tuft\\.json: ${reads}\n$")
+tuft_hostile_output(bake-over-link-to-project ARGS bake ${project} -o @DIR@/link.tuft.json
+  SYMLINKS link.tuft.json=tiny.tuft.json
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/link\\.tuft\\.json: ${reads} \\([^\n]*/tiny\\.tuft\\.json\\)\n$")
+tuft_hostile_output(bake-over-hard-link-to-project ARGS bake ${project} -o @DIR@/hard.tuft.json
+  HARDLINKS hard.tuft.json=tiny.tuft.json
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/hard\\.tuft\\.json: ${reads} \\([^\n]*/tiny\\.tuft\\.json\\)\n$")
+tuft_hostile_output(bake-over-project-spelt-otherwise ARGS bake ${project} -o @DIR@/./tiny.tuft.json
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/\\./tiny\\.tuft\\.json: ${reads} \\([^\n]*\\)\n$")
+# render writes a PNG wherever -o says, whatever its extension.
+tuft_hostile_output(render-over-project ARGS render ${project} -o ${project}
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/tiny\\.tuft\\.json: ${reads}\n$")
+# The head, found only once the project is read.
+tuft_hostile_output(export-over-head ARGS export ${project} -o @DIR@/sphere-head.obj
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/sphere-head\\.obj: it is the head this command reads\n$")
+tuft_hostile_output(export-over-link-to-head ARGS export ${project} -o @DIR@/h.obj
+  SYMLINKS h.obj=sphere-head.obj
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/h\\.obj: it is the head this command reads \\([^\n]*/sphere-head\\.obj\\)\n$")
+tuft_hostile_output(bake-over-head ARGS bake ${project} -o @DIR@/sphere-head.obj
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/sphere-head\\.obj: it is the head this command reads\n$")
+# The baseline of a comparison: refused before the rendering (no X display needed).
+tuft_hostile_output(render-over-baseline ARGS render ${project} -o @DIR@/b.png --baseline @DIR@/b.png
+  COPIES b.png=${TUFT_TEST_SOURCE_DIR}/baselines/tiny-back.png
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/b\\.png: it is the baseline this command reads\n$")
+# Not regular files: a FIFO (the writer would block on it), a device, a link to a device, a
+# folder.
+tuft_hostile_output(export-to-fifo ARGS export ${project} -o @DIR@/out.vtp FIFOS out.vtp
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/out\\.vtp: not a regular file\n$")
+tuft_hostile_output(bake-to-fifo ARGS bake ${project} -o @DIR@/out.tuft.json FIFOS out.tuft.json
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/out\\.tuft\\.json: not a regular file\n$")
+tuft_hostile_output(bake-to-device ARGS bake ${project} -o /dev/null
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write /dev/null: not a regular file\n$")
+tuft_hostile_output(export-to-link-to-device ARGS export ${project} -o @DIR@/out.stl
+  SYMLINKS out.stl=/dev/null
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/out\\.stl: not a regular file\n$")
+tuft_hostile_output(export-to-folder ARGS export ${project} -o @DIR@/out.glb FOLDERS out.glb
+  EXPECT_EXIT 2 STDERR "^tuft: cannot write [^\n]*/out\\.glb: Is a directory\n$")
+# A 255-byte file name: the temporary beside it gets a shorter one.
+tuft_hostile_output(export-255-byte-name ARGS export ${project} -o @DIR@/@LONG@.vtp
+  ALLOWED "@LONG@\\.vtp" EXPECT_EXIT 0 STDOUT "^wrote [^\n]*n\\.vtp: 8 tufts, 3568 points, 7104 triangles\n$"
+  STDERR "^$")
+# Its .bin: the stem cut at 231 bytes, with the hash.
+tuft_hostile_output(export-255-byte-gltf-name ARGS export ${project} -o @DIR@/@LONG250@.gltf
+  ALLOWED "@LONG250@\\.gltf" "n+\\.[0-9a-f]+\\.bin" EXPECT_EXIT 0
+  STDOUT "^wrote [^\n]*n\\.gltf and [^\n]*n\\.[0-9a-f]+\\.bin: 8 tufts[^\n]*\n$" STDERR "^$")
+# Messages: escape sequences (ESC c resets a terminal) and line breaks in paths are shown
+# escaped, on one line.
+tuft_hostile_output(message-escapes-output-name
+  ARGS export ${project} -o "@DIR@/x@ESC@c@NL@y.vtp"
+  ALLOWED "x@ESC@c@NL@y\\.vtp" EXPECT_EXIT 0
+  STDOUT "^wrote [^\n]*/x\\\\ec\\\\ny\\.vtp: 8 tufts[^\n]*\n$" STDERR "^$")
+tuft_hostile_output(message-escapes-missing-project
+  ARGS info "@DIR@/no@ESC@c@NL@such.tuft.json"
+  EXPECT_EXIT 2 STDERR "^tuft: [^\n]*/no\\\\ec\\\\nsuch\\.tuft\\.json: no such file\n$")
+# Option values: NaN and infinity are no threshold; a range names its bounds readably
+# (CLI11's NonNegativeNumber printed DBL_MAX in 309 digits).
+tuft_hostile_output(threshold-nan
+  ARGS render ${project} -o @DIR@/t.png --baseline @DIR@/b.png --threshold nan
+  EXPECT_EXIT 2 STDERR "^tuft: --threshold: nan is not a finite number of 0 or more \\(see tuft --help\\)\n$")
+tuft_hostile_output(threshold-infinite
+  ARGS render ${project} -o @DIR@/t.png --baseline @DIR@/b.png --threshold inf
+  EXPECT_EXIT 2 STDERR "^tuft: --threshold: inf is not a finite number of 0 or more \\(see tuft --help\\)\n$")
+tuft_hostile_output(threads-negative ARGS --threads -1 info ${project}
+  EXPECT_EXIT 2 STDERR "^tuft: --threads: Value -1 not in range 0 to 1024 \\(see tuft --help\\)\n$")
+
 # be refused (or done) within the cap. Left out where prlimit is (the sanitizer tree).
 function(tuft_hostile_bounded case)
   cmake_parse_arguments(ARG "" "CAP;COMMAND;PROJECT;EXPECT_EXIT;STDERR" "FILES" ${ARGN})

@@ -28,6 +28,39 @@ foreach(format vtp obj gltf)
     TIMEOUT 600)
 endforeach()
 
+# --- Injected faults (docs/reliability.md, "Injected faults") -----------------------------------
+# reliability.fault.<format>: `tuft` with fault_inject.so preloaded, its writes, fsyncs, closes,
+# renames and large allocations failing on command: exit 1, one line naming the file and the
+# system's reason, the old file (mode 0600) untouched and nothing left behind; with no thread
+# startable it still succeeds. reliability.fulldisk: every format on a full 4 MiB tmpfs (skipped
+# where no tmpfs can be mounted). Default tree only: the sanitizers have their own allocator
+# and interpose the same calls.
+if(NOT TUFT_SANITIZE)
+  add_library(fault_inject MODULE fault_inject.c)
+  target_link_libraries(fault_inject PRIVATE ${CMAKE_DL_LIBS})
+  add_executable(fault_test fault_test.cpp)
+  target_link_libraries(fault_test PRIVATE tuft_warnings)
+  set(fault_projects ${TUFT_TEST_SOURCE_DIR}/cli/projects)
+  set(fault_formats vtp ply obj stl gltf glb fbx tuft.json)
+  foreach(format ${fault_formats} png)
+    set(test reliability.fault.${format})
+    set(args faults $<TARGET_FILE:tuft> $<TARGET_FILE:fault_inject> ${fault_projects}
+      ${scratch}/fault ${format})
+    if(format STREQUAL "png")
+      add_test(NAME ${test} COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
+        $<TARGET_FILE:fault_test> ${args})
+      tuft_require_display(${test})
+    else()
+      add_test(NAME ${test} COMMAND fault_test ${args})
+    endif()
+    set_tests_properties(${test} PROPERTIES LABELS reliability TIMEOUT 300)
+  endforeach()
+  add_test(NAME reliability.fulldisk COMMAND fault_test fulldisk $<TARGET_FILE:tuft>
+    ${fault_projects} ${scratch}/fulldisk ${fault_formats})
+  set_tests_properties(reliability.fulldisk PROPERTIES LABELS reliability TIMEOUT 300
+    SKIP_RETURN_CODE 77)
+endif()
+
 # --- The sanitizer tree ----------------------------------------------------------------------------
 # sanitize_targets: what the sanitizer tree (preset "asan") builds for `make test`: libtuft, its
 # VTK bridge and the CLI, their tests and the fuzz targets. Not the modeler, the

@@ -17,6 +17,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -26,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <string_view>
 #include <thread>
 
 // Last: Xlib's macros (Bool, Status, None, ...) must not reach the VTK headers.
@@ -225,15 +227,19 @@ vtkSmartPointer<vtkImageData> renderHairstyle(const HeadMesh& head, const HairMe
 
 void writePng(vtkImageData* image, const std::string& path) {
   if (!image) throw InvalidInput("cannot write " + path + ": no picture");
-  writeFileAtomically(path, [&](const std::string& temporary) {
-    auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-    writer->SetInputData(image);
-    writer->SetFileName(temporary.c_str());
-    runCatchingVtkErrors(writer, "cannot write " + path, [&] {
-      writer->Write();
-      return writer->GetErrorCode() == 0;
-    });
+  // Encoded into memory, written by the atomic writer: libpng writing a file itself prints
+  // its own warning on a failed write ("libpng warning: Write Error") and loses the error.
+  checkOutputPath(path);
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  runCatchingVtkErrors(writer, "cannot write " + path, [&] {
+    writer->Write();
+    return writer->GetErrorCode() == 0 && writer->GetResult() != nullptr;
   });
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                             static_cast<std::size_t>(bytes->GetNumberOfValues())));
 }
 
 // readPng is in png_read.cpp (libpng under its own error handling).
