@@ -413,6 +413,11 @@ tuft_hostile_reader_head(components.vtp SOURCE ${readers}/components.vtp CAPPED
 # vtkXMLDataReader::ReadPieceData (found by fuzz_vtp_structure on its first seeds).
 tuft_hostile_reader_head(string-point-data.vtp SOURCE ${readers}/string-point-data.vtp
   STDERR "the data array \"labels\" of <PointData> is a String array, which the VTP reader cannot read safely \\(a head needs none\\)")
+# Cell data that cannot be read, in a Piece without point data: SIGSEGV in
+# vtkXMLDataReader::ReadPieceData (its message names the missing <PointData>; found by
+# fuzz_vtp_structure). A head's point and cell data are not read now: the head is accepted.
+tuft_hostile_reader_head(cell-data-unreadable.vtp SOURCE ${readers}/cell-data-unreadable.vtp
+  EXPECT_EXIT 0 STDERR "^$")
 # PLY faces of more corners than a byte counts: vtkPLYReader kept the count modulo 256, so that
 # 300 corners were read as 44 without a word (and 256 as none). 255 is read whole.
 foreach(file face-256-corners.ply face-300-corners.ply face-300-corners-ascii.ply)

@@ -3,7 +3,8 @@
 docs/reliability.md, "Readers"); the large ones are written by CMakeLists.txt at configure
 time. Baselines for `tuft render --baseline`: a sound 64x64 RGB PNG and copies of it with one
 defect each, made byte by byte (zlib and struct only). Heads: a .vtp whose point data declare
-100 000 000 components, one with a string array of point data, PLY faces of 256 and 300 corners (ASCII and binary) and one of 255.
+100 000 000 components, one with a string array of point data, one with cell data that cannot
+be read, PLY faces of 256 and 300 corners (ASCII and binary) and one of 255.
 Running it again writes the same files.
 
     python3 tests/hostile/make_readers.py
@@ -105,6 +106,13 @@ def main():
         "<Points>",
         '<PointData><DataArray type="String" Name="labels" format="ascii">0 1 2 3</DataArray>'
         '</PointData>\n      <Points>', 1).encode())
+    # Cell data the reader cannot read (an integer array given decimals) in a Piece without
+    # point data: vtkXMLDataReader::ReadPieceData's message names the missing <PointData> (a
+    # SIGSEGV). The cell and point data of a head are not read at all now: accepted.
+    write("cell-data-unreadable.vtp", sphere.replace(
+        "<Points>",
+        '<CellData><DataArray type="UInt64" Name="faces" format="ascii">' + " 0.5" * 320 +
+        '</DataArray></CellData>\n      <Points>', 1).encode())
     for corners in (255, 256, 300):
         write(f"face-{corners}-corners.ply", ply_with_big_face(corners, ascii=False))
     write("face-300-corners-ascii.ply", ply_with_big_face(300, ascii=True))

@@ -12,6 +12,7 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
+#include <vtkDataArraySelection.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
 #include <vtkLogger.h>
@@ -260,6 +261,15 @@ tuft::HeadMesh readHeadFile(const std::string& path, tuft::Axis up, tuft::Axis f
     // What the checks cannot see, sizes read from inside the data (the cell offsets of a .vtp,
     // say), can still make the reader ask for more memory than there is: a refusal too.
     try {
+      if (auto* vtp = vtkXMLPolyDataReader::SafeDownCast(reader)) {
+        // A head is its points and cells: the point and cell data arrays are not read at
+        // all. vtkXMLDataReader::ReadPieceData names the Piece's <PointData> in its message
+        // about a cell data array it cannot read, and crashes (SIGSEGV, a null pointer) when
+        // the Piece has none (found by fuzz_vtp_structure); unread, they cannot fail.
+        vtp->UpdateInformation();
+        vtp->GetPointDataArraySelection()->DisableAllArrays();
+        vtp->GetCellDataArraySelection()->DisableAllArrays();
+      }
       reader->Update();
     } catch (const std::bad_alloc&) {
       throw InvalidInput(path + ": cannot be read as " + format +
