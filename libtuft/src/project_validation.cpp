@@ -25,6 +25,11 @@ constexpr double kMaxRadiusTolerance = 1.0;
 // from overflow; 1e9 is a kilometre even in micrometres.
 constexpr double kMaxCoordinate = 1e9;
 constexpr const char* kMaxCoordinateText = "-1e9..1e9";
+// The smallest f (settings.f): a few units in the last place of a coordinate of 1e9, so that P_0
+// is never S_1 again.
+constexpr double kMinBurying = 1e-6;
+// The largest diameterScale: D = d diameterScale stays within 1e8.
+constexpr double kMaxDiameterScale = 1e6;
 // The distance under which makeCurve and buriedRoot (stroke.cpp) call two points the same.
 constexpr double kCoincidence = 1e-12;
 constexpr std::array<const char*, 6> kAxes{"+x", "-x", "+y", "-y", "+z", "-z"};
@@ -147,8 +152,14 @@ void Rules::head(const HeadReference& head) {
 }
 
 void Rules::settings(const ProjectSettings& settings) const {
+  // The ranges the sweep can do with coordinates up to 1e9: f moves P_0 at least a few units
+  // in the last place of such a coordinate, and never beyond twice its range; D stays a
+  // length of that range (and its mesh within float range, as every writer stores it).
   positive(settings.f, "settings.f");
+  if (settings.f < kMinBurying || settings.f > kMaxCoordinate)
+    fail("settings.f", json_io::formatNumber(settings.f) + " is outside 1e-6..1e9");
   positive(settings.diameterScale, "settings.diameterScale");
+  positiveUpTo(settings.diameterScale, kMaxDiameterScale, "settings.diameterScale");
   if (settings.k) positive(*settings.k, "settings.k");
   const SweepOptions& sweep = settings.sweep;
   integer(sweep.sides, kSidesRange, "settings.sides");

@@ -66,6 +66,17 @@ Stroke makeCurve(const std::vector<Vec3>& points) {
     tangent[n - 1] = chordSlope(n - 2) + g1 * (chordSlope(n - 2) - chordSlope(n - 3)) / (g0 + g1);
   }
 
+  // A point where the stroke turns straight back (the next point on the line back towards the
+  // previous one: a tuft doubling back on itself, or S_2 on the ray from S_1 towards H, which
+  // P_0 lies on) has a zero Catmull-Rom tangent and no direction: it is swept as a cusp,
+  // leaving along the chord to the next point (docs/project-format.md, "tufts").
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 out = chordSlope(i + 1 < n ? i : i - 1);
+    const Vec3 in = chordSlope(i > 0 ? i - 1 : i);
+    const double scale = std::max(glm::length(out), glm::length(in));
+    if (!(glm::length(tangent[i]) > 1e-12 * scale)) tangent[i] = out;
+  }
+
   // docs/method.md, "The stroke": Bezier inner points P_i + T_i/3 and P_{i+1} - T_{i+1}/3,
   // scaled by the segment's parameter span h, so that d/dt matches at every joint (C1).
   s.segments.resize(n - 1);

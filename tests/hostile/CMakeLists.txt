@@ -636,3 +636,17 @@ foreach(radius 1e6 1e-7)
     FILES heads/sphere-${radius}.obj=${scaled}/sphere-${radius}.obj COMMANDS export
     EXPECT_EXIT 0 STDERR "^$")
 endforeach()
+# Values the reader accepted and the sweep could not do ("hair mesh: position 1 is not
+# finite", naming neither the file nor the setting): now refused at load with their key, or
+# swept. A stroke that turns straight back (S_3 = S_1; S_2 = H, with P_0 between them) has no
+# Catmull-Rom direction there and is swept as a cusp.
+set(values ${CMAKE_CURRENT_SOURCE_DIR}/values)
+project_message(m diameter-scale-1e100 "settings\\.diameterScale: 1e100 is outside \\(0, 1e6.")
+tuft_hostile_case(diameter-scale-1e100 PROJECT ${values}/diameter-scale-1e100.tuft.json
+  COMMANDS export STDERR "${m}")
+project_message(m f-1e-300 "settings\\.f: 1e-300 is outside 1e-6\\.\\.1e9")
+tuft_hostile_case(f-1e-300 PROJECT ${values}/f-1e-300.tuft.json COMMANDS export STDERR "${m}")
+foreach(case doubling-back second-point-at-h)
+  tuft_hostile_case(${case} PROJECT ${values}/${case}.tuft.json COMMANDS export EXPECT_EXIT 0
+    STDERR "^$")
+endforeach()

@@ -292,8 +292,8 @@ TEST(ProjectNumbers, HugeFiniteNumbers) {
   json["fills"][0]["seed"] = -1;
   EXPECT_EQ(parseError(json), message("fills[0].seed", "-1 is outside 0..4294967295"));
   json = validJson();
-  json["settings"]["f"] = 1e308;
-  EXPECT_EQ(parseError(json), "no error");
+  json["settings"]["f"] = 1e308; // the range the sweep can do (docs/project-format.md)
+  EXPECT_EQ(parseError(json), message("settings.f", "1e308 is outside 1e-6..1e9"));
 }
 
 TEST(ProjectNumbers, IntegersWhereIntegersGo) {
