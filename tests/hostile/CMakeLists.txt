@@ -450,11 +450,6 @@ foreach(pair
   set_tests_properties(hostile.baseline-${defect}.render PROPERTIES TIMEOUT 30)
 endforeach()
 
-# --- Memory without bound and valid inputs that failed (docs/reliability.md, "Limits") ----------
-# tuft_hostile_bounded(<case> CAP <bytes> COMMAND <export|bake|info> PROJECT <file>
-#                      [FILES <name>=<source>...] [EXPECT_EXIT <status>] STDERR <regex>)
-# tuft_hostile_case under an address-space cap of CAP bytes (prlimit, as tuft_hostile_capped):
-# each of these asked for gigabytes before the limit that refuses it was checked, and must now
 # --- Outputs and messages (docs/reliability.md, "Outputs") ---------------------------------------
 # tuft_hostile_output(<case> ARGS <arg>... [SYMLINKS|HARDLINKS|COPIES <name>=<x>...]
 #                     [FIFOS|FOLDERS <name>...] [ALLOWED <regex>...] EXPECT_EXIT <status>
@@ -550,6 +545,11 @@ tuft_hostile_output(threshold-infinite
 tuft_hostile_output(threads-negative ARGS --threads -1 info ${project}
   EXPECT_EXIT 2 STDERR "^tuft: --threads: Value -1 not in range 0 to 1024 \\(see tuft --help\\)\n$")
 
+# --- Memory without bound and valid inputs that failed (docs/reliability.md, "Limits") ----------
+# tuft_hostile_bounded(<case> CAP <bytes> COMMAND <export|bake|info> PROJECT <file>
+#                      [FILES <name>=<source>...] [EXPECT_EXIT <status>] STDERR <regex>)
+# tuft_hostile_case under an address-space cap of CAP bytes (prlimit, as tuft_hostile_capped):
+# each of these asked for gigabytes before the limit that refuses it was checked, and must now
 # be refused (or done) within the cap. Left out where prlimit is (the sanitizer tree).
 function(tuft_hostile_bounded case)
   cmake_parse_arguments(ARG "" "CAP;COMMAND;PROJECT;EXPECT_EXIT;STDERR" "FILES" ${ARGN})
