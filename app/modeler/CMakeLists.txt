@@ -6,22 +6,22 @@ set(CMAKE_AUTOMOC ON)
 add_library(tuft_modeler STATIC
   commands.cpp commands.h
   document.cpp document.h
-  fillpreview.cpp fillpreview.h
-  hairview.cpp hairview.h hairview_input.cpp hairview_lod.cpp hairview_lod.h
-  mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_fill.cpp mainwindow_files.cpp
-  mainwindow_menus.cpp
+  hairview.cpp hairview.h hairview_input.cpp
+  mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_files.cpp mainwindow_menus.cpp
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h
   tools.cpp tools.h
   tufttree.cpp tufttree.h)
 target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The bridge and the VTK modules the modeler itself uses (TUFT_VTK_MODELER_MODULES in the top
+# CMakeLists.txt), not the project's whole list.
 target_link_libraries(tuft_modeler
-  PUBLIC tuft::vtk Qt5::Widgets VTK::GUISupportQt Threads::Threads
+  PUBLIC tuft_vtk ${TUFT_VTK_MODELER_MODULES} Qt5::Widgets Threads::Threads
   PRIVATE tuft_warnings)
-vtk_module_autoinit(TARGETS tuft_modeler MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS tuft_modeler MODULES ${TUFT_VTK_MODELER_MODULES})
 
 add_executable(tuft-modeler main.cpp)
 target_link_libraries(tuft-modeler PRIVATE tuft_modeler tuft_warnings)
 target_compile_definitions(tuft-modeler PRIVATE TUFT_VERSION="${PROJECT_VERSION}")
-vtk_module_autoinit(TARGETS tuft-modeler MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS tuft-modeler MODULES ${TUFT_VTK_MODELER_MODULES})
