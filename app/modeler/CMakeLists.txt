@@ -6,8 +6,10 @@ set(CMAKE_AUTOMOC ON)
 add_library(tuft_modeler STATIC
   commands.cpp commands.h
   document.cpp document.h
-  hairview.cpp hairview.h hairview_input.cpp
-  mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_files.cpp mainwindow_menus.cpp
+  fillpreview.cpp fillpreview.h
+  hairview.cpp hairview.h hairview_input.cpp hairview_lod.cpp hairview_lod.h
+  mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_fill.cpp mainwindow_files.cpp
+  mainwindow_menus.cpp
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h
