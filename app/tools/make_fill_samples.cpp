@@ -4,7 +4,9 @@
 //   fig11a..fig11h.tuft.json     Fig. 11: the same two tufts with one fill each, (mW, mU, mD) =
 //                                (33,1,1) (80,1,1) (42,46,1) (42,90,1) (42,1,70) (42,1,100)
 //                                (42,90,98) and (42,90,98) with random placement
-//   anime-fill.tuft.json         a full hairstyle made mostly by fills from six user tufts
+//   anime-fill.tuft.json         a full hairstyle made mostly by fills from six user tufts,
+//                                kept outside the head (docs/method.md); the Fig. 10 and 11
+//                                samples are the paper's, as generated
 // Every control point is placed by where it sits seen from H (azimuth and elevation, degrees)
 // and how far above the scalp (found by a ray from H), so the strokes follow the real head.
 
@@ -144,7 +146,7 @@ int main(int argc, char** argv) {
                                 {"fig11g", 42, 90, 98, false}, {"fig11h", 42, 90, 98, true}};
     for (const Variant& v : variants)
       projects.emplace_back(std::string(v.file) + ".tuft.json", fig11(at, v));
-    projects.emplace_back("anime-fill.tuft.json", animeFill(at));
+    projects.emplace_back("anime-fill.tuft.json", tuft::tools::keptOutside(animeFill(at)));
     return projects;
   });
 }

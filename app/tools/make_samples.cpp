@@ -1,6 +1,7 @@
 // tuft-make-samples OUTDIR: writes the hand-designed sample hairstyles on the builtin head:
 //   fig9.tuft.json       the three strokes of the paper's Fig. 9, each with its two (d, p)
-//   anime-bob.tuft.json  a full anime bob: fringe, side locks, back, crown and an ahoge
+//   anime-bob.tuft.json  a full anime bob: fringe, side locks, back, crown and an ahoge, kept
+//                        outside the head (docs/method.md); fig9 is the paper's, as drawn
 // Every tuft is described by where its root sits (azimuth and elevation seen from H) and by the
 // path its control points take around the head, so the strokes follow the real scalp: each
 // point is placed at a height above the head surface found by a ray from H.
@@ -20,6 +21,7 @@
 namespace {
 
 using tuft::Vec3;
+using tuft::tools::keptOutside;
 using tuft::tools::newProject;
 using tuft::tools::Placer;
 
@@ -137,6 +139,6 @@ tuft::Project animeBob(const Placer& at) {
 int main(int argc, char** argv) {
   return tuft::tools::runSampleTool(argc, argv, "tuft-make-samples", [](const Placer& at) {
     return tuft::tools::SampleProjects{{"fig9.tuft.json", fig9(at)},
-                                       {"anime-bob.tuft.json", animeBob(at)}};
+                                       {"anime-bob.tuft.json", keptOutside(animeBob(at))}};
   });
 }

@@ -254,10 +254,13 @@ int main(int argc, char** argv) {
   return tuft::tools::runSampleTool(
       argc, argv, "tuft-make-style-samples",
       [](const Placer& at) {
-        return tuft::tools::SampleProjects{{"styles-shapes.tuft.json", shapesSampler(at)},
-                                           {"styles-twists.tuft.json", twistSampler(at)},
-                                           {"styles-curls.tuft.json", curlsSampler(at)},
-                                           {"styles-hairstyle.tuft.json", styledHairstyle(at)}};
+        // All kept outside the head (docs/method.md), as the modeler makes tufts.
+        using tuft::tools::keptOutside;
+        return tuft::tools::SampleProjects{
+            {"styles-shapes.tuft.json", keptOutside(shapesSampler(at))},
+            {"styles-twists.tuft.json", keptOutside(twistSampler(at))},
+            {"styles-curls.tuft.json", keptOutside(curlsSampler(at))},
+            {"styles-hairstyle.tuft.json", keptOutside(styledHairstyle(at))}};
       },
       [](const tuft::Project& project, const tuft::HeadSurface& surface) {
         // Curls the sweep brings down (docs/styles.md), so that a sample shows what it says.

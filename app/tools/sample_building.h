@@ -6,6 +6,7 @@
 
 #include "tuft/error.h"
 #include "tuft/head.h"
+#include "tuft/keep_outside.h"
 #include "tuft/project.h"
 #include "tuft/vtk/head_io.h"
 
@@ -84,6 +85,14 @@ inline Tuft& addTuft(Project& project, const std::string& name, std::vector<Vec3
   t.color = color(rgb);
   project.tufts.push_back(std::move(t));
   return project.tufts.back();
+}
+
+//! `project` with every tuft and fill kept outside the head by `margin` (docs/method.md,
+//! "Keeping hair outside the head"), as the modeler makes them.
+inline Project keptOutside(Project project, double margin = kDefaultOutsideMargin) {
+  for (Tuft& t : project.tufts) t.keepOutside = margin;
+  for (Fill& f : project.fills) f.keepOutside = margin;
+  return project;
 }
 
 //! The projects a sample tool makes, by file name.
