@@ -28,6 +28,9 @@ target_compile_definitions(tuft_vtk PRIVATE
 add_library(tuft_vtk_with_all_modules INTERFACE)
 target_link_libraries(tuft_vtk_with_all_modules INTERFACE tuft_vtk ${VTK_LIBRARIES})
 add_library(tuft::vtk ALIAS tuft_vtk_with_all_modules)
+# The library is static, so its users link its private dependencies too: each package found
+# below has its find_dependency in cmake/tuftConfig.cmake.in (install.example.vtk-export fails
+# without it).
 # The bundled heads' metadata (data/heads/<name>.json) is read in head_io.cpp.
 target_link_libraries(tuft_vtk PRIVATE nlohmann_json::nlohmann_json)
 # render.cpp opens the X display itself before VTK would abort without one.
