@@ -129,7 +129,7 @@ private slots:
   void statusBarShowsTheCurrentState();
   void openingAPictureSaysWhatItIs();
   void undoKeysWorkInSpinBoxes();
-  void fillPanelReachableAt1280x800();
+  void fillPanelComesIntoViewInAShortWindow();
   void toonButtonShowsItsState();
   void cameraMoveDrawsCoarseHair();
   void coarseHairCounts();
@@ -317,7 +317,7 @@ void FirstHourTest::undoKeysWorkInSpinBoxes() {
   QCOMPARE(window->focusWidget(), static_cast<QWidget*>(spin));
 }
 
-void FirstHourTest::fillPanelReachableAt1280x800() {
+void FirstHourTest::fillPanelComesIntoViewInAShortWindow() {
   auto window = std::make_unique<MainWindow>(quietOptions());
   QVERIFY(window->newProject());
   window->resize(1280, 800);
