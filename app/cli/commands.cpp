@@ -44,15 +44,21 @@ std::string headDescription(const HeadReference& head) {
   return printable(head.builtin.empty() ? "file " + head.path : "builtin " + head.builtin);
 }
 
-// The file the head of a project is read from: its own (relative to the project's folder) or
-// a bundled one (tuft/vtk/head_io.h). Declared as an input (CommandInputs), so that no output
-// of the command replaces it.
-std::string headFile(const HeadReference& head, const std::string& projectPath) {
+// Declares the files the head of a project is read from as inputs (CommandInputs), so that
+// no output of the command replaces them: its own file (relative to the project's folder), or
+// a bundled head's mesh and its H (tuft/vtk/head_io.h).
+void addHeadFiles(CommandInputs& inputs, const HeadReference& head,
+                  const std::string& projectPath) {
   namespace fs = std::filesystem;
-  if (head.path.empty())
-    return (fs::path(vtk::dataDirectory()) / "heads" / (head.builtin + ".ply")).string();
+  if (head.path.empty()) {
+    const fs::path heads = fs::path(vtk::dataDirectory()) / "heads";
+    inputs.add((heads / (head.builtin + ".ply")).string(), "the head");
+    inputs.add((heads / (head.builtin + ".json")).string(), "the head's description");
+    return;
+  }
   const fs::path file(head.path);
-  return file.is_relative() ? (fs::path(projectPath).parent_path() / file).string() : head.path;
+  inputs.add(file.is_relative() ? (fs::path(projectPath).parent_path() / file).string() : head.path,
+             "the head");
 }
 
 } // namespace
@@ -115,7 +121,7 @@ ExitStatus runExport(const ExportOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   vtk::Scene scene = vtk::loadSceneUnswept(options.project);
-  inputs.add(headFile(scene.project.head, options.project), "the head");
+  addHeadFiles(inputs, scene.project.head, options.project);
   checkOutputPath(options.output);
   vtk::sweepScene(scene, exportSweep(scene, options));
   if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
@@ -164,7 +170,7 @@ ExitStatus runRender(const RenderCommandOptions& options) {
     baseline = vtk::readPng(options.baseline);
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
-  inputs.add(headFile(scene.project.head, options.project), "the head");
+  addHeadFiles(inputs, scene.project.head, options.project);
   checkOutputPath(options.output);
   std::string why;
   if (!vtk::displayAvailable(&why)) {
@@ -312,7 +318,7 @@ ExitStatus runBake(const BakeOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   const Project project = loadProject(options.project);
-  inputs.add(headFile(project.head, options.project), "the head");
+  addHeadFiles(inputs, project.head, options.project);
   checkOutputPath(options.output);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 
