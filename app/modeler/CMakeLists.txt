@@ -10,6 +10,7 @@ add_library(tuft_modeler STATIC
   hairview.cpp hairview.h hairview_input.cpp hairview_lod.cpp hairview_lod.h
   mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_fill.cpp mainwindow_files.cpp
   mainwindow_menus.cpp
+  outside_warning.cpp outside_warning.h
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h

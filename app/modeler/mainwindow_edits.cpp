@@ -11,6 +11,7 @@
 
 #include "tuft/edits.h"
 #include "tuft/error.h"
+#include "tuft/keep_outside.h"
 
 #include <QLabel>
 
@@ -92,9 +93,12 @@ bool MainWindow::createFill(const Fill& values) {
     reportError(tr("New fill"), refused);
     return false;
   }
+  // New fills keep their tufts outside the head (docs/modeler.md).
+  Fill fill = values;
+  if (!fill.keepOutside) fill.keepOutside = kDefaultOutsideMargin;
   EditResult made;
   if (!applyChange(tr("New fill"), [&] {
-        made = addFill(project, values);
+        made = addFill(project, fill);
         return made.project;
       }))
     return false;

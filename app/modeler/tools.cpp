@@ -1,9 +1,12 @@
 #include "tools.h"
 
 #include "document.h"
+#include "outside_warning.h"
 
 #include "tuft/edits.h"
 #include "tuft/error.h"
+#include "tuft/inside.h"
+#include "tuft/keep_outside.h"
 #include "tuft/sweep.h"
 
 #include <QKeyEvent>
@@ -29,12 +32,28 @@ double headSize(const Document& document) {
   return glm::length(b.max - b.min);
 }
 
+// Where the stroke through `points` enters the head (none for a stroke the curve refuses).
+std::vector<StrokeEntry> entries(const Document& document, const std::vector<Vec3>& points) {
+  const HeadData& head = document.head();
+  if (points.size() < 2 || !head.surface) return {};
+  try {
+    // A root on a tessellated head lies within about 1e-6 of it: not an entry.
+    return strokeEntries(points, *head.surface, document.project().settings.f,
+                         1e-6 * headSize(document));
+  } catch (const tuft::Error&) {
+    return {};
+  }
+}
+
 } // namespace
 
 ToolController::ToolController(Document* document, HairView* view, QObject* parent)
-    : QObject(parent), document_(document), view_(view) {
+    : QObject(parent), document_(document), view_(view),
+      outside_(std::make_unique<OutsideWarning>(view)) {
   view_->setInput(this);
 }
+
+ToolController::~ToolController() = default;
 
 void ToolController::setTool(Tool tool) {
   if (tool == tool_) return;
@@ -96,18 +115,34 @@ void ToolController::showSelection() {
   }
   view_->setHighlight(highlight);
   view_->setHandles(handles, dragIndex_);
+  // The selected tuft's stroke as drawn (a generated one's as generated), unless a tuft is
+  // being drawn: then its marks are the draft's.
+  selectionWarning_.clear();
+  if (!draft_.empty()) return;
+  const Tuft* selected =
+      selection_.kind == Selection::Kind::Tuft ? document_->findTuft(selection_.id) : nullptr;
+  if (const Tuft* user = selectedUserTuft()) selected = user;
+  if (!selected) {
+    outside_->hide();
+    return;
+  }
+  const std::vector<StrokeEntry> found = entries(*document_, selected->points);
+  outside_->show(selected->points, found);
+  selectionWarning_ = OutsideWarning::message(found, selected->keepOutside);
 }
 
 void ToolController::drawHint() {
+  // A stroke that enters the head says so first: that is what needs the user's attention.
+  const QString warning = draftWarning_.isEmpty() ? QString() : draftWarning_ + ". ";
   if (draft_.empty()) {
     emit status(tr("Draw: click on the head to place the root of a new tuft"));
   } else if (draft_.size() == 1) {
-    emit status(tr("Draw: click on the plane to add the next point (X, Y, Z or C turns the "
-                   "plane; Backspace removes the root, Esc cancels)"));
+    emit status(warning + tr("Draw: click on the plane to add the next point (X, Y, Z or C "
+                             "turns the plane; Backspace removes the root, Esc cancels)"));
   } else {
-    emit status(tr("Draw: %1 points. Click to add more; Enter or double-click finishes, "
-                   "Backspace removes the last point, Esc cancels")
-                    .arg(draft_.size()));
+    emit status(warning + tr("Draw: %1 points. Click to add more; Enter or double-click "
+                             "finishes, Backspace removes the last point, Esc cancels")
+                              .arg(draft_.size()));
   }
 }
 
@@ -122,14 +157,30 @@ void ToolController::updateDraft(const std::optional<Vec3>& hover) {
   if (hover && !points.empty() && glm::length(*hover - points.back()) > spacing)
     points.push_back(*hover);
   HairMesh preview;
+  // The pieces that enter the head, marked while the mouse moves; the status bar says so
+  // when that changes.
+  const std::vector<StrokeEntry> found = entries(*document_, points);
+  if (draft_.empty())
+    outside_->hide();
+  else
+    outside_->show(points, found);
+  const QString warning = OutsideWarning::message(found, kDefaultOutsideMargin);
+  if (warning != draftWarning_) {
+    draftWarning_ = warning;
+    if (!draft_.empty()) drawHint();
+  }
   if (points.size() >= 2) {
     Tuft tuft;
     tuft.points = points;
     tuft.d = defaultD_;
     tuft.p = defaultP_;
     tuft.color = defaultColor_;
+    tuft.keepOutside = kDefaultOutsideMargin; // as finishDrawing makes it
     const ProjectSettings& settings = document_->project().settings;
     try {
+      if (const HeadSurface* surface = document_->head().surface.get())
+        tuft.points =
+            keepOutside(tuft.points, *surface, settings.f, keepOutsideOptions(tuft, settings));
       sweepTuft(tuftGeometry(tuft, settings), document_->head().mesh.center, settings.f,
                 settings.sweep, preview);
     } catch (const tuft::Error&) {
@@ -152,6 +203,8 @@ void ToolController::finishDrawing() {
   tuft.d = defaultD_;
   tuft.p = defaultP_;
   tuft.color = defaultColor_;
+  // New tufts are kept outside the head (docs/modeler.md); the stroke stays as drawn.
+  tuft.keepOutside = kDefaultOutsideMargin;
   EditResult added;
   try {
     added = addTuft(document_->project(), tuft);
@@ -161,12 +214,13 @@ void ToolController::finishDrawing() {
     return;
   }
   draft_.clear();
+  draftWarning_.clear();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
   select({Selection::Kind::Tuft, added.id});
-  emit status(tr("Tuft %1 made with %2 points. Click on the head for the next root")
-                  .arg(added.id)
-                  .arg(tuft.points.size()));
+  const QString made = tr("Tuft %1 made with %2 points").arg(added.id).arg(tuft.points.size());
+  emit status(selectionWarning_.isEmpty() ? made + tr(". Click on the head for the next root")
+                                          : made + ". " + selectionWarning_);
 }
 
 void ToolController::removeLastPoint() {
@@ -180,6 +234,8 @@ void ToolController::removeLastPoint() {
 void ToolController::cancelDrawing() {
   const bool had = !draft_.empty();
   draft_.clear();
+  draftWarning_.clear();
+  showSelection();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
   view_->scheduleRender();
@@ -278,10 +334,11 @@ void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers) {
     const std::optional<std::int32_t> id = view_->pickTuft(position);
     if (id) {
       select({Selection::Kind::Tuft, *id});
+      const QString warning = selectionWarning_.isEmpty() ? QString() : ". " + selectionWarning_;
       if (const auto fill = document_->generatingFill(*id))
-        emit status(tr("Tuft %1, generated by fill %2").arg(*id).arg(*fill));
+        emit status(tr("Tuft %1, generated by fill %2").arg(*id).arg(*fill) + warning);
       else
-        emit status(tr("Tuft %1 selected").arg(*id));
+        emit status(tr("Tuft %1 selected").arg(*id) + warning);
     } else {
       select({});
       emit status(tr("Nothing there to select"));

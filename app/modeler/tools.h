@@ -13,12 +13,14 @@
 #include <QObject>
 #include <QString>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace tuft::modeler {
 
 class Document;
+class OutsideWarning;
 
 //! The tools of the 3D view.
 enum class Tool {
@@ -43,6 +45,7 @@ class ToolController : public QObject, public ViewInput {
   Q_OBJECT
 public:
   ToolController(Document* document, HairView* view, QObject* parent = nullptr);
+  ~ToolController() override;
 
   Tool tool() const { return tool_; }
   //! Switches tools; leaving the draw tool cancels the tuft being drawn.
@@ -71,6 +74,13 @@ public:
 
   //! Shows the selection again after the document changed (the ids may be gone).
   void refresh();
+
+  //! The marks of a stroke that enters the head (outside_warning.h): of the tuft being drawn
+  //! while there is one, else of the selected tuft.
+  const OutsideWarning& outsideWarning() const { return *outside_; }
+  //! The status bar's words about the selected tuft's stroke entering the head; empty when it
+  //! does not.
+  QString selectionWarning() const { return selectionWarning_; }
 
   // ViewInput
   bool pressed(const QPoint& position, Qt::KeyboardModifiers modifiers) override;
@@ -106,6 +116,10 @@ private:
   tuft::Color defaultColor_;
 
   std::vector<tuft::Vec3> draft_;
+  // Where the stroke enters the head: its marks, and the words for the draft and the selection.
+  std::unique_ptr<OutsideWarning> outside_;
+  QString draftWarning_;
+  QString selectionWarning_;
 
   // A control point being dragged.
   int dragIndex_ = -1;

@@ -60,6 +60,7 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
     test_modeler_fill_direction.cpp
     test_modeler_styles.cpp
     test_modeler_first_hour.cpp
+    test_modeler_outside.cpp
   SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp
   LIBS tuft_modeler
   LABELS modeler)

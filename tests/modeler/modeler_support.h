@@ -151,5 +151,6 @@ std::unique_ptr<QObject> makeFilesTest();         //!< test_modeler_files.cpp
 std::unique_ptr<QObject> makeFillDirectionTest(); //!< test_modeler_fill_direction.cpp
 std::unique_ptr<QObject> makeStylesTest();        //!< test_modeler_styles.cpp
 std::unique_ptr<QObject> makeFirstHourTest();     //!< test_modeler_first_hour.cpp
+std::unique_ptr<QObject> makeOutsideTest();       //!< test_modeler_outside.cpp
 
 } // namespace tuft::modeler::testing
