@@ -24,10 +24,17 @@ namespace tuft::vtk::detail {
 void checkObj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::size_t total[3] = {0, 0, 0}; // v, vt, vn in the whole file
+  // The first word of a line, without a stream (a stream a line costs seconds on a file of
+  // millions of empty lines).
+  const auto keywordOf = [](const std::string& text) {
+    std::size_t start = 0;
+    while (start < text.size() && std::isspace(static_cast<unsigned char>(text[start]))) ++start;
+    std::size_t end = start;
+    while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end]))) ++end;
+    return text.substr(start, end - start);
+  };
   for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    const std::string keyword = keywordOf(line);
     if (keyword == "v")
       ++total[0];
     else if (keyword == "vt")
@@ -57,9 +64,13 @@ void checkObj(const std::string& path) {
       for (char c : line)
         if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
           fail(n, "control character in the line");
+    const std::string keyword = keywordOf(line);
+    if (keyword != "v" && keyword != "vt" && keyword != "vn" && keyword != "f" && keyword != "l" &&
+        keyword != "p")
+      continue;
     std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    words >> std::ws;
+    words.ignore(static_cast<std::streamsize>(keyword.size()));
     const int kind = keyword == "v" ? 0 : keyword == "vt" ? 1 : keyword == "vn" ? 2 : -1;
     if (kind >= 0) {
       const int needed = kind == 1 ? 1 : 3;
