@@ -216,7 +216,9 @@ BudgetChoice fitTriangleBudget(const std::vector<TuftGeometry>& tufts, const Vec
     throw InvalidInput("sides " + std::to_string(*budget.sides) + " is outside 3..64");
   }
   RingCounter counter(tufts, headCenter, f);
-  const std::size_t limit = budget.maxTriangles;
+  // No budget chooses more than a sweep may make (kMaxHairTriangles): above it, the search
+  // chose settings that the sweep then refused, blaming the project's settings.
+  const std::size_t limit = std::min<std::size_t>(budget.maxTriangles, kMaxHairTriangles);
 
   if (limit == 0) { // no budget: the user's overrides on the project's options
     Candidate c;
