@@ -547,6 +547,9 @@ Fill FillPanel::values() const {
 }
 
 void FillPanel::setNote(const QString& text, bool warning) {
+  // Called on every edit: a style sheet set again would restyle the panel each time.
+  if (text == note_->text() && warning == noteWarning_) return;
+  noteWarning_ = warning;
   note_->setText(text);
   note_->setStyleSheet(warning ? "color: #c62828; font-weight: bold" : QString());
   note_->setVisible(!text.isEmpty());

@@ -239,6 +239,7 @@ private:
   QPushButton* bake_;
   std::vector<std::pair<std::int32_t, QString>> choices_;
   bool hasFill_ = false;
+  bool noteWarning_ = false;
 };
 
 //! Keeps the mouse wheel for scrolling over `area` (the property panels): its combo boxes, spin
