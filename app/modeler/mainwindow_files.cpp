@@ -9,6 +9,7 @@
 #include "progress.h"
 #include "recovery.h"
 
+#include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
@@ -23,6 +24,39 @@
 #include <QStatusBar>
 
 namespace tuft::modeler {
+
+namespace {
+
+// Declares the files the document reads to the one output layer (tuft/atomic_file.h), so that
+// no export or save replaces one of them, whatever link or spelling names it
+// (docs/reliability.md, "Outputs"): the head's own file (absolute in memory, see document.h)
+// or a bundled head's mesh and its description, and with `project` the project file too
+// (Save replaces that one on purpose; an export or a screenshot must not). Baking keeps the
+// head, so a baked project reads the same files.
+void declareInputs(CommandInputs& inputs, const Document& document, bool project) {
+  const HeadReference& head = document.project().head;
+  if (!head.path.empty()) {
+    inputs.add(head.path, "the head");
+  } else if (!head.builtin.empty()) {
+    const std::string heads = vtk::dataDirectory() + "/heads/";
+    inputs.add(heads + head.builtin + ".ply", "the head");
+    inputs.add(heads + head.builtin + ".json", "the head's description");
+  }
+  if (project && !document.path().isEmpty())
+    inputs.add(document.path().toStdString(), "the project");
+}
+
+// A failed write in the window's words: the writer's reason, and for a refused output (a file
+// the document reads, a folder, a device) that nothing was written, so nothing is lost.
+QString writeFailure(const tuft::Error& e) {
+  const QString reason = QString::fromStdString(e.what());
+  if (!dynamic_cast<const RefusedOutput*>(&e)) return reason;
+  return QObject::tr("%1. Nothing was written and nothing was replaced: choose another file "
+                     "name.")
+      .arg(reason);
+}
+
+} // namespace
 
 bool isBundledSample(const QString& path) {
   const QString samples =
@@ -127,9 +161,11 @@ bool MainWindow::saveProjectAs(const QString& path) {
   QString target = path;
   if (!target.endsWith(".json", Qt::CaseInsensitive)) target += ".tuft.json";
   try {
+    CommandInputs inputs;
+    declareInputs(inputs, *document_, false);
     document_->save(QFileInfo(target).absoluteFilePath());
   } catch (const tuft::Error& e) {
-    reportError(tr("Save"), QString::fromStdString(e.what()));
+    reportError(tr("Save"), writeFailure(e));
     return false;
   }
   if (recovery_) recovery_->discard();
@@ -172,11 +208,13 @@ bool MainWindow::importHead(const QString& path, const QString& up, const QStrin
 bool MainWindow::exportHair(const QString& path) {
   std::vector<std::string> written;
   try {
+    CommandInputs inputs;
+    declareInputs(inputs, *document_, true);
     runWithProgress(this, tr("Exporting %1...").arg(QFileInfo(path).fileName()), [&] {
       written = vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
     });
   } catch (const tuft::Error& e) {
-    reportError(tr("Export hair"), QString::fromStdString(e.what()));
+    reportError(tr("Export hair"), writeFailure(e));
     return false;
   }
   QStringList names;
@@ -188,9 +226,11 @@ bool MainWindow::exportHair(const QString& path) {
 
 bool MainWindow::saveScreenshot(const QString& path) {
   try {
+    CommandInputs inputs;
+    declareInputs(inputs, *document_, true);
     vtk::writePng(view_->capture(), path.toStdString());
   } catch (const tuft::Error& e) {
-    reportError(tr("Screenshot"), QString::fromStdString(e.what()));
+    reportError(tr("Screenshot"), writeFailure(e));
     return false;
   }
   showStatus(tr("Saved %1").arg(path));
