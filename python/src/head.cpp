@@ -1,13 +1,14 @@
 // The head a hairstyle grows on. The core keeps head meshes VTK-free (tuft/head.h) but reads
 // no mesh file itself: its readers are the VTK bridge's (tuft/vtk/head_io.h). Here a file's
 // triangles come from tuft/_heads.py (the bundled heads' PLY without VTK, other formats
-// through VTK's wheel when it is installed), and everything after the reading follows
-// head_io.cpp's loadBuiltinHead and loadHead step for step (orientation, transform, H), so
-// that a project's head is the same mesh, to the bit, as the command-line tool's.
+// through VTK's wheel when it is installed), and everything after the reading is the core's
+// (tuft/head_load.h: orientation, transform, the bundled heads' metadata, H), as for the
+// command-line tool, so that a project's head is the same mesh, to the bit.
 
 #include "binding.h"
 
 #include "tuft/error.h"
+#include "tuft/head_load.h"
 
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/array.h>
@@ -17,12 +18,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-
-namespace fs = std::filesystem;
 
 namespace tuft::python {
 
@@ -70,105 +66,15 @@ HeadMesh headFromArrays(nb::handle vertices, nb::handle triangles, const std::st
   return head;
 }
 
-// head_io.cpp's readHeadFile: the file's triangles, rotated from its axes, validated.
-HeadMesh readHeadFile(const std::string& path, Axis up, Axis front) {
+// A head file as stored (tuft/head_load.h's HeadFileReader): its triangles from
+// tuft/_heads.py, in the file's frame.
+HeadMesh readStoredHead(const std::string& path) {
   nb::tuple arrays = nb::cast<nb::tuple>(heads().attr("read_mesh")(path));
-  HeadMesh head = headFromArrays(arrays[0], arrays[1], path);
-  orientHead(head, up, front);
-  validateHead(head, path);
-  return head;
+  return headFromArrays(arrays[0], arrays[1], path);
 }
 
-// head_io.cpp's loadBuiltinHead.
-HeadMesh loadBuiltinHead(const std::string& name) {
-  const auto names = nb::cast<std::vector<std::string>>(heads().attr("builtin_heads")());
-  const std::string data = nb::cast<std::string>(heads().attr("data_directory")());
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InvalidInput("head \"" + name + "\": no such builtin head (available: " +
-                       (list.empty() ? "none in " + data + "/heads" : list) + ")");
-  }
-  const fs::path dir = fs::path(data) / "heads";
-  const std::string jsonPath = (dir / (name + ".json")).string();
-  nlohmann::json meta;
-  try {
-    std::ifstream in(jsonPath);
-    meta = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(jsonPath + ": not valid JSON: " + e.what());
-  }
-  const auto axis = [&](const char* key, const char* fallback) {
-    if (!meta.contains(key)) return parseAxis(fallback, jsonPath + ": " + key);
-    if (!meta[key].is_string()) throw InvalidInput(jsonPath + ": " + key + ": not a string");
-    return parseAxis(meta[key].get<std::string>(), jsonPath + ": " + key);
-  };
-  const Axis up = axis("up", "+z");
-  const Axis front = axis("front", "-y");
-  const nlohmann::json& c = meta["center"];
-  if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
-    throw InvalidInput(jsonPath + ": center: expected an array of 3 numbers");
-
-  HeadMesh head = readHeadFile((dir / (name + ".ply")).string(), up, front);
-  head.name = name;
-  // The stored H is in the file's frame, like the vertices: rotated the same way.
-  HeadMesh centerOnly;
-  centerOnly.center = Vec3(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
-  orientHead(centerOnly, up, front);
-  head.center = centerOnly.center;
-  validateHead(head, name);
-  return head;
-}
-
-// head_io.cpp's applyTransform: a row-major affine 4x4 on the vertices (and H); a mirroring
-// matrix also reverses the triangles so that they stay outward-oriented.
-void applyTransform(HeadMesh& head, const std::array<double, 16>& m, bool moveCenter) {
-  for (double v : m)
-    if (!std::isfinite(v)) throw InvalidInput("head.transform: an entry is not finite");
-  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
-    throw InvalidInput("head.transform: the last row must be 0 0 0 1 (an affine transform)");
-  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
-                     m[2] * (m[4] * m[9] - m[5] * m[8]);
-  if (det == 0) throw InvalidInput("head.transform: the matrix is singular");
-  const auto map = [&](const Vec3& p) {
-    return Vec3(m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3],
-                m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
-                m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]);
-  };
-  for (Vec3& v : head.vertices) v = map(v);
-  if (moveCenter) head.center = map(head.center);
-  if (det < 0)
-    for (auto& t : head.triangles) std::swap(t[1], t[2]);
-}
-
-bool isIdentity(const std::array<double, 16>& m) {
-  for (int i = 0; i < 16; ++i)
-    if (m[static_cast<std::size_t>(i)] != (i % 5 == 0 ? 1.0 : 0.0)) return false;
-  return true;
-}
-
-// head_io.cpp's loadHead.
-HeadMesh loadHead(const HeadReference& ref, const std::string& projectDir) {
-  const Axis up = parseAxis(ref.up, "head.up");
-  const Axis front = parseAxis(ref.front, "head.front");
-  HeadMesh head;
-  const bool builtin = ref.path.empty();
-  if (builtin) {
-    if (ref.builtin.empty()) throw InvalidInput("head: neither a builtin name nor a path is set");
-    head = loadBuiltinHead(ref.builtin);
-    orientHead(head, up, front);
-  } else {
-    fs::path file(ref.path);
-    if (file.is_relative() && !projectDir.empty()) file = fs::path(projectDir) / file;
-    head = readHeadFile(file.string(), up, front);
-  }
-  if (!isIdentity(ref.transform)) applyTransform(head, ref.transform, builtin);
-  if (ref.center)
-    head.center = *ref.center;
-  else if (!builtin)
-    head.center = fitCraniumCenter(head);
-  validateHead(head, head.name);
-  return head;
+std::string dataDirectory() {
+  return nb::cast<std::string>(heads().attr("data_directory")());
 }
 
 Axis axisArgument(const std::string& text, const char* what) {
@@ -189,7 +95,9 @@ nb::ndarray<nb::numpy, T> copiedArray(const Source& rows, std::size_t count) {
 std::shared_ptr<Head> headFor(ProjectState& state) {
   // The messages name the head file (or the builtin), not the project: as the command-line
   // tool says them (libtuft/vtk scene.cpp).
-  if (!state.head) state.head = std::make_shared<Head>(loadHead(state.project.head, state.folder));
+  if (!state.head)
+    state.head = std::make_shared<Head>(
+        loadHead(state.project.head, state.folder, dataDirectory(), readStoredHead));
   return state.head;
 }
 
@@ -215,14 +123,17 @@ void bindHead(nb::module_& m) {
           "for a mesh the generator cannot use (no triangles, a non-finite vertex, an index out "
           "of range).")
       .def_static(
-          "builtin", [](const std::string& name) { return Head(loadBuiltinHead(name)); },
+          "builtin",
+          [](const std::string& name) {
+            return Head(loadBuiltinHead(name, dataDirectory(), readStoredHead));
+          },
           "name"_a = "mannequin",
           "A bundled head (``tuft.builtin_heads()`` lists them) with its stored H.")
       .def_static(
           "read",
           [](const std::filesystem::path& path, const std::string& up, const std::string& front) {
-            HeadMesh head =
-                readHeadFile(path.string(), axisArgument(up, "up"), axisArgument(front, "front"));
+            HeadMesh head = readHead(path.string(), axisArgument(up, "up"),
+                                     axisArgument(front, "front"), readStoredHead);
             head.center = fitCraniumCenter(head);
             return Head(std::move(head));
           },

@@ -4,8 +4,8 @@ The core reads no mesh file itself (its readers are the VTK bridge's, tuft/vtk/h
 PLY, the format of the bundled heads, is read here with numpy alone; OBJ, STL and VTP, and
 PLY faces other than triangles, through VTK's Python wheel when it is installed, with the
 readers the command-line tool uses (vtkOBJReader, vtkSTLReader with merging, vtkXMLPolyData-
-Reader, vtkTriangleFilter). What is done after reading (orientation, transform, H) is the
-core's and the bridge's rule, in C++ (python/src/head.cpp).
+Reader, vtkTriangleFilter). What is done after reading (orientation, transform, the bundled
+heads' metadata, H) is the core's, in C++ (tuft/head_load.h, called by python/src/head.cpp).
 """
 
 from __future__ import annotations
