@@ -57,6 +57,7 @@ def test_sweep_options_override_the_file():
 
 
 def test_sweep_releases_the_gil():
+    import sys
     import threading
     import time
 
@@ -69,14 +70,21 @@ def test_sweep_releases_the_gil():
         project.sweep(sides=64, max_angle_degrees=2.0, threads=1)
         span.extend([start, time.perf_counter()])
 
-    worker = threading.Thread(target=sweep)
-    worker.start()
-    # This loop runs while the sweep does only if the sweep let go of the GIL.
-    ticks = []
-    while worker.is_alive():
-        ticks.append(time.perf_counter())
-    worker.join()
+    # With the interpreter's forced switches out of the way, a thread gives up the GIL only by
+    # blocking: the loop below gets a turn between the sweep's start and end only if the sweep
+    # lets go of the GIL, however fast or slow the machine is.
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        worker = threading.Thread(target=sweep)
+        worker.start()
+        ticks = []
+        while worker.is_alive():
+            ticks.append(time.perf_counter())
+            time.sleep(0.0005)  # blocks, so the sweep can take the GIL back when it returns
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
     start, end = span
-    assert end - start > 0.1, "the sweep is too short to tell"
-    inside = [t for t in ticks if start + 0.02 < t < end - 0.02]
-    assert len(inside) > 100, (len(inside), end - start)
+    inside = [t for t in ticks if start < t < end]
+    assert len(inside) > 0, (len(ticks), end - start)
