@@ -30,7 +30,8 @@ def scaled_project(template, radius, s):
         tuft["points"] = [[v * s for v in p] for p in tuft["points"]]
     # f and D are lengths too; k = 1 / (50 diameterScale) then scales inversely, so the fill
     # makes the same tufts.
-    project["settings"] = {"f": 1.0 * s, "diameterScale": 0.05 * s}
+    # (f no smaller than the 1e-6 a project allows: docs/project-format.md.)
+    project["settings"] = {"f": max(1.0 * s, 1e-6), "diameterScale": 0.05 * s}
     return json.dumps(project, indent=2) + "\n"
 
 
