@@ -44,23 +44,6 @@ std::string headDescription(const HeadReference& head) {
   return printable(head.builtin.empty() ? "file " + head.path : "builtin " + head.builtin);
 }
 
-// Declares the files the head of a project is read from as inputs (CommandInputs), so that
-// no output of the command replaces them: its own file (relative to the project's folder), or
-// a bundled head's mesh and its H (tuft/vtk/head_io.h).
-void addHeadFiles(CommandInputs& inputs, const HeadReference& head,
-                  const std::string& projectPath) {
-  namespace fs = std::filesystem;
-  if (head.path.empty()) {
-    const fs::path heads = fs::path(vtk::dataDirectory()) / "heads";
-    inputs.add((heads / (head.builtin + ".ply")).string(), "the head");
-    inputs.add((heads / (head.builtin + ".json")).string(), "the head's description");
-    return;
-  }
-  const fs::path file(head.path);
-  inputs.add(file.is_relative() ? (fs::path(projectPath).parent_path() / file).string() : head.path,
-             "the head");
-}
-
 } // namespace
 
 void parseSize(const std::string& text, const std::string& what, int& width, int& height) {
@@ -121,7 +104,8 @@ ExitStatus runExport(const ExportOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   vtk::Scene scene = vtk::loadSceneUnswept(options.project);
-  addHeadFiles(inputs, scene.project.head, options.project);
+  vtk::declareHeadFiles(inputs, scene.project.head,
+                        std::filesystem::path(options.project).parent_path().string());
   checkOutputPath(options.output);
   vtk::sweepScene(scene, exportSweep(scene, options));
   if (options.maxTriangles != 0 && scene.mesh.triangleCount() > options.maxTriangles) {
@@ -170,7 +154,8 @@ ExitStatus runRender(const RenderCommandOptions& options) {
     baseline = vtk::readPng(options.baseline);
 
   const vtk::Scene scene = vtk::loadScene(options.project, options.threads);
-  addHeadFiles(inputs, scene.project.head, options.project);
+  vtk::declareHeadFiles(inputs, scene.project.head,
+                        std::filesystem::path(options.project).parent_path().string());
   checkOutputPath(options.output);
   std::string why;
   if (!vtk::displayAvailable(&why)) {
@@ -318,7 +303,8 @@ ExitStatus runBake(const BakeOptions& options) {
   inputs.add(options.project, "the project");
   checkOutputPath(options.output);
   const Project project = loadProject(options.project);
-  addHeadFiles(inputs, project.head, options.project);
+  vtk::declareHeadFiles(inputs, project.head,
+                        std::filesystem::path(options.project).parent_path().string());
   checkOutputPath(options.output);
   const std::filesystem::path folder = std::filesystem::path(options.project).parent_path();
 

@@ -34,14 +34,8 @@ namespace {
 // (Save replaces that one on purpose; an export or a screenshot must not). Baking keeps the
 // head, so a baked project reads the same files.
 void declareInputs(CommandInputs& inputs, const Document& document, bool project) {
-  const HeadReference& head = document.project().head;
-  if (!head.path.empty()) {
-    inputs.add(head.path, "the head");
-  } else if (!head.builtin.empty()) {
-    const std::string heads = vtk::dataDirectory() + "/heads/";
-    inputs.add(heads + head.builtin + ".ply", "the head");
-    inputs.add(heads + head.builtin + ".json", "the head's description");
-  }
+  // The head's path is absolute in memory.
+  vtk::declareHeadFiles(inputs, document.project().head, std::string());
   if (project && !document.path().isEmpty())
     inputs.add(document.path().toStdString(), "the project");
 }

@@ -308,6 +308,21 @@ std::string dataDirectory() {
   return TUFT_INSTALL_DATA_DIR;
 }
 
+void declareHeadFiles(tuft::CommandInputs& inputs, const tuft::HeadReference& ref,
+                      const std::string& projectDir) {
+  if (ref.path.empty()) {
+    if (ref.builtin.empty()) return;
+    const fs::path heads = fs::path(dataDirectory()) / "heads";
+    inputs.add((heads / (ref.builtin + ".ply")).string(), "the head");
+    inputs.add((heads / (ref.builtin + ".json")).string(), "the head's description");
+    return;
+  }
+  const fs::path file(ref.path);
+  inputs.add(
+      (file.is_relative() && !projectDir.empty() ? fs::path(projectDir) / file : file).string(),
+      "the head");
+}
+
 std::vector<std::string> builtinHeads() {
   return tuft::builtinHeads(dataDirectory());
 }

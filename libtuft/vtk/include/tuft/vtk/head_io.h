@@ -3,6 +3,7 @@
 //! Reading head meshes (OBJ, PLY, STL, VTP), the bundled heads, and the head a project refers
 //! to; and the head as vtkPolyData for rendering.
 
+#include "tuft/atomic_file.h"
 #include "tuft/head.h"
 #include "tuft/project.h"
 
@@ -40,6 +41,12 @@ tuft::HeadMesh loadBuiltinHead(const std::string& name);
 //! is), then ref.transform (row-major 4x4, affine) applied; H = ref.center when set, else the
 //! builtin's stored H carried along, else fitCraniumCenter of the final mesh.
 tuft::HeadMesh loadHead(const tuft::HeadReference& ref, const std::string& projectDir);
+
+//! Declares the files `loadHead` reads for `ref` as inputs of the command (docs/reliability.md,
+//! "Outputs"), so that no output of it replaces them: the head file (relative to `projectDir`),
+//! or a builtin's mesh and its description under dataDirectory()/heads.
+void declareHeadFiles(tuft::CommandInputs& inputs, const tuft::HeadReference& ref,
+                      const std::string& projectDir);
 
 //! The head as polydata: double points, one triangle cell per triangle, and area-weighted
 //! unit point normals (array "Normals", set as the active normals).
