@@ -248,6 +248,12 @@ void MainWindow::buildDocks() {
     editSelectedTuft(tr("Change curl start"), "curlStart",
                      [start](Tuft& t) { t.style.curl.start = start; });
   });
+  connect(tuftPanel_, &TuftPanel::keepOutsideChanged, this,
+          [this](const std::optional<double>& margin, bool spin) {
+            editSelectedTuft(spin ? tr("Change keep outside margin") : tr("Change keep outside"),
+                             spin ? QString("outsideMargin") : QString(),
+                             [&margin](Tuft& t) { t.keepOutside = margin; });
+          });
   connect(tuftPanel_, &TuftPanel::colorChosen, this, [this](const Color& color) {
     editSelectedTuft(tr("Change colour"), "", [color](Tuft& t) { t.color = color; });
   });

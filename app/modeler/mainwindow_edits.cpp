@@ -60,6 +60,10 @@ void MainWindow::editSelectedFill(const QString& control) {
   edited.resample = values.resample;
   edited.followScalp = values.followScalp;
   edited.direction = values.direction;
+  // The margin box rounds to its decimals: the fill's own margin stays unless it was edited.
+  if (control == "outsideMargin" ||
+      values.keepOutside.has_value() != current->keepOutside.has_value())
+    edited.keepOutside = values.keepOutside;
   // Start and End made the same tuft on the way to other ends: the ends wait for the next
   // choice or for Go once around (mainwindow_fill.cpp), the other values are edited.
   if (unconfirmedFullCircle(*current, values)) {

@@ -1,6 +1,7 @@
 #include "panels.h"
 
 #include "tuft/edits.h"
+#include "tuft/keep_outside.h"
 
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
@@ -160,6 +161,15 @@ QDoubleSpinBox* styleSpinBox(double minimum, double maximum, double step, int de
   return box;
 }
 
+// The margin box of "Keep outside the head" (docs/modeler.md): world units, which are
+// centimetres on the bundled heads.
+QDoubleSpinBox* outsideMarginSpinBox() {
+  QDoubleSpinBox* box = styleSpinBox(0.0, kMaxOutsideMargin, 0.05, 2,
+                                     QObject::tr("Least distance of the hair from the head"));
+  box->setSuffix(QObject::tr(" cm"));
+  return box;
+}
+
 void selectData(QComboBox* box, int data) {
   const int index = box->findData(data);
   if (index >= 0) box->setCurrentIndex(index);
@@ -186,7 +196,11 @@ TuftPanel::TuftPanel(QWidget* parent)
                               tr("Waves or turns from the start to the tip; the sign is the "
                                  "direction"))),
       curlStart_(styleSpinBox(0.0, 0.99, 0.05, 3,
-                              tr("Where the curl starts: 0 at the root, towards 1 at the tip"))) {
+                              tr("Where the curl starts: 0 at the root, towards 1 at the tip"))),
+      keepOutside_(new QCheckBox(tr("Keep outside the head"))),
+      outsideMargin_(outsideMarginSpinBox()) {
+  keepOutside_->setToolTip(tr("Lift the tuft's stroke out of the head where it dips into it, "
+                              "to the margin"));
   info_->setWordWrap(true);
   profile_->addItem(tr("Smooth"), static_cast<int>(ProfileShape::Smooth));
   profile_->addItem(tr("Linear"), static_cast<int>(ProfileShape::Linear));
@@ -243,6 +257,8 @@ TuftPanel::TuftPanel(QWidget* parent)
   form->addRow(tr("Amplitude"), curlAmplitude_);
   form->addRow(tr("Turns"), curlTurns_);
   form->addRow(tr("Curl start"), curlStart_);
+  form->addRow(keepOutside_);
+  form->addRow(tr("Margin"), outsideMargin_);
 
   connect(name_, &QLineEdit::editingFinished, this, [this] {
     if (name_->isModified()) {
@@ -275,8 +291,17 @@ TuftPanel::TuftPanel(QWidget* parent)
   connect(curlAmplitude_, valueChanged, this, &TuftPanel::curlAmplitudeChanged);
   connect(curlTurns_, valueChanged, this, &TuftPanel::curlTurnsChanged);
   connect(curlStart_, valueChanged, this, &TuftPanel::curlStartChanged);
-  for (QDoubleSpinBox* box : {flatness_, twist_, curlAmplitude_, curlTurns_, curlStart_})
+  for (QDoubleSpinBox* box :
+       {flatness_, twist_, curlAmplitude_, curlTurns_, curlStart_, outsideMargin_})
     connect(box, &QDoubleSpinBox::editingFinished, this, &TuftPanel::editingFinished);
+  connect(keepOutside_, &QCheckBox::toggled, this, [this](bool on) {
+    updateEnabled();
+    emit keepOutsideChanged(on ? std::optional<double>(outsideMargin_->value()) : std::nullopt,
+                            false);
+  });
+  connect(outsideMargin_, valueChanged, this, [this](double margin) {
+    if (keepOutside_->isChecked()) emit keepOutsideChanged(margin, true);
+  });
   connect(addCurveValue_, &QPushButton::clicked, this, [this] {
     if (curve_.empty() || curve_.size() >= kMaxProfileCurveValues) return;
     emit profileCurveChanged(resampleProfileCurve(curve_, curve_.size() + 1), true);
@@ -326,8 +351,9 @@ void TuftPanel::showProfileCurve(const std::vector<double>& values) {
 
 void TuftPanel::updateEnabled() {
   for (QWidget* w : std::initializer_list<QWidget*>{name_, d_, p_, profile_, color_, shape_,
-                                                    flatness_, twist_, curlKind_})
+                                                    flatness_, twist_, curlKind_, keepOutside_})
     w->setEnabled(editable_);
+  outsideMargin_->setEnabled(editable_ && keepOutside_->isChecked());
   const auto profile = static_cast<ProfileShape>(profile_->currentData().toInt());
   const bool curve = editable_ && profile == ProfileShape::Curve;
   // p places the maximum of the smooth and linear profiles only.
@@ -354,6 +380,8 @@ void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
   const QSignalBlocker blockAmplitude(curlAmplitude_);
   const QSignalBlocker blockTurns(curlTurns_);
   const QSignalBlocker blockStart(curlStart_);
+  const QSignalBlocker blockKeepOutside(keepOutside_);
+  const QSignalBlocker blockMargin(outsideMargin_);
   editable_ = tuft && editable;
   // Without a tuft the (disabled) fields show a new tuft's values, never those of the last
   // tuft shown, which may be gone.
@@ -384,6 +412,10 @@ void TuftPanel::setTuft(const Tuft* tuft, bool editable, const QString& note) {
   curlAmplitude_->setValue(style.curl.amplitude);
   curlTurns_->setValue(style.curl.turns);
   curlStart_->setValue(style.curl.start);
+  // Without a tuft: what a drawn tuft gets (tools.cpp); unticked, the margin ticking gives.
+  const std::optional<double> keep = tuft ? shown.keepOutside : kDefaultOutsideMargin;
+  keepOutside_->setChecked(keep.has_value());
+  outsideMargin_->setValue(keep.value_or(kDefaultOutsideMargin));
   updateEnabled();
 }
 
@@ -393,7 +425,8 @@ FillPanel::FillPanel(QWidget* parent)
       random_(new QCheckBox(tr("Random placement"))), seed_(new QSpinBox),
       resample_(new QCheckBox(tr("Resample to one point count"))),
       followScalp_(new QCheckBox(tr("Crown and neck tufts follow the scalp"))),
-      direction_(new QComboBox), note_(new QLabel),
+      keepOutside_(new QCheckBox(tr("Keep outside the head"))),
+      outsideMargin_(outsideMarginSpinBox()), direction_(new QComboBox), note_(new QLabel),
       fullCircle_(new QPushButton(tr("Go once around"))), create_(new QPushButton(tr("New fill"))),
       delete_(new QPushButton(tr("Delete"))), bake_(new QPushButton(tr("Bake"))) {
   info_->setWordWrap(true);
@@ -444,6 +477,12 @@ FillPanel::FillPanel(QWidget* parent)
   form->addRow(randomRow);
   form->addRow(resample_);
   form->addRow(followScalp_);
+  keepOutside_->setToolTip(tr("Lift the fill's tufts out of the head where they dip into it, "
+                              "to the margin"));
+  auto* outsideRow = new QHBoxLayout;
+  outsideRow->addWidget(keepOutside_);
+  outsideRow->addWidget(outsideMargin_, 1);
+  form->addRow(outsideRow);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(create_);
   buttons->addWidget(delete_);
@@ -465,6 +504,14 @@ FillPanel::FillPanel(QWidget* parent)
   connect(random_, &QCheckBox::toggled, this, oneShot);
   connect(resample_, &QCheckBox::toggled, this, oneShot);
   connect(followScalp_, &QCheckBox::toggled, this, oneShot);
+  connect(keepOutside_, &QCheckBox::toggled, this, [this] {
+    outsideMargin_->setEnabled(hasFill_ && keepOutside_->isChecked());
+    emit edited(QString());
+  });
+  connect(outsideMargin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
+    if (keepOutside_->isChecked()) emit edited("outsideMargin");
+  });
+  connect(outsideMargin_, &QDoubleSpinBox::editingFinished, this, &FillPanel::editingFinished);
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { emit edited("seed"); });
   connect(seed_, &QSpinBox::editingFinished, this, &FillPanel::editingFinished);
   connect(create_, &QPushButton::clicked, this, &FillPanel::createRequested);
@@ -504,6 +551,16 @@ void FillPanel::setFill(const Fill* fill, const QString& summary) {
   hasFill_ = fill != nullptr;
   delete_->setEnabled(hasFill_);
   bake_->setEnabled(hasFill_);
+  {
+    // Without a fill: what New fill gives (mainwindow_edits.cpp).
+    const QSignalBlocker blockKeepOutside(keepOutside_);
+    const QSignalBlocker blockMargin(outsideMargin_);
+    const std::optional<double> keep = fill ? fill->keepOutside : kDefaultOutsideMargin;
+    keepOutside_->setChecked(keep.has_value());
+    outsideMargin_->setValue(keep.value_or(kDefaultOutsideMargin));
+    keepOutside_->setEnabled(hasFill_);
+    outsideMargin_->setEnabled(hasFill_ && keep.has_value());
+  }
   if (!fill) {
     info_->setText(tr("No fill selected. Choose two tufts with the same number of points (or "
                       "one tuft twice, for once around the head) and press New fill."));
@@ -541,6 +598,7 @@ Fill FillPanel::values() const {
   fill.seed = static_cast<std::uint32_t>(seed_->value());
   fill.resample = resample_->isChecked();
   fill.followScalp = followScalp_->isChecked();
+  if (keepOutside_->isChecked()) fill.keepOutside = outsideMargin_->value();
   if (direction_->currentData().isValid())
     fill.direction = static_cast<FillDirection>(direction_->currentData().toInt());
   return fill;

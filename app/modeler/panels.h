@@ -11,6 +11,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -116,6 +117,9 @@ public:
   QDoubleSpinBox* curlAmplitudeBox() const { return curlAmplitude_; }
   QDoubleSpinBox* curlTurnsBox() const { return curlTurns_; }
   QDoubleSpinBox* curlStartBox() const { return curlStart_; }
+  //! "Keep outside the head" and its margin (world units, cm on the bundled heads).
+  QCheckBox* keepOutsideBox() const { return keepOutside_; }
+  QDoubleSpinBox* outsideMarginBox() const { return outsideMargin_; }
 
 signals:
   void nameEdited(const QString& name);
@@ -132,6 +136,8 @@ signals:
   void curlAmplitudeChanged(double amplitude);
   void curlTurnsChanged(double turns);
   void curlStartChanged(double start);
+  //! Keep outside ticked or unticked (`margin` unset: off), or its margin edited (`spin`).
+  void keepOutsideChanged(const std::optional<double>& margin, bool spin);
   //! One edit ended (slider released, spin box left): the next change is a new undo step.
   void editingFinished();
 
@@ -159,6 +165,8 @@ private:
   QDoubleSpinBox* curlAmplitude_;
   QDoubleSpinBox* curlTurns_;
   QDoubleSpinBox* curlStart_;
+  QCheckBox* keepOutside_;
+  QDoubleSpinBox* outsideMargin_;
   //! The shown tuft's profile curve, exactly: the boxes round to their decimals, and an edit
   //! of one value must not round the others.
   std::vector<double> curve_;
@@ -188,6 +196,10 @@ public:
   QSpinBox* seedBox() const { return seed_; }
   QCheckBox* resampleBox() const { return resample_; }
   QCheckBox* followScalpBox() const { return followScalp_; }
+  //! "Keep outside the head" and its margin, for the selected fill's tufts (enabled with a
+  //! fill selected; without one they show what New fill gives).
+  QCheckBox* keepOutsideBox() const { return keepOutside_; }
+  QDoubleSpinBox* outsideMarginBox() const { return outsideMargin_; }
   //! Which way round the head from Start to End (tuft::FillDirection, as the items' data).
   QComboBox* directionBox() const { return direction_; }
   //! What the view's preview of the chosen span says: the tufts it makes, a face crossing, a
@@ -207,7 +219,8 @@ public:
 
 signals:
   //! A value changed (for the selected fill: an edit). `control` names the slider or spin box
-  //! whose steps these are ("mW", "mU", "mD", "seed"); empty for a tick or a choice.
+  //! whose steps these are ("mW", "mU", "mD", "seed", "outsideMargin"); empty for a tick or a
+  //! choice.
   void edited(const QString& control);
   void editingFinished();
   //! The user chose a Start, End or Direction (after the edited() it makes).
@@ -231,6 +244,8 @@ private:
   QSpinBox* seed_;
   QCheckBox* resample_;
   QCheckBox* followScalp_;
+  QCheckBox* keepOutside_;
+  QDoubleSpinBox* outsideMargin_;
   QComboBox* direction_;
   QLabel* note_;
   QPushButton* fullCircle_;

@@ -156,7 +156,6 @@ void ToolController::updateDraft(const std::optional<Vec3>& hover) {
   const double spacing = kMinPointSpacing * headSize(*document_);
   if (hover && !points.empty() && glm::length(*hover - points.back()) > spacing)
     points.push_back(*hover);
-  HairMesh preview;
   // The pieces that enter the head, marked while the mouse moves; the status bar says so
   // when that changes.
   const std::vector<StrokeEntry> found = entries(*document_, points);
@@ -169,26 +168,49 @@ void ToolController::updateDraft(const std::optional<Vec3>& hover) {
     draftWarning_ = warning;
     if (!draft_.empty()) drawHint();
   }
-  if (points.size() >= 2) {
-    Tuft tuft;
-    tuft.points = points;
-    tuft.d = defaultD_;
-    tuft.p = defaultP_;
-    tuft.color = defaultColor_;
-    tuft.keepOutside = kDefaultOutsideMargin; // as finishDrawing makes it
-    const ProjectSettings& settings = document_->project().settings;
-    try {
-      if (const HeadSurface* surface = document_->head().surface.get())
-        tuft.points =
-            keepOutside(tuft.points, *surface, settings.f, keepOutsideOptions(tuft, settings));
-      sweepTuft(tuftGeometry(tuft, settings), document_->head().mesh.center, settings.f,
-                settings.sweep, preview);
-    } catch (const tuft::Error&) {
-      // A point on top of H or a degenerate stroke: no preview for this mouse position.
-      preview.clear();
-    }
+  if (points.size() < 2) {
+    preview_.clear();
+    previewError_.clear();
+    view_->setDraft(draft_, nullptr);
+    view_->scheduleRender();
+    return;
   }
-  view_->setDraft(draft_, points.size() >= 2 ? &preview : nullptr);
+  Tuft tuft;
+  tuft.points = points;
+  tuft.d = defaultD_;
+  tuft.p = defaultP_;
+  tuft.color = defaultColor_;
+  tuft.keepOutside = kDefaultOutsideMargin; // as finishDrawing makes it
+  const ProjectSettings& settings = document_->project().settings;
+  HairMesh preview;
+  QString failure;
+  try {
+    if (const HeadSurface* surface = document_->head().surface.get())
+      tuft.points =
+          keepOutside(tuft.points, *surface, settings.f, keepOutsideOptions(tuft, settings));
+    sweepTuft(tuftGeometry(tuft, settings), document_->head().mesh.center, settings.f,
+              settings.sweep, preview);
+    if (previewCheck_) previewCheck_(preview);
+    view_->setDraft(draft_, &preview); // converting the mesh checks it too
+  } catch (const std::exception& e) {
+    // A point on top of H, a degenerate stroke, a mesh the view refuses: the mouse moves on
+    // and the modeler with it, showing the last preview that could be made.
+    failure = QString::fromStdString(e.what());
+  }
+  if (failure.isEmpty()) {
+    preview_ = std::move(preview);
+    previewError_.clear();
+  } else {
+    const bool said = failure == previewError_;
+    previewError_ = failure;
+    try {
+      view_->setDraft(draft_, &preview_);
+    } catch (const std::exception&) {
+      preview_.clear();
+      view_->setDraft(draft_, nullptr);
+    }
+    if (!said) emit status(tr("No preview here: %1").arg(failure));
+  }
   view_->scheduleRender();
 }
 
@@ -217,6 +239,8 @@ void ToolController::finishDrawing() {
   draftWarning_.clear();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
+  preview_.clear();
+  previewError_.clear();
   select({Selection::Kind::Tuft, added.id});
   const QString made = tr("Tuft %1 made with %2 points").arg(added.id).arg(tuft.points.size());
   emit status(selectionWarning_.isEmpty() ? made + tr(". Click on the head for the next root")
@@ -238,6 +262,8 @@ void ToolController::cancelDrawing() {
   showSelection();
   view_->hidePlane();
   view_->setDraft({}, nullptr);
+  preview_.clear();
+  previewError_.clear();
   view_->scheduleRender();
   if (had) emit status(tr("Drawing cancelled"));
 }

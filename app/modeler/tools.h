@@ -6,6 +6,7 @@
 
 #include "hairview.h"
 
+#include "tuft/mesh.h"
 #include "tuft/project.h"
 #include "tuft/projection_plane.h"
 #include "tuft/types.h"
@@ -13,8 +14,10 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace tuft::modeler {
@@ -75,6 +78,18 @@ public:
   //! Shows the selection again after the document changed (the ids may be gone).
   void refresh();
 
+  //! The hair shown for the tuft being drawn: the last preview that could be made (empty when
+  //! none has been, or with fewer than 2 points).
+  const tuft::HairMesh& draftPreview() const { return preview_; }
+  //! Why the last preview could not be made (it is also said in the status bar); empty when it
+  //! was made.
+  const QString& previewError() const { return previewError_; }
+  //! A check run on every preview before it is shown; what it throws is handled as a preview
+  //! that failed (the tests' way to make one fail). None by default.
+  void setPreviewCheck(std::function<void(const tuft::HairMesh&)> check) {
+    previewCheck_ = std::move(check);
+  }
+
   //! The marks of a stroke that enters the head (outside_warning.h): of the tuft being drawn
   //! while there is one, else of the selected tuft.
   const OutsideWarning& outsideWarning() const { return *outside_; }
@@ -116,6 +131,10 @@ private:
   tuft::Color defaultColor_;
 
   std::vector<tuft::Vec3> draft_;
+  // The preview of the tuft being drawn, kept when the next one fails (updateDraft).
+  tuft::HairMesh preview_;
+  QString previewError_;
+  std::function<void(const tuft::HairMesh&)> previewCheck_;
   // Where the stroke enters the head: its marks, and the words for the draft and the selection.
   std::unique_ptr<OutsideWarning> outside_;
   QString draftWarning_;

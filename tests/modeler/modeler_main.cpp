@@ -55,6 +55,7 @@ int main(int argc, char* argv[]) {
   classes.push_back(makeFirstHourTest());
   classes.push_back(makeOutsideTest());
   classes.push_back(makeExportInputsTest());
+  classes.push_back(makeKeepOutsideTest());
 
   // The arguments that name a test function go to its class; the others (QTest's options and
   // their values, names no class has) to every class that runs, where QTest judges them.
