@@ -11,25 +11,50 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace tuft {
 
 namespace {
 
+// The shortest chord keepOutside makes between two points (world units).
+constexpr double kLeastChord = 1e-6;
+
+bool finite(const Vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// A unit vector along `v`, or none when `v` has no direction (zero, or not finite).
+std::optional<Vec3> direction(const Vec3& v) {
+  const double length = glm::length(v);
+  if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
+  const Vec3 unit = v / length;
+  return finite(unit) ? std::optional<Vec3>(unit) : std::nullopt;
+}
+
 // `p` moved out along the head's normal until it lies `need` outside the head (a few steps,
-// since on a curved or folded surface one step along the normal may fall short).
+// since on a curved or folded surface one step along the normal may fall short). Where the
+// surface gives no direction (a pseudo-normal that cancels on a fold, a point on the surface
+// itself), the way out is away from H; where even that has none, `p` stays where it is: the
+// result is always finite.
 Vec3 pushOut(const HeadSurface& head, Vec3 p, double need) {
   for (int step = 0; step < 4; ++step) {
     const NearestSurfacePoint nearest = head.nearest(p);
     if (nearest.signedDistance >= need) return p;
     // Off the surface, the direction from the nearest point is the distance field's own
     // gradient; on it, the pseudo-normal says which way is out.
-    Vec3 out = nearest.normal;
+    std::optional<Vec3> out;
+    if (finite(nearest.normal) && glm::length(nearest.normal) > 0.5) out = nearest.normal;
     const Vec3 d = p - nearest.point;
     const double length = glm::length(d);
-    if (length > 1e-9 * (1.0 + need)) out = (nearest.signedDistance < 0 ? -1.0 : 1.0) * d / length;
-    p = nearest.point + need * out;
+    if (length > 1e-9 * (1.0 + need) && std::isfinite(length))
+      out = (nearest.signedDistance < 0 ? -1.0 : 1.0) * d / length;
+    if (!out) out = direction(nearest.point - head.center());
+    if (!out) return p;
+    const Vec3 moved = nearest.point + need * *out;
+    if (!finite(moved)) return p;
+    p = moved;
   }
   return p;
 }
@@ -74,15 +99,31 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
 
   // The control points after the root, pushed out where they are too close (arc lengths of
   // the control polygon stand for the curve's here).
-  std::vector<Vec3> result = points;
+  std::vector<Vec3> result = {points.front()};
+  result.reserve(points.size());
   double polygon = 0;
   for (std::size_t i = 1; i < points.size(); ++i) polygon += glm::length(points[i] - points[i - 1]);
   double along = 0;
-  for (std::size_t i = 1; i < result.size(); ++i) {
+  bool previousMoved = false;
+  for (std::size_t i = 1; i < points.size(); ++i) {
     along += glm::length(points[i] - points[i - 1]);
     const double need = clearanceAt(along, polygon, options);
-    if (head.nearest(result[i]).signedDistance < need - tolerance)
-      result[i] = pushOut(head, result[i], need);
+    Vec3 p = points[i];
+    bool moved = false;
+    if (head.nearest(p).signedDistance < need - tolerance) {
+      p = pushOut(head, p, need);
+      moved = true;
+    }
+    // Two points pushed out to (nearly) the same place, below a fold or on one normal line,
+    // would leave a chord of no length, which no curve goes through: they are one point of
+    // the stroke then. (Points as drawn that coincide are left for makeStroke to refuse.)
+    if ((moved || previousMoved) && !(glm::length(p - result.back()) > kLeastChord)) {
+      if (result.size() >= 2) continue;
+      p = points[i]; // the root and this point are all there is: it stays as drawn
+      moved = false;
+    }
+    result.push_back(p);
+    previousMoved = moved;
   }
 
   // The curve between them: where it dips below the margin, a point at its deepest sample. A
@@ -139,8 +180,8 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
       if (result.size() >= most) break;
       const Vec3 point = pushOut(head, dip->point, dip->need + 0.5 * tolerance);
       const std::size_t at = dip->segment; // between result[at - 1] and result[at]
-      if (!(glm::length(point - result[at - 1]) > 1e-6) ||
-          !(glm::length(point - result[at]) > 1e-6))
+      if (!(glm::length(point - result[at - 1]) > kLeastChord) ||
+          !(glm::length(point - result[at]) > kLeastChord))
         continue;
       result.insert(result.begin() + static_cast<std::ptrdiff_t>(at), point);
       added = true;

@@ -9,7 +9,8 @@
 //! where it is (it is planted on the scalp, and P_0 is buried on purpose, paper 3.1), and the
 //! margin rises smoothly from 0 at the root to its full value 10 margins along the curve. Points
 //! that were far enough out are left exactly as they were, so the stroke keeps its shape; a stroke
-//! kept outside is kept outside as it is.
+//! kept outside is kept outside as it is. Points pushed out to (nearly) the same place become
+//! one, and a push that finds no way out leaves the point as it is: the points are always finite.
 
 #include "tuft/head.h"
 #include "tuft/project.h"
