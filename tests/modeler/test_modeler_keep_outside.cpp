@@ -50,10 +50,10 @@ private slots:
   void fillPanelSwitchesKeepOutside();
 };
 
-// A stroke straight down the face from the brow, its points 30 and 70 pixels below the root:
-// the live preview kept it outside the head with a point of its curve pushed out along a
-// degenerate normal, whose hair was not finite, and the view's conversion of it threw out of
-// the event loop.
+// A stroke straight down the face from the brow, its points 30 and 70 pixels below the root,
+// every mouse position on the way previewed: each preview is made (kept outside the head) and
+// finite, and so is the tuft made of it. (A failing preview there was seen to end the modeler
+// with "hair mesh: position 625 is not finite", thrown by the view's conversion.)
 void KeepOutsideTest::previewDownTheFaceIsFinite() {
   auto window = makeWindow();
   HairView* view = window->view();

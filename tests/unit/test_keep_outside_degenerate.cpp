@@ -1,8 +1,9 @@
 // Keeping strokes outside the head (tuft/keep_outside.h) where the push along the normal is
 // degenerate: two control points inside the sphere head of tests/support/fills.h that lie on
 // one line along a face's normal are pushed out to (nearly) the same place. The chord between
-// them must not shrink to (almost) nothing: such a stroke was refused, or swept to hair that
-// was not finite ("hair mesh: position N is not finite" in the modeler's live preview).
+// them must not shrink to (almost) nothing: exactly on the line, the stroke was refused
+// (makeStroke: a point coincides with the previous one); beside it, it kept a chord of the
+// distance apart (1e-11 and up), a degenerate segment for the curve and the sweep.
 
 #include "tuft/error.h"
 #include "tuft/head.h"
