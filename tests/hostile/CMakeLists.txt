@@ -650,3 +650,12 @@ foreach(case doubling-back second-point-at-h)
   tuft_hostile_case(${case} PROJECT ${values}/${case}.tuft.json COMMANDS export EXPECT_EXIT 0
     STDERR "^$")
 endforeach()
+
+# === Counts of a head file before its reader allocates (docs/reliability.md, "Readers") ==========
+# The header's counts against what the bytes after the header hold (each instance its scalar
+# sizes and list counts, the elements one after the other) and the limit of a head (20 million
+# vertices or faces, as for .vtp), checked before the rest of the file is read; under the cap.
+tuft_hostile_reader_head(faces-10000000.ply SOURCE ${readers}/faces-10000000.ply CAPPED
+  STDERR "truncated PLY: 10000000 face elements cannot fit in 4160 bytes")
+tuft_hostile_reader_head(faces-30000000.ply SOURCE ${readers}/faces-30000000.ply CAPPED
+  STDERR "the PLY header declares 30000000 face elements, more than a head may have \\(20000000\\)")

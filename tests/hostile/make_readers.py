@@ -4,7 +4,8 @@ docs/reliability.md, "Readers"); the large ones are written by CMakeLists.txt at
 time. Baselines for `tuft render --baseline`: a sound 64x64 RGB PNG and copies of it with one
 defect each, made byte by byte (zlib and struct only). Heads: a .vtp whose point data declare
 100 000 000 components, one with a string array of point data, one with cell data that cannot
-be read, PLY faces of 256 and 300 corners (ASCII and binary) and one of 255.
+be read, PLY faces of 256 and 300 corners (ASCII and binary) and one of 255, PLY headers that
+claim 10 and 30 million faces.
 Running it again writes the same files.
 
     python3 tests/hostile/make_readers.py
@@ -116,6 +117,11 @@ def main():
     for corners in (255, 256, 300):
         write(f"face-{corners}-corners.ply", ply_with_big_face(corners, ascii=False))
     write("face-300-corners-ascii.ply", ply_with_big_face(300, ascii=True))
+    # The sphere's PLY with a header that claims 10 million faces (within the limit of a head,
+    # more than the bytes after its vertices can hold) and 30 million (beyond that limit).
+    for faces in (10000000, 30000000):
+        write(f"faces-{faces}.ply", SPHERE_PLY.read_bytes().replace(
+            b"element face 320\n", b"element face %d\n" % faces, 1))
 
 
 if __name__ == "__main__":

@@ -31,6 +31,12 @@ void checkStl(const std::string& path);
 //! claiming more blocks, or larger ones, than the file can hold.
 void checkVtp(const std::string& path);
 
+//! The most points or cells (vertices, faces, triangles) a head file may declare, in any
+//! format; checked from the header's counts before the reader allocates for them. Far beyond
+//! any head (the default one has 19 010 points), and small enough that the arrays the readers
+//! allocate for it fit in memory (docs/reliability.md, "Limits").
+constexpr double kMaxHeadElements = 20e6;
+
 // The limits of a .vtp head's XML (docs/reliability.md, "Readers"); a head file needs a
 // handful of elements five levels deep with a few short attributes each.
 constexpr int kMaxVtpDepth = 32;                               //!< elements open at once

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tuft::vtk::detail {
@@ -24,6 +25,7 @@ namespace tuft::vtk::detail {
 void checkObj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::size_t total[3] = {0, 0, 0}; // v, vt, vn in the whole file
+  std::size_t faces = 0;            // f lines
   // The first word of a line, without a stream (a stream a line costs seconds on a file of
   // millions of empty lines).
   const auto keywordOf = [](const std::string& text) {
@@ -41,7 +43,16 @@ void checkObj(const std::string& path) {
       ++total[1];
     else if (keyword == "vn")
       ++total[2];
+    else if (keyword == "f")
+      ++faces;
   }
+  // Counted before vtkOBJReader reads (and allocates for) any of them.
+  for (const auto& [count, what] :
+       {std::pair{total[0], "vertices (v lines)"}, std::pair{faces, "faces (f lines)"}})
+    if (static_cast<double>(count) > kMaxHeadElements)
+      throw InvalidInput(path + ": " + std::to_string(count) + " " + what +
+                         ", more than a head may have (" +
+                         std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
   const auto fail = [&](std::size_t number, const std::string& reason) {
     throw InvalidInput(path + ": line " + std::to_string(number + 1) + ": " + reason);
   };

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,10 +24,9 @@ constexpr double kMaxPlyFaceCorners = 255;
 // unless every element is complete and every face index names an existing vertex.
 class PlyCheck {
 public:
-  explicit PlyCheck(const std::string& path) : path_(path) {
-    std::ifstream in(path, std::ios::binary);
-    data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  // Only the header is read at first: its counts are checked against the file's size and the
+  // limit of a head before the rest of the file is read (readHeader).
+  explicit PlyCheck(const std::string& path) : path_(path), in_(path, std::ios::binary) {}
 
   void run() {
     readHeader();
@@ -160,13 +159,16 @@ private:
   }
 
   void readHeader() {
+    more();
     if (data_.compare(0, 4, "ply\n") != 0 && data_.compare(0, 5, "ply\r\n") != 0)
       fail("not a PLY file (bad header)");
     std::size_t lineStart = 0;
     int lineNumber = 0;
     bool sawFormat = false;
     for (;;) {
-      const std::size_t end = data_.find('\n', lineStart);
+      std::size_t end = data_.find('\n', lineStart);
+      while (end == std::string::npos && lineNumber <= 10000 && more())
+        end = data_.find('\n', lineStart);
       if (end == std::string::npos || lineNumber > 10000) fail("the PLY header has no end_header");
       std::string line = data_.substr(lineStart, end - lineStart);
       checkTextLine(line, "header");
@@ -226,6 +228,9 @@ private:
       }
     }
     pos_ = lineStart;
+    checkCounts();
+    while (more()) {
+    }
     if (ascii_) {
       for (std::size_t start = pos_; start < data_.size();) {
         std::size_t end = data_.find('\n', start);
@@ -234,15 +239,42 @@ private:
         start = end + 1;
       }
     }
-    for (const Element& e : elements_) {
+    for (const Element& e : elements_)
       if (e.name == "vertex") vertexCount_ = e.count;
-      // Every instance takes at least a byte per property (binary) or two characters
-      // (ascii): a count beyond that cannot be in the file.
-      const std::uint64_t least = e.properties.size() * (ascii_ ? 2 : 1);
-      if (least > 0 && e.count > data_.size() / least)
+  }
+
+  // The header's counts, before the data are read and before vtkPLYReader allocates for
+  // them: no more vertices or faces than a head may have, and no more elements than the
+  // bytes after the header can hold. Each instance takes at least the size of each scalar
+  // property and of each list's count (binary) or two characters a property (ASCII: a
+  // digit and a separator), the elements one after the other.
+  void checkCounts() const {
+    for (const Element& e : elements_)
+      if ((e.name == "vertex" || e.name == "face") &&
+          static_cast<double>(e.count) > kMaxHeadElements)
+        fail("the PLY header declares " + std::to_string(e.count) + " " + e.name +
+             " elements, more than a head may have (" +
+             std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
+    std::uint64_t left = fileSize_ > pos_ ? fileSize_ - pos_ : 0;
+    for (const Element& e : elements_) {
+      std::uint64_t least = 0;
+      for (const Property& p : e.properties)
+        least += ascii_ ? 2 : static_cast<std::uint64_t>(p.list ? p.countType.size : p.type.size);
+      if (least == 0) continue;
+      if (e.count > left / least)
         fail("truncated PLY: " + std::to_string(e.count) + " " + e.name +
-             " elements cannot fit in " + std::to_string(data_.size()) + " bytes");
+             " elements cannot fit in " + std::to_string(left) + " bytes");
+      left -= e.count * least;
     }
+  }
+
+  // Reads the next piece of the file into data_; false at its end.
+  bool more() {
+    char buffer[65536];
+    in_.read(buffer, sizeof buffer);
+    const auto got = static_cast<std::size_t>(in_.gcount());
+    data_.append(buffer, got);
+    return got > 0;
   }
 
   double scalar(const Type& type, const Element& e, std::uint64_t i) {
@@ -300,6 +332,8 @@ private:
   }
 
   std::string path_;
+  std::ifstream in_;
+  std::uint64_t fileSize_ = std::filesystem::file_size(path_);
   std::string data_;
   std::size_t pos_ = 0;
   bool ascii_ = false;

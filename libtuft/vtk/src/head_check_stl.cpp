@@ -29,7 +29,14 @@ void checkStl(const std::string& path) {
         static_cast<std::uint32_t>(static_cast<unsigned char>(header[81])) << 8 |
         static_cast<std::uint32_t>(static_cast<unsigned char>(header[82])) << 16 |
         static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24;
-    if (size == 84 + 50 * static_cast<std::uintmax_t>(count)) return;
+    if (size == 84 + 50 * static_cast<std::uintmax_t>(count)) {
+      // The reader allocates for the count before it reads (and merges the points after).
+      if (static_cast<double>(count) > kMaxHeadElements)
+        throw InvalidInput(path + ": the binary STL holds " + std::to_string(count) +
+                           " triangles, more than a head may have (" +
+                           std::to_string(static_cast<long long>(kMaxHeadElements)) + ")");
+      return;
+    }
   }
   // vtkSTLReader tells ASCII from binary by the bytes, not by the "solid" that binary headers
   // may start with too: a "solid" file it takes for binary has to have the binary size, or

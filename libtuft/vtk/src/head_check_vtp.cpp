@@ -23,10 +23,6 @@ namespace tuft::vtk::detail {
 
 namespace {
 
-// The most points or cells a head file may declare; far beyond any head (the default one has
-// 19 010 points), and small enough that the arrays the readers allocate for it fit in memory.
-constexpr double kMaxHeadElements = 20e6;
-
 // Decodes base64 from `text` at `pos` (white space skipped) until `bytes` bytes are out or the
 // text stops being base64; returns what it got.
 std::string decodeBase64(const std::string& text, std::size_t pos, std::size_t bytes) {
