@@ -264,6 +264,26 @@ tuft_add_cli_test(NAME cli.error.budget-fixed-too-small
   EXPECT_EXIT 2
   EXPECT_STDERR "^tuft: a budget of 1000 triangles is below the 1408 triangles .*\\(8 tufts, 8 sides, 3 samples per segment\\)\n$"
   NO_FILE ${out}/tiny-fixed.gltf ${out}/tiny-fixed.bin)
+# Budgets above the triangles a sweep may make (kMaxHairTriangles, 50 million), up to the most
+# the option takes: the densest settings the search has, as for any budget they fit in (a
+# budget was once taken beyond the limit, so that the search chose settings the sweep refused).
+# Each takes a fraction of a second; the TIMEOUT is a bound, not a measure.
+foreach(budget 60000000 700000000)
+  if(budget EQUAL 60000000)
+    set(share "0\\.423")
+  else()
+    set(share "0\\.0363")
+  endif()
+  tuft_add_cli_test(NAME cli.tiny.export.budget-${budget}
+    ARGS export ${tiny} -o ${out}/tiny-${budget}.glb --max-triangles ${budget}
+    EXPECT_STDOUT "^sweep: 64 sides, adaptive sampling \\(max angle 1 degrees, radius tolerance 0\\.00333, 4 samples per segment, up to 6 refinements\\): 253952 triangles \\(${share}% of --max-triangles ${budget}\\)\nwrote .*/tiny-${budget}\\.glb: 8 tufts, 126992 points, 253952 triangles\n$"
+    EXPECT_FILE ${out}/tiny-${budget}.glb)
+  set_tests_properties(cli.tiny.export.budget-${budget} PROPERTIES TIMEOUT 120)
+endforeach()
+tuft_add_cli_test(NAME cli.error.budget-too-large ARGS export ${tiny} -o ${out}/tiny-y.glb --max-triangles 700000001
+  EXPECT_EXIT 2
+  EXPECT_STDERR "^tuft: --max-triangles: 700000001 is not a number of triangles from 1 to 700000000"
+  NO_FILE ${out}/tiny-y.glb)
 tuft_add_cli_test(NAME cli.error.budget-not-a-number ARGS export ${tiny} -o ${out}/tiny-x.glb --max-triangles 1e4
   EXPECT_EXIT 2
   EXPECT_STDERR "^tuft: --max-triangles: 1e4 is not a number of triangles from 1 to 700000000"
