@@ -659,3 +659,16 @@ tuft_hostile_reader_head(faces-10000000.ply SOURCE ${readers}/faces-10000000.ply
   STDERR "truncated PLY: 10000000 face elements cannot fit in 4160 bytes")
 tuft_hostile_reader_head(faces-30000000.ply SOURCE ${readers}/faces-30000000.ply CAPPED
   STDERR "the PLY header declares 30000000 face elements, more than a head may have \\(20000000\\)")
+# Heads far from the origin, inside the coordinate range (make_offset.py): the sphere of radius
+# 10 and its project moved to (1e5, 0, 0) as .obj and as .ply of double coordinates (their VTK
+# readers read single precision: a thousandth of the radius there), and to (1e8, 1e8, 1e8) as a
+# .vtp of Float64 points (read in double precision). Each is fitted and exported.
+set(offset ${CMAKE_CURRENT_SOURCE_DIR}/offset)
+foreach(pair 1e5|obj 1e5|ply 1e8|vtp)
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 at)
+  list(GET pair 1 ext)
+  tuft_hostile_case(sphere-at-${at}-${ext} PROJECT ${offset}/sphere-at-${at}-${ext}.tuft.json
+    FILES heads/sphere-at-${at}.${ext}=${offset}/sphere-at-${at}.${ext} COMMANDS export
+    EXPECT_EXIT 0 STDERR "^$")
+endforeach()
