@@ -15,6 +15,10 @@ file(MAKE_DIRECTORY ${TUFT_MODELER_TEST_OUTPUT})
 # read from the TESTS files: the lines "  void <name>();" of their classes' private slots
 # (initTestCase, cleanupTestCase, init and cleanup aside), so the classes declare nothing
 # else that way; a name in two files is an error, since ctest entries must be unique.
+# Keyboard shortcuts reach the active window only, and every test's window shares the one X
+# server: the functions whose bodies wait for their window to be active (pressKey,
+# qWaitForWindowActive) share the lock "active-window", so that no two of them take the
+# activation from each other. Other tests' windows may still take it once, when they open.
 function(tuft_add_qtest_suite target)
   cmake_parse_arguments(ARG "" "PREFIX" "TESTS;SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${target} ${ARG_TESTS} ${ARG_SOURCES})
@@ -27,6 +31,7 @@ function(tuft_add_qtest_suite target)
   vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
 
   set(functions "")
+  set(active_window "")
   foreach(source ${ARG_TESTS})
     get_filename_component(path ${source} ABSOLUTE)
     file(STRINGS ${path} slot_lines REGEX "^  void [a-zA-Z]+\\(\\);$")
@@ -40,6 +45,18 @@ function(tuft_add_qtest_suite target)
       endif()
       list(APPEND functions ${name})
     endforeach()
+    # The functions that need the active window, read from the same file in order: each line
+    # that waits for the activation belongs to the definition above it.
+    file(STRINGS ${path} activation_lines
+      REGEX "^void [A-Za-z]+::[a-zA-Z]+\\(\\) {$|pressKey\\(|qWaitForWindowActive\\(")
+    set(current "")
+    foreach(line ${activation_lines})
+      if(line MATCHES "^void [A-Za-z]+::([a-zA-Z]+)\\(\\) {$")
+        set(current ${CMAKE_MATCH_1})
+      elseif(current AND NOT current IN_LIST active_window)
+        list(APPEND active_window ${current})
+      endif()
+    endforeach()
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
   endforeach()
 
@@ -48,6 +65,9 @@ function(tuft_add_qtest_suite target)
       COMMAND ${TUFT_XVFB_DIR}/with-display.sh ${TUFT_XVFB_STATE}
         $<TARGET_FILE:${target}> ${name})
     set_tests_properties(${ARG_PREFIX}.${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+    if(name IN_LIST active_window)
+      set_tests_properties(${ARG_PREFIX}.${name} PROPERTIES RESOURCE_LOCK active-window)
+    endif()
     tuft_require_display(${ARG_PREFIX}.${name})
   endforeach()
 endfunction()

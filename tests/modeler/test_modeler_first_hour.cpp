@@ -303,14 +303,16 @@ void FirstHourTest::undoKeysWorkInSpinBoxes() {
   QTest::keyClick(input, Qt::Key_8);
   QTest::keyClick(input, Qt::Key_5);
   // Ctrl+Z with the focus in the box: the typed value becomes its own step and is undone.
-  QTest::keyClick(input, Qt::Key_Z, Qt::ControlModifier);
+  // Shortcuts go to the active window only, and other tests' windows on the same display may
+  // take the activation meanwhile: each shortcut is pressed with the window made active.
+  QVERIFY(pressKey(window.get(), Qt::Key_Z, Qt::ControlModifier));
   QCOMPARE(window->document()->project().findTuft(id)->d, 70);
-  QTest::keyClick(input, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(pressKey(window.get(), Qt::Key_Z, Qt::ControlModifier));
   QCOMPARE(window->document()->project().findTuft(id)->d, d0);
   QCOMPARE(spin->value(), d0);
-  QTest::keyClick(input, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QVERIFY(pressKey(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier));
   QCOMPARE(window->document()->project().findTuft(id)->d, 70);
-  QTest::keyClick(input, Qt::Key_Y, Qt::ControlModifier);
+  QVERIFY(pressKey(window.get(), Qt::Key_Y, Qt::ControlModifier));
   QCOMPARE(window->document()->project().findTuft(id)->d, 85);
   // The focus stayed in the box (the window's focus widget, whether or not another test's
   // window on the display is active now).
