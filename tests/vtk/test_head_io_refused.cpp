@@ -217,3 +217,18 @@ TEST(ReadHeadFile, VtpStripOfFewerThanThreePointsIsRefused) {
   EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(found); }),
             found + ": triangle strip 0 has 0 points, at least 3 are needed");
 }
+
+// A binary STL of exactly the size its count gives, but of more triangles than a head may have
+// (kMaxHeadElements): refused from its 84 bytes, before the reader allocates for 20 000 001
+// triangles. The rest of the file is a hole (a sparse file), so it costs no disk.
+TEST(ReadHeadFile, BinaryStlOfMoreTrianglesThanAHeadIsRefused) {
+  TempDir dir;
+  std::string header(84, '\0');
+  const std::uint32_t count = 20'000'001;
+  for (int k = 0; k < 4; ++k) header[80 + k] = static_cast<char>(count >> (8 * k) & 0xff);
+  writeText(dir.file("many.stl"), header);
+  fs::resize_file(dir.file("many.stl"), 84 + 50 * std::uintmax_t{count});
+  EXPECT_EQ(invalidInputMessage([&] { tuft::vtk::readHeadFile(dir.file("many.stl")); }),
+            dir.file("many.stl") +
+                ": the binary STL holds 20000001 triangles, more than a head may have (20000000)");
+}
