@@ -12,17 +12,19 @@
 namespace tuft::vtk::detail {
 
 //! OBJ: every v, vt and vn line holds finite numbers, every index of every f, l and p line
-//! names an existing vertex, texture coordinate or normal, and no line outside a comment holds
-//! a control character.
+//! names an existing vertex, texture coordinate or normal, no line outside a comment holds
+//! a control character, and no more v or f lines than kMaxHeadElements.
 void checkObj(const std::string& path);
 
 //! PLY: the header is one vtkPLYReader reads safely (known lines and types, one format line,
 //! "vertex" and "face" before any other element) and the data hold every element it declares,
-//! every face index naming an existing vertex.
+//! every face index naming an existing vertex; from the header alone, before the data are
+//! read, no more vertices or faces than kMaxHeadElements and no more elements than the bytes
+//! after the header can hold.
 void checkPly(const std::string& path);
 
-//! STL: a binary file has exactly the size its triangle count gives; any other is ASCII text
-//! starting with "solid".
+//! STL: a binary file has exactly the size its triangle count gives, at most kMaxHeadElements
+//! triangles; any other is ASCII text starting with "solid".
 void checkStl(const std::string& path);
 
 //! VTP: the XML within the limits below (checkVtpXml), no element declaring more than 20
