@@ -167,8 +167,11 @@ private:
     bool sawFormat = false;
     for (;;) {
       std::size_t end = data_.find('\n', lineStart);
-      while (end == std::string::npos && lineNumber <= 10000 && more())
-        end = data_.find('\n', lineStart);
+      // Each piece of the file searched once, so that a long line costs no more than its
+      // length.
+      for (std::size_t searched = data_.size();
+           end == std::string::npos && lineNumber <= 10000 && more(); searched = data_.size())
+        end = data_.find('\n', searched);
       if (end == std::string::npos || lineNumber > 10000) fail("the PLY header has no end_header");
       std::string line = data_.substr(lineStart, end - lineStart);
       checkTextLine(line, "header");
