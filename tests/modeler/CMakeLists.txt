@@ -88,7 +88,8 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
   LABELS modeler)
 
 # `tuft-modeler --help` and `--version` print and exit with no X display: run_cli_test.cmake
-# (tests/cli) runs the modeler with DISPLAY unset and matches what it prints.
+# (tests/cli) runs the modeler with DISPLAY unset and matches what it prints. Labelled modeler
+# only: the sanitizer tree, whose suite runs the label cli, does not build the modeler.
 foreach(option help version)
   if(option STREQUAL "help")
     set(expected "^Usage: [^\n]*tuft-modeler \\[options\\] \\[PROJECT\\]\n.*--no-recovery")
@@ -103,5 +104,5 @@ foreach(option help version)
       "-DEXPECT_STDOUT=${expected}"
       "-DNO_DISPLAY=1"
       -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
-  set_tests_properties(modeler.cli.${option} PROPERTIES LABELS "modeler;cli" TIMEOUT 60)
+  set_tests_properties(modeler.cli.${option} PROPERTIES LABELS modeler TIMEOUT 60)
 endforeach()
