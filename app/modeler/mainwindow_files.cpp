@@ -65,30 +65,12 @@ QString notAProjectFile(const QString& path) {
   if (!file.open(QIODevice::ReadOnly)) return {};
   const QByteArray head = file.read(512);
   const QString name = QFileInfo(path).fileName();
-  // Signatures of the files most often picked by mistake: pictures, the head meshes the
-  // modeler imports (File > Import Head), exported hair and archives.
-  struct Signature {
-    QByteArray start;
-    const char* what;
-  };
-  const Signature signatures[] = {
-      {QByteArray("\x89PNG\r\n\x1a\n", 8), QT_TR_NOOP("a PNG picture")},
-      {QByteArray("\xff\xd8\xff", 3), QT_TR_NOOP("a JPEG picture")},
-      {"GIF8", QT_TR_NOOP("a GIF picture")},
-      {"BM", QT_TR_NOOP("a BMP picture")},
-      {"%PDF", QT_TR_NOOP("a PDF document")},
-      {QByteArray("PK\x03\x04", 4), QT_TR_NOOP("a ZIP archive")},
-      {"ply", QT_TR_NOOP("a PLY mesh (import it with File > Import Head)")},
-      {"solid", QT_TR_NOOP("an STL mesh (import it with File > Import Head)")},
-      {"<?xml", QT_TR_NOOP("an XML file (a .vtp mesh? import it with File > Import Head)")},
-      {"<VTKFile", QT_TR_NOOP("a VTK XML mesh (import it with File > Import Head)")},
-      {"glTF", QT_TR_NOOP("a binary glTF scene")},
-      {"Kaydara FBX", QT_TR_NOOP("an FBX scene")},
-  };
-  for (const Signature& s : signatures) {
-    if (head.startsWith(s.start))
-      return QObject::tr("%1 is %2, not a tuft project (a .tuft.json file)")
-          .arg(name, QObject::tr(s.what));
+  if (const auto foreign = tuft::recogniseForeignFile(head.toStdString())) {
+    // The head formats are read by File > Import Head.
+    const QString what = QString::fromStdString(foreign->what);
+    return QObject::tr("%1 is %2, not a tuft project (a .tuft.json file)")
+        .arg(name, foreign->mesh ? QObject::tr("%1 (import it with File > Import Head)").arg(what)
+                                 : what);
   }
   // A project is one JSON object: its first character that is not white space is "{".
   const QByteArray text = head.trimmed();

@@ -45,6 +45,31 @@ std::string errorText(int error) {
 
 } // namespace
 
+std::optional<ForeignFile> recogniseForeignFile(const std::string& start) {
+  struct Signature {
+    std::string start;
+    const char* what;
+    bool mesh;
+  };
+  static const Signature signatures[] = {
+      {std::string("\x89PNG\r\n\x1a\n", 8), "a PNG picture", false},
+      {"\xff\xd8\xff", "a JPEG picture", false},
+      {"GIF8", "a GIF picture", false},
+      {"BM", "a BMP picture", false},
+      {"%PDF", "a PDF document", false},
+      {std::string("PK\x03\x04", 4), "a ZIP archive", false},
+      {"ply", "a PLY mesh", true},
+      {"solid", "an STL mesh", true},
+      {"<?xml", "an XML file, perhaps a .vtp mesh", true},
+      {"<VTKFile", "a VTK XML mesh", true},
+      {"glTF", "a binary glTF scene", false},
+      {"Kaydara FBX", "an FBX scene", false},
+  };
+  for (const Signature& s : signatures)
+    if (start.compare(0, s.start.size(), s.start) == 0) return ForeignFile{s.what, s.mesh};
+  return std::nullopt;
+}
+
 Project loadProject(const std::string& path) {
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
@@ -82,6 +107,9 @@ Project loadProject(const std::string& path) {
     }
   }
   ::close(fd);
+  // A picture or a mesh would only get the JSON parser's complaint about its first byte.
+  if (const auto foreign = recogniseForeignFile(text))
+    throw InvalidInput(path + ": " + foreign->what + ", not a tuft project (a .tuft.json file)");
   fs::path baseDir = fs::path(path).parent_path();
   if (baseDir.empty()) baseDir = ".";
   return parseProject(text, path, baseDir.string());

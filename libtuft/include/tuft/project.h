@@ -113,7 +113,19 @@ struct Project {
 Project parseProject(const std::string& json, const std::string& source,
                      const std::string& baseDir = "");
 
-//! Reads, parses and validates a project file. InvalidInput for a missing or bad file.
+//! A file picked by mistake for a project, told by its first bytes: `what` names it ("a PNG
+//! picture"); `mesh` is set for the head formats (.ply, .stl, .vtp), which a head import reads.
+struct ForeignFile {
+  std::string what;
+  bool mesh = false;
+};
+
+//! What the file starting with `start` is when it is one of the files most often picked by
+//! mistake (pictures, meshes, exported hair, documents and archives); nothing otherwise.
+std::optional<ForeignFile> recogniseForeignFile(const std::string& start);
+
+//! Reads, parses and validates a project file. InvalidInput for a missing or bad file, and
+//! "<path>: <what>, not a tuft project (a .tuft.json file)" for a recognised foreign file.
 Project loadProject(const std::string& path);
 
 //! The project as JSON text (pretty-printed, stable key order).
