@@ -22,20 +22,21 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
          sweep.maxAngleDegrees == o.sweep.maxAngleDegrees &&
          sweep.radiusTolerance == o.sweep.radiusTolerance &&
          sweep.minSamplesPerSegment == o.sweep.minSamplesPerSegment &&
-         sweep.maxDepth == o.sweep.maxDepth;
+         sweep.maxDepth == o.sweep.maxDepth && rig == o.rig && spring == o.spring;
 }
 
 bool Tuft::operator==(const Tuft& o) const {
   return id == o.id && name == o.name && points == o.points && d == o.d && p == o.p &&
          profile == o.profile && color == o.color && fill == o.fill &&
-         profileCurve == o.profileCurve && style == o.style && keepOutside == o.keepOutside;
+         profileCurve == o.profileCurve && style == o.style && keepOutside == o.keepOutside &&
+         rig == o.rig && spring == o.spring;
 }
 
 bool Fill::operator==(const Fill& o) const {
   return id == o.id && name == o.name && start == o.start && end == o.end && mW == o.mW &&
          mU == o.mU && mD == o.mD && random == o.random && seed == o.seed &&
          resample == o.resample && followScalp == o.followScalp && direction == o.direction &&
-         keepOutside == o.keepOutside;
+         keepOutside == o.keepOutside && rig == o.rig && spring == o.spring;
 }
 
 bool Project::operator==(const Project& o) const {

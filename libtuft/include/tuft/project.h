@@ -6,6 +6,7 @@
 //! The format is documented in docs/project-format.md.
 
 #include "tuft/profile.h"
+#include "tuft/rig_settings.h"
 #include "tuft/style.h"
 #include "tuft/sweep.h"
 #include "tuft/types.h"
@@ -33,10 +34,12 @@ struct HeadReference {
 
 //! Project-wide settings.
 struct ProjectSettings {
-  double f = 1.0;              //!< burying distance of P_0 (world units)
-  double diameterScale = 0.05; //!< world diameter D = d * diameterScale
-  std::optional<double> k;     //!< eq. 3 constant; unset = 1 / (D of a d = 50 tuft)
-  SweepOptions sweep;          //!< sides and sampling (threads are not saved)
+  double f = 1.0;                       //!< burying distance of P_0 (world units)
+  double diameterScale = 0.05;          //!< world diameter D = d * diameterScale
+  std::optional<double> k;              //!< eq. 3 constant; unset = 1 / (D of a d = 50 tuft)
+  SweepOptions sweep;                   //!< sides and sampling (threads are not saved)
+  std::optional<RigSettings> rig;       //!< joint chains (rig.h); unset = no rig unless asked
+  std::optional<SpringSettings> spring; //!< spring bones (spring.h); unset = SpringSettings{}
   //! The eq. 3 constant in force.
   double effectiveK() const { return k ? *k : 1.0 / (50.0 * diameterScale); }
   bool operator==(const ProjectSettings& o) const;
@@ -57,6 +60,8 @@ struct Tuft {
   //! Keep the stroke outside the head by this margin (world units; docs/method.md, "Keeping
   //! hair outside the head"); unset = the stroke as drawn, the paper's behaviour.
   std::optional<double> keepOutside;
+  std::optional<RigSettings> rig;        //!< overrides the fill's and the hairstyle's rig
+  std::optional<SpringOverrides> spring; //!< overrides the fill's and the hairstyle's spring
   bool operator==(const Tuft& o) const;
 };
 
@@ -87,7 +92,9 @@ struct Fill {
   bool followScalp = false; //!< crown and neck tufts keep each point's height above the scalp
                             //!< (instead of the paper's rigid rotation about H)
   FillDirection direction = FillDirection::CounterClockwise; //!< which way round from T_A
-  std::optional<double> keepOutside; //!< the generated tufts' Tuft::keepOutside; unset = off
+  std::optional<double> keepOutside;     //!< the generated tufts' Tuft::keepOutside; unset = off
+  std::optional<RigSettings> rig;        //!< the generated tufts' rig (over the hairstyle's)
+  std::optional<SpringOverrides> spring; //!< the generated tufts' spring (over the hairstyle's)
   bool operator==(const Fill& o) const;
 };
 
