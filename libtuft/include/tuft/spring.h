@@ -18,6 +18,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -87,6 +88,23 @@ public:
   //! World joint positions (project units), one vector per chain, rest order.
   const std::vector<std::vector<Vec3>>& joints() const { return joints_; }
   const SpringRig& rig() const { return rig_; }
+  //! Takes every chain's parameters (settings and hit radii) from `fresh`, the rig of the
+  //! same chains built again after a parameter edit, keeping the motion (joints and previous
+  //! tails): the modeler's Swing preview shows an edit at once. False, and nothing changed,
+  //! when `fresh` has other chains (count, ids or rest joints).
+  bool updateParameters(const SpringRig& fresh) {
+    if (fresh.chains.size() != rig_.chains.size()) return false;
+    for (std::size_t c = 0; c < fresh.chains.size(); ++c)
+      if (fresh.chains[c].tuftId != rig_.chains[c].tuftId ||
+          fresh.chains[c].rest != rig_.chains[c].rest ||
+          fresh.chains[c].hitRadius.size() != rig_.chains[c].hitRadius.size())
+        return false;
+    for (std::size_t c = 0; c < fresh.chains.size(); ++c) {
+      rig_.chains[c].settings = fresh.chains[c].settings;
+      rig_.chains[c].hitRadius = fresh.chains[c].hitRadius;
+    }
+    return true;
+  }
 
 private:
   SpringRig rig_;
