@@ -4,7 +4,10 @@
 #   TOOLS_DIR/venv   a Python virtual environment with VTK's wheel (vtk==9.5.2): its readers
 #                    open .vtp/.ply/.obj/.stl, and it renders through OSMesa (Debian's
 #                    libosmesa6) where there is no X server at all;
-#   TOOLS_DIR/node   the Khronos glTF validator (npm gltf-validator 2.0.0-dev.3.10).
+#   TOOLS_DIR/node   the Khronos glTF validator (npm gltf-validator 2.0.0-dev.3.10);
+#   TOOLS_DIR/three-vrm  three.js (npm three 0.187.0) with pixiv's VRMC_springBone runtime
+#                    (npm @pixiv/three-vrm-springbone 3.5.5): the engine an exported .glb's
+#                    spring bones are swung in (three-vrm/swing.mjs).
 # Usage: setup-tools.sh TOOLS_DIR
 # Idempotent and quick when done: a stamp file per tool records its pinned version, and a tool
 # is reinstalled only when its stamp is missing or names another version. Both come from
@@ -14,6 +17,8 @@ set -euo pipefail
 tools=${1:?usage: setup-tools.sh TOOLS_DIR}
 vtk_version=9.5.2
 validator_version=2.0.0-dev.3.10
+three_version=0.187.0
+springbone_version=3.5.5
 mkdir -p "$tools"
 
 fail() {
@@ -68,4 +73,22 @@ if [[ ! -f $stamp ]]; then
     fail "npm reported success but $node_dir/node_modules/gltf-validator is missing"
   touch "$stamp"
 fi
-echo "setup-tools.sh: vtk $vtk_version in $venv, gltf-validator $validator_version in $node_dir"
+# --- three.js and three-vrm's spring bones ---------------------------------------------------
+three_dir=$tools/three-vrm
+stamp=$three_dir/.tuft-three-$three_version-springbone-$springbone_version
+if [[ ! -f $stamp ]]; then
+  command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 ||
+    fail "Node.js and npm are needed for three.js and three-vrm (./setup.sh installs them)"
+  rm -rf "$three_dir"
+  mkdir -p "$three_dir"
+  echo "setup-tools.sh: installing three@$three_version and @pixiv/three-vrm-springbone@$springbone_version from npm into $three_dir"
+  npm install --prefix "$three_dir" --no-audit --no-fund --no-save --loglevel=error \
+    "three@$three_version" "@pixiv/three-vrm-springbone@$springbone_version" >/dev/null ||
+    fail "npm could not install three@$three_version and @pixiv/three-vrm-springbone@$springbone_version (they come from the npm registry: is the network reachable?)"
+  for package in three @pixiv/three-vrm-springbone; do
+    [[ -f $three_dir/node_modules/$package/package.json ]] ||
+      fail "npm reported success but $three_dir/node_modules/$package is missing"
+  done
+  touch "$stamp"
+fi
+echo "setup-tools.sh: vtk $vtk_version in $venv, gltf-validator $validator_version in $node_dir, three $three_version and three-vrm-springbone $springbone_version in $three_dir"
