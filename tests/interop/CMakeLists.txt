@@ -8,6 +8,10 @@
 #   interop.<sample>.gltf-validator  zero errors in .gltf and .glb (validate-gltf.mjs)
 #   osmesa.<sample>           arrays of .vtp/.ply, rendered through OSMesa with DISPLAY unset,
 #                             compared with tests/baselines/osmesa-<sample>-{vtp,ply}.png
+#   interop.<sample>.three-vrm  for the samples with spring bones: the --spring-bones .glb swung
+#                             in three.js by three-vrm (three-vrm/swing.mjs) and the project by
+#                             `tuft swing`, every joint compared at every frame
+#                             (three-vrm/run_swing.cmake; docs/rig.md)
 # Labels: interop (all of them), osmesa (the OSMesa ones and what they need).
 
 find_package(assimp 5.2 REQUIRED)
@@ -68,4 +72,20 @@ foreach(project ${samples})
     FIXTURES_REQUIRED "interop-${name};interop-tools" LABELS interop TIMEOUT 300)
   set_tests_properties(osmesa.${name} PROPERTIES
     FIXTURES_REQUIRED "interop-${name};interop-tools" LABELS "interop;osmesa" TIMEOUT 300)
+endforeach()
+
+# Spring bones: what three-vrm does with the exported .glb against what `tuft swing` simulates,
+# 120 frames (2 s) of the head rocking. The tolerance: docs/rig.md, "Checked against three-vrm".
+foreach(name anime-bob-rig)
+  set(project ${TUFT_TEST_DATA_DIR}/samples/${name}.tuft.json)
+  if(NOT EXISTS ${project})
+    continue()
+  endif()
+  add_test(NAME interop.${name}.three-vrm
+    COMMAND ${CMAKE_COMMAND} -DTUFT=$<TARGET_FILE:tuft> -DNODE=${TUFT_NODE}
+      -DTOOLS=${tools}/three-vrm -DHERE=${here}/three-vrm -DPROJECT=${project}
+      -DOUT=${out}/three-vrm -DNAME=${name} -DFRAMES=120 -DTOLERANCE=1e-6
+      -P ${here}/three-vrm/run_swing.cmake)
+  set_tests_properties(interop.${name}.three-vrm PROPERTIES FIXTURES_REQUIRED interop-tools
+    LABELS interop TIMEOUT 300)
 endforeach()

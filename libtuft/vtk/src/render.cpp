@@ -196,7 +196,12 @@ vtkSmartPointer<vtkImageData> renderScene(const HeadMesh& head, vtkPolyData* hai
 
   applyBackground(renderer);
   applyLights(renderer);
-  aimCamera(renderer, view, bounds.data());
+  if (options.frameBounds) {
+    aimCamera(renderer, view, options.frameBounds->data());
+    extendBounds(bounds, options.frameBounds->data());
+  } else {
+    aimCamera(renderer, view, bounds.data());
+  }
   renderer->ResetCameraClippingRange(bounds.data());
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();

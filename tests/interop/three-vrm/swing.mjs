@@ -146,6 +146,12 @@ if (head.parent) head.parent.getWorldQuaternion(parentWorld);
 const parentWorldInverse = parentWorld.clone().invert();
 const yAxis = new THREE.Vector3(0, 1, 0);
 const turn = new THREE.Quaternion();
+// Only the head's own rotation is set, as an animation does: the manager's update recomputes
+// the world matrices of the joints' ancestors (the head) itself, and each joint's at its
+// turn, so a joint's child is where the previous update left it when the bone's length is
+// measured (VRMSpringBoneJoint._calcWorldSpaceBoneLength), as in an application that draws
+// (scene.updateMatrixWorld) after each update. Refreshing the whole scene here instead would
+// move the children with the head first and give the bones other lengths.
 function poseHead(t) {
   const angle = THREE.MathUtils.degToRad(options.amplitude) * Math.sin((2 * Math.PI * t) / options.period);
   turn.setFromAxisAngle(yAxis, angle);
@@ -154,8 +160,6 @@ function poseHead(t) {
     .multiply(turn)
     .multiply(parentWorld)
     .multiply(restQuaternion);
-  head.updateMatrix();
-  head.updateMatrixWorld(true);
 }
 
 const world = new THREE.Vector3();
@@ -166,6 +170,19 @@ function snapshot() {
       return [world.x, world.y, world.z];
     }),
   );
+}
+
+// How often a tail was pushed out of a collider during the updates (reported with --check):
+// a swing whose chains never touch the head tests no collision code.
+let pushes = 0;
+for (const collider of manager.colliders) {
+  const shape = collider.shape;
+  const calculate = shape.calculateCollision.bind(shape);
+  shape.calculateCollision = (...a) => {
+    const distance = calculate(...a);
+    if (distance < 0) ++pushes;
+    return distance;
+  };
 }
 
 const positions = [snapshot()];
@@ -190,6 +207,7 @@ if (options.check) {
     c.joint = jointOfBone.get(c.nodes[last - 1]);
     if (!c.joint) failures.push(`tuft ${c.tuft}: three-vrm made no joint of its last bone`);
   });
+  const counted = pushes;
   // The head posed again at each frame, the colliders' matrices read back from the collider
   // objects three-vrm uses (colliderMatrix, updated with their world matrix).
   const tip = new THREE.Vector3();
@@ -202,6 +220,7 @@ if (options.check) {
       head.updateMatrixWorld(true);
     } else {
       poseHead(k * options.dt);
+      head.updateMatrixWorld(true);
     }
     chains.forEach((c, ci) => {
       if (!c.joint) return;
@@ -231,7 +250,8 @@ if (options.check) {
   }
   console.error(
     `swing.mjs: ${chains.length} tips move and stay outside the head's colliders over ` +
-      `${options.frames} frames (nearest: ${nearest} m from a collider's surface, hitRadius included)`,
+      `${options.frames} frames (nearest: ${nearest} m from a collider's surface, hitRadius ` +
+      `included; ${counted} tails pushed out of a collider during the updates)`,
   );
 }
 

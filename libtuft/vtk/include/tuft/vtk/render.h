@@ -20,6 +20,8 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,10 @@ struct RenderOptions {
   std::string view = "three-quarter"; //!< one of renderViews() (look.h)
   bool showHead = true;               //!< draw the head under the hair
   std::string style = "shaded";       //!< one of renderStyles()
+  //! When set, the camera is aimed at these bounds (x min, x max, y min, y max, z min, z max)
+  //! instead of the scene's, so that pictures of a moving scene share one camera; the depth
+  //! range covers both.
+  std::optional<std::array<double, 6>> frameBounds;
 };
 
 //! The hair drawing styles: "shaded" (smooth, from the sweep's normals), "flat" (one
