@@ -672,3 +672,47 @@ foreach(pair 1e5|obj 1e5|ply 1e8|vtp)
     FILES heads/sphere-at-${at}.${ext}=${offset}/sphere-at-${at}.${ext} COMMANDS export
     EXPECT_EXIT 0 STDERR "^$")
 endforeach()
+
+# === Compressed .vtp heads (docs/reliability.md, "Readers") ======================================
+# The sphere in VTK's compressed layout with compression headers that claim more than the
+# arrays need, more than the limits or more than zlib can give (make_compressed.py, run here:
+# 3 MB in the build tree, in well under a second). vtkXMLDataParser allocates a block's claimed
+# size before it decompresses into it, and the arrays their declared size before they are read:
+# the zlib bomb (a valid stream of 1 GiB in 1 MB, of which the array needs 3888 bytes) was read
+# with 1 GiB allocated and exit 0, and the others took up to 960 MB before failing. Under a cap
+# of 640 MiB, so that a build without the limits fails by its memory; the two sound files, with
+# UInt64 and UInt32 header words, appended and inline, are read.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(compressed ${generated}/compressed)
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_compressed.py
+    ${compressed} RESULT_VARIABLE made)
+  if(NOT made EQUAL 0)
+    message(FATAL_ERROR "make_compressed.py failed: ${made}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/make_compressed.py)
+  foreach(file compressed-sphere.vtp compressed-sphere-inline.vtp)
+    tuft_hostile_reader_head(${file} SOURCE ${compressed}/${file} EXPECT_EXIT 0 STDERR "^$")
+  endforeach()
+  tuft_hostile_reader_head(ratio-block.vtp SOURCE ${compressed}/ratio-block.vtp
+    STDERR "the compressed data array \"Points\" claims 3888 bytes from the 3 compressed bytes of block 0, more than zlib can give \\(1032 bytes from each\\)")
+  foreach(pair
+      "zlib-bomb.vtp|the compressed data array \"Points\" claims 1073741824 bytes uncompressed, more than the 3888 bytes of its 162 tuples of 3 components"
+      "ratio-declared.vtp|the data array \"Points\" declares 20000000 tuples of 3 components, more than its data in the file can hold \\([0-9]+ bytes at most\\)"
+      "array-over-1gib.vtp|the compressed data array \"connectivity\" claims 2147483648 bytes uncompressed, more than 1 GiB"
+      "arrays-over-2gib.vtp|the compressed data array \"connectivity\" makes the compressed arrays claim more than 2 GiB uncompressed together")
+    string(REPLACE "|" ";" pair "${pair}")
+    list(GET pair 0 file)
+    list(GET pair 1 message)
+    string(REPLACE "." "-" case "head-${file}")
+    string(REPLACE "." "\\." escaped "${file}")
+    set(HEAD ${file})
+    configure_file(head-case.tuft.json.in ${generated}/${case}.tuft.json @ONLY)
+    tuft_hostile_bounded(${case} CAP 671088640 COMMAND export
+      PROJECT ${generated}/${case}.tuft.json FILES heads/${file}=${compressed}/${file}
+      STDERR "^tuft: [^\n]*/heads/${escaped}: ${message}\n$")
+  endforeach()
+else()
+  message(STATUS "tests/hostile: no Python 3, the compressed .vtp heads are left out")
+endif()

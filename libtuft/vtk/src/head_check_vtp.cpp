@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -22,6 +23,11 @@
 namespace tuft::vtk::detail {
 
 namespace {
+
+// The most bytes a zlib stream gives for each of its own: deflate's longest match (258 bytes)
+// takes two bits at the least, 1032 bytes a byte (RFC 1951, section 3.2.5). The data of a
+// compressed array (vtkZLibDataCompressor) are never more than this times their size.
+constexpr double kMaxZlibRatio = 1032;
 
 // Decodes base64 from `text` at `pos` (white space skipped) until `bytes` bytes are out or the
 // text stops being base64; returns what it got.
@@ -108,6 +114,36 @@ double memoryBytes(vtkXMLDataElement* e) {
   return fileBytes(e);
 }
 
+// Any count the file gives, in full (a cast to an integer type could overflow).
+std::string integer(double v) {
+  char text[400];
+  std::snprintf(text, sizeof text, "%.0f", v);
+  return text;
+}
+
+// NumberOfComponents as vtkXMLReader::CreateArray reads it (1 when absent or not positive).
+int componentsOf(vtkXMLDataElement* e) {
+  int components = 1;
+  if (!e->GetScalarAttribute("NumberOfComponents", components) || components < 1) components = 1;
+  return components;
+}
+
+// "<tuples> tuples of <components> components", for a message.
+std::string declaredCount(vtkXMLDataElement* e, double tuples) {
+  return integer(tuples) + " tuples of " + std::to_string(componentsOf(e)) + " components";
+}
+
+// The bytes of the data of an array the reader sizes from the declared counts (`tuples`, from
+// tuplesAllocated), as VTK's writers write them (a bit array rounded up to whole bytes); -1
+// when unknown: no declared count, a String array (its values have any length) or components
+// beyond the limit (refused by checkArray).
+double declaredFileBytes(vtkXMLDataElement* e, double tuples) {
+  const char* type = e->GetAttribute("type");
+  if (tuples < 0 || (type && std::string(type) == "String") || componentsOf(e) > kMaxVtpComponents)
+    return -1;
+  return std::ceil(tuples * componentsOf(e) * fileBytes(e));
+}
+
 // Refuses the data array `e` when what the reader would allocate for it (`tuples` of its
 // NumberOfComponents, read as vtkXMLReader::CreateArray reads it) exceeds the limits or the
 // `available` bytes its data in the file can give; adds it to `totalBytes`.
@@ -123,20 +159,12 @@ void checkArray(const std::string& path, vtkXMLDataElement* e, double tuples, do
   const auto fail = [&](const std::string& reason) {
     throw InvalidInput(path + ": " + name + " " + reason);
   };
-  int components = 1;
-  if (!e->GetScalarAttribute("NumberOfComponents", components) || components < 1) components = 1;
+  const int components = componentsOf(e);
   if (components > kMaxVtpComponents)
     fail("has " + std::to_string(components) + " components (NumberOfComponents), at most " +
          std::to_string(kMaxVtpComponents) + " are allowed");
   const double values = tuples * components;
-  // Any count the file gives, in full (a cast to an integer type could overflow).
-  const auto integer = [](double v) {
-    char text[400];
-    std::snprintf(text, sizeof text, "%.0f", v);
-    return std::string(text);
-  };
-  const std::string declared =
-      integer(tuples) + " tuples of " + std::to_string(components) + " components";
+  const std::string declared = declaredCount(e, tuples);
   const double memory = values * memoryBytes(e);
   if (memory > kMaxVtpArrayBytes)
     fail("would take " + integer(memory) + " bytes (" + declared + "), more than 1 GiB");
@@ -198,7 +226,8 @@ void checkVtp(const std::string& path) {
   }
   const vtkTypeInt64 appendedStart = parser->GetAppendedDataPosition();
 
-  double totalBytes = 0;
+  double totalBytes = 0;        // the arrays as allocated from their declared counts
+  double totalUncompressed = 0; // the compressed arrays as their headers claim them
   for (vtkXMLDataElement* e : elements) {
     const char* nameText = e->GetAttribute("Name");
     const std::string name = nameText ? nameText : "?";
@@ -296,6 +325,7 @@ void checkVtp(const std::string& path) {
                 static_cast<unsigned char>(header[w * word + (bigEndian ? b : word - 1 - b)]);
       return value;
     };
+    const std::string label = "the compressed data array \"" + printable(name) + "\"";
     const std::string header = headerBytes(3 * word);
     if (header.size() < 3 * word) {
       checkArray(path, e, tuples, 0, totalBytes);
@@ -303,27 +333,38 @@ void checkVtp(const std::string& path) {
     }
     const std::uint64_t words[3] = {wordAt(header, 0), wordAt(header, 1), wordAt(header, 2)};
     if (words[0] > data.size() / word)
-      fail("the compressed data array \"" + name + "\" claims " + std::to_string(words[0]) +
-           " blocks, more than the file can hold");
+      fail(label + " claims " + std::to_string(words[0]) + " blocks, more than the file can hold");
     // vtkXMLDataParser::ReadCompressedData takes the size of the data to be (blocks - 1) *
     // block size + last block size: with no blocks and a partial last block that wraps to
     // almost 2^64 and it reads block 0, which does not exist; a block size of 0 divides by 0.
     if (words[0] == 0 && words[2] != 0)
-      fail("the compressed data array \"" + name + "\" claims a last block of " +
-           std::to_string(words[2]) + " bytes but no blocks");
-    if (words[0] != 0 && words[1] == 0)
-      fail("the compressed data array \"" + name + "\" claims blocks of 0 bytes");
+      fail(label + " claims a last block of " + std::to_string(words[2]) + " bytes but no blocks");
+    if (words[0] != 0 && words[1] == 0) fail(label + " claims blocks of 0 bytes");
     constexpr std::uint64_t kMaxBlockBytes = std::uint64_t(1) << 30;
     if (words[1] > kMaxBlockBytes || words[2] > kMaxBlockBytes)
-      fail("the compressed data array \"" + name + "\" claims blocks of " +
-           std::to_string(std::max(words[1], words[2])) + " bytes, more than 1 GiB");
+      fail(label + " claims blocks of " + std::to_string(std::max(words[1], words[2])) +
+           " bytes, more than 1 GiB");
     // The data decompress to at most what the header says: (blocks - 1) full blocks and the
-    // last, partial or full.
+    // last, partial or full. vtkXMLDataParser::ReadBlock allocates a block's uncompressed size
+    // before it decompresses into it, whatever part of the block the array needs: the header
+    // may claim no more than the array's declared size, nor more than the limits of an array
+    // (and of all of them together).
     const double uncompressed =
         words[0] == 0 ? 0
                       : static_cast<double>(words[0] - 1) * static_cast<double>(words[1]) +
                             static_cast<double>(words[2] != 0 ? words[2] : words[1]);
-    checkArray(path, e, tuples, uncompressed, totalBytes);
+    if (uncompressed > kMaxVtpArrayBytes)
+      fail(label + " claims " + integer(uncompressed) + " bytes uncompressed, more than 1 GiB");
+    const double needed = declaredFileBytes(e, tuples);
+    if (needed >= 0 && uncompressed > needed)
+      fail(label + " claims " + integer(uncompressed) + " bytes uncompressed, more than the " +
+           integer(needed) + " bytes of its " + declaredCount(e, tuples));
+    totalUncompressed += uncompressed;
+    if (totalUncompressed > kMaxVtpTotalBytes)
+      fail(label + " makes the compressed arrays claim more than 2 GiB uncompressed together");
+    // The array's data decompress to at most kMaxZlibRatio bytes for each byte of the file
+    // after its start, whatever the header says.
+    checkArray(path, e, tuples, std::min(uncompressed, available * kMaxZlibRatio), totalBytes);
     // vtkXMLDataParser::ReadBlock allocates each block's compressed size before it reads.
     const std::string full = headerBytes((3 + words[0]) * word);
     if (full.size() < (3 + words[0]) * word) continue; // too short: the reader's own error
@@ -331,8 +372,15 @@ void checkVtp(const std::string& path) {
     for (std::uint64_t k = 0; k < words[0]; ++k) {
       const std::uint64_t size = wordAt(full, 3 + k);
       if (size > data.size() || (compressed += size) > data.size())
-        fail("the compressed data array \"" + name + "\" claims compressed blocks of " +
-             std::to_string(size) + " bytes, more than the file holds");
+        fail(label + " claims compressed blocks of " + std::to_string(size) +
+             " bytes, more than the file holds");
+      // A zlib stream gives at most kMaxZlibRatio bytes for each of its own: a block that
+      // claims more is not one, and its buffer would be allocated for nothing.
+      const std::uint64_t blockBytes = k + 1 == words[0] && words[2] != 0 ? words[2] : words[1];
+      if (static_cast<double>(blockBytes) > static_cast<double>(size) * kMaxZlibRatio)
+        fail(label + " claims " + std::to_string(blockBytes) + " bytes from the " +
+             std::to_string(size) + " compressed bytes of block " + std::to_string(k) +
+             ", more than zlib can give (" + integer(kMaxZlibRatio) + " bytes from each)");
     }
   }
 }
