@@ -41,17 +41,29 @@ struct TuftRig {
 //! per kDefaultJointSpacing; clamped to kMinRigJoints..kMaxRigJoints.
 int rigJointCount(double length, const RigSettings& resolved);
 
-//! The settings in force for a tuft: each field from the first of `tuft`, `fill`, `hairstyle`
-//! that sets it.
+//! The settings in force for a tuft: those of the first of `tuft`, `fill`, `hairstyle` that
+//! sets either field (joints and jointSpacing are one choice: a tuft's jointSpacing replaces
+//! its fill's joints); none set: one joint per kDefaultJointSpacing.
 RigSettings resolveRigSettings(const std::optional<RigSettings>& tuft,
                                const std::optional<RigSettings>& fill,
                                const std::optional<RigSettings>& hairstyle);
 
-//! The chain of one tuft as it is swept (same stroke, P_0 and sampling as sweepTuft).
+//! The chain of one tuft as it is swept (same stroke, P_0 and sampling as sweepTuft):
+//! `jointCount` (2..kMaxRigJoints) joints on the stroke's centre line, then the tail. A
+//! style's curl moves the rings off that line; the joints stay on it (docs/rig.md). Throws
+//! InvalidInput ("tuft <id>: ...") for a stroke sweepTuft refuses or a count outside 2..64.
 TuftRig buildTuftRig(const TuftGeometry& tuft, const Vec3& headCenter, double f, int jointCount);
 
 //! The chains of every tuft of a hairstyle, in hairstyle order (generated tufts included),
-//! each with the settings resolved from the tuft, its fill and the project.
+//! each with the settings resolved from the tuft, its fill (Tuft::fill: the fill that made
+//! it, or that a baked tuft came from while it exists) and the project. `headCenter` is H of
+//! the loaded head, the one the hair is swept with.
+std::vector<TuftRig> buildRigs(const Project& project, const Hairstyle& hairstyle,
+                               const Vec3& headCenter);
+
+//! buildRigs with H = project.head.center, or the origin (the bundled mannequin's H) when it
+//! is unset: right for the bundled head untransformed; a caller that loaded the head passes
+//! its H to the overload above.
 std::vector<TuftRig> buildRigs(const Project& project, const Hairstyle& hairstyle);
 
 //! Up to four influences of one vertex: joint indices into its tuft's chain and weights
