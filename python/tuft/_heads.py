@@ -221,10 +221,8 @@ def _read_with_vtk(path: str, ext: str, why: str) -> Tuple[np.ndarray, np.ndarra
         raise ProjectError(f"{path}: not a triangle mesh (the {ext[1:].upper()} file has no "
                            f"polygons)")
     vertices = vtk_to_numpy(surface.GetPoints().GetData())
-    if ext == ".obj":
-        # The command-line tool's reader (VTK 9.1's) keeps OBJ positions as float; newer
-        # wheels read doubles. The same head, to the bit, needs the same rounding.
-        vertices = vertices.astype(np.float32)
+    # The command-line tool reads OBJ positions as doubles (tuft/vtk/head_io.h), as the
+    # wheel's vtkOBJReader does: the same head, to the bit.
     vertices = vertices.astype(np.float64)
     cells = surface.GetPolys()
     connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)

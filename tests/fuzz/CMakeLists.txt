@@ -33,6 +33,7 @@ endforeach()
 # baseline target's are pictures: small ones of every PNG variant, the hostile baselines and
 # the screenshot baselines.
 set(seeds_vtp_structure ${fuzz_dir}/corpus/vtp_structure)
+set(seeds_head_structure ${fuzz_dir}/corpus/head_structure)
 set(seeds_png_baseline ${fuzz_dir}/corpus/png_baseline ${TUFT_TEST_SOURCE_DIR}/hostile/readers
   ${TUFT_TEST_SOURCE_DIR}/baselines)
 
@@ -135,7 +136,10 @@ tuft_fuzz_target(vtp_structure SOURCE ${fuzz_dir}/fuzz_vtp_structure.cpp ${fuzz_
   LIBS tuft::vtk ZLIB::ZLIB DEFINITIONS TUFT_FUZZ_HEAD_EXTENSION=".vtp" TUFT_FUZZ_HEAD_NO_ENTRY
   RUNS 500)
 tuft_fuzz_target(png_baseline SOURCE ${fuzz_dir}/fuzz_png_baseline.cpp LIBS tuft::vtk RUNS 2000)
-foreach(name vtp_structure png_baseline)
+# The OBJ and PLY readers on heads built from the input's choices, checked against the values
+# written (fuzz_head_structure.cpp).
+tuft_fuzz_target(head_structure SOURCE ${fuzz_dir}/fuzz_head_structure.cpp LIBS tuft::vtk)
+foreach(name vtp_structure png_baseline head_structure)
   vtk_module_autoinit(TARGETS fuzz_replay_${name} MODULES ${VTK_LIBRARIES})
   if(TUFT_FUZZ)
     vtk_module_autoinit(TARGETS fuzz_${name} MODULES ${VTK_LIBRARIES})

@@ -659,18 +659,48 @@ tuft_hostile_reader_head(faces-10000000.ply SOURCE ${readers}/faces-10000000.ply
   STDERR "truncated PLY: 10000000 face elements cannot fit in 4160 bytes")
 tuft_hostile_reader_head(faces-30000000.ply SOURCE ${readers}/faces-30000000.ply CAPPED
   STDERR "the PLY header declares 30000000 face elements, more than a head may have \\(20000000\\)")
+# The double-precision OBJ and PLY readers (make_readers.py): a big-endian PLY of double
+# coordinates is read and exported; cut inside its faces, with counts the file cannot
+# hold, an infinite coordinate, a face index past the vertices, or an OBJ index counting back
+# past the first vertex, each is refused with its reason.
+tuft_hostile_reader_head(sphere-double-be.ply SOURCE ${readers}/sphere-double-be.ply
+  EXPECT_EXIT 0 STDERR "^$")
+tuft_hostile_reader_head(truncated-double-be.ply SOURCE ${readers}/truncated-double-be.ply
+  STDERR "truncated PLY: the file ends inside face 300 of 320")
+tuft_hostile_reader_head(counts-beyond-file-ascii.ply SOURCE ${readers}/counts-beyond-file-ascii.ply
+  STDERR "truncated PLY: 5000000 vertex elements cannot fit in [0-9]+ bytes")
+tuft_hostile_reader_head(inf-vertex.ply SOURCE ${readers}/inf-vertex.ply
+  STDERR "vertex 5 is not finite")
+tuft_hostile_reader_head(index-out-of-range.ply SOURCE ${readers}/index-out-of-range.ply
+  STDERR "PLY face 7 refers to vertex 162 of 162")
+tuft_hostile_reader_head(negative-index-before-start.obj
+  SOURCE ${readers}/negative-index-before-start.obj
+  STDERR "line 164: index \"-163\" refers to a missing vertex")
 # Heads far from the origin, inside the coordinate range (make_offset.py): the sphere of radius
-# 10 and its project moved to (1e5, 0, 0) as .obj and as .ply of double coordinates (their VTK
-# readers read single precision: a thousandth of the radius there), and to (1e8, 1e8, 1e8) as a
-# .vtp of Float64 points (read in double precision). Each is fitted and exported.
+# 10 and its project moved to (1e5, 0, 0) as .obj and as .ply of double coordinates, and to
+# (1e8, 1e8, 1e8) as .obj, .ply of double coordinates and .vtp of Float64 points, all read in
+# double precision (VTK's OBJ and PLY readers read single precision, a step of 8 at 1e8: the
+# sphere was refused there as planar). Each is fitted and exported.
 set(offset ${CMAKE_CURRENT_SOURCE_DIR}/offset)
-foreach(pair 1e5|obj 1e5|ply 1e8|vtp)
+foreach(pair 1e5|obj 1e5|ply 1e8|obj 1e8|ply 1e8|vtp)
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 at)
   list(GET pair 1 ext)
   tuft_hostile_case(sphere-at-${at}-${ext} PROJECT ${offset}/sphere-at-${at}-${ext}.tuft.json
     FILES heads/sphere-at-${at}.${ext}=${offset}/sphere-at-${at}.${ext} COMMANDS export
     EXPECT_EXIT 0 STDERR "^$")
+endforeach()
+# The three heads at 1e8 are one head: the hair exported on the .obj and on the .ply is the
+# hair exported on the .vtp, byte for byte.
+foreach(ext obj ply vtp)
+  set_tests_properties(hostile.sphere-at-1e8-${ext}.export PROPERTIES
+    FIXTURES_SETUP hostile-sphere-at-1e8-exports)
+endforeach()
+foreach(ext obj ply)
+  add_test(NAME hostile.sphere-at-1e8-${ext}.same-as-vtp COMMAND ${CMAKE_COMMAND} -E compare_files
+    ${work}/sphere-at-1e8-${ext}.export/out.vtp ${work}/sphere-at-1e8-vtp.export/out.vtp)
+  set_tests_properties(hostile.sphere-at-1e8-${ext}.same-as-vtp PROPERTIES LABELS hostile
+    FIXTURES_REQUIRED hostile-sphere-at-1e8-exports)
 endforeach()
 
 # === Compressed .vtp heads (docs/reliability.md, "Readers") ======================================
@@ -716,3 +746,28 @@ if(Python3_Interpreter_FOUND)
 else()
   message(STATUS "tests/hostile: no Python 3, the compressed .vtp heads are left out")
 endif()
+
+# === The count limit of an .obj head (docs/reliability.md, "Limits") ============================
+# 20 000 001 lines of "v", 40 MB, written here: counted by the first pass over the file and
+# refused before anything is stored or any number read, under the 640 MiB cap (the file is
+# read a line at a time; f lines are counted and limited by the same loop); 20 000 000 are
+# within the limit and go on to be read, and the first line is refused as a vertex without
+# numbers.
+foreach(pair "v|20000001|20000001 vertices \\(v lines\\), more than a head may have \\(20000000\\)"
+    "v|20000000|line 1: \"v\" needs 3 numbers")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 keyword)
+  list(GET pair 1 count)
+  list(GET pair 2 message)
+  set(file ${keyword}-lines-${count}.obj)
+  string(REPEAT "${keyword}\n" ${count} text)
+  tuft_hostile_write(${file} "${text}")
+  unset(text)
+  string(REPLACE "." "-" case "head-${file}")
+  string(REPLACE "." "\\." escaped "${file}")
+  set(HEAD ${file})
+  configure_file(head-case.tuft.json.in ${generated}/${case}.tuft.json @ONLY)
+  tuft_hostile_bounded(${case} CAP 671088640 COMMAND export
+    PROJECT ${generated}/${case}.tuft.json FILES heads/${file}=${generated}/${file}
+    STDERR "^tuft: [^\n]*/heads/${escaped}: ${message}\n$")
+endforeach()

@@ -2,13 +2,15 @@
 """The hostile cases of heads far from the origin (docs/reliability.md, "Readers"): the CLI
 tests' sphere of radius 10 and the head cases' project (head-case.tuft.json.in), every point
 moved by the same offset, inside the coordinate range a project allows (-1e9..1e9). As .obj
-and as .ply of double coordinates at (1e5, 0, 0), which the single-precision readers of those
-formats still hold to a thousandth of the radius; as .vtp of Float64 points at (1e8, 1e8, 1e8),
-which is read in double precision. Run from this folder; writes offset/*."""
+and as .ply of double coordinates at (1e5, 0, 0), which single-precision readers still hold to
+a thousandth of the radius; as .obj, .ply of double coordinates and .vtp of Float64 points at
+(1e8, 1e8, 1e8), where single precision has a step of 8 (the sphere of radius 10 was planar):
+all three are read in double precision and give the same head. Run from this folder; writes
+offset/*."""
 
 import json
 
-CASES = [("1e5", (1e5, 0.0, 0.0), ("obj", "ply")), ("1e8", (1e8, 1e8, 1e8), ("vtp",))]
+CASES = [("1e5", (1e5, 0.0, 0.0), ("obj", "ply")), ("1e8", (1e8, 1e8, 1e8), ("obj", "ply", "vtp"))]
 
 
 def sphere():

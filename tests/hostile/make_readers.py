@@ -5,7 +5,10 @@ time. Baselines for `tuft render --baseline`: a sound 64x64 RGB PNG and copies o
 defect each, made byte by byte (zlib and struct only). Heads: a .vtp whose point data declare
 100 000 000 components, one with a string array of point data, one with cell data that cannot
 be read, PLY faces of 256 and 300 corners (ASCII and binary) and one of 255, PLY headers that
-claim 10 and 30 million faces.
+claim 10 and 30 million faces; for the double-precision OBJ and PLY readers, the sphere as a
+big-endian PLY of double coordinates (read whole) and cut inside its faces, an ASCII PLY whose
+counts the file cannot hold, one with an infinite coordinate, one with a face index past its
+vertices, and an OBJ whose negative index counts back past its first vertex.
 Running it again writes the same files.
 
     python3 tests/hostile/make_readers.py
@@ -20,6 +23,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 OUT = HERE / "readers"
 SPHERE_VTP = HERE / "projects" / "heads" / "sphere.vtp"
 SPHERE_PLY = HERE / "projects" / "heads" / "sphere.ply"
+SPHERE_OBJ = HERE / "projects" / "heads" / "sphere.obj"
 
 
 def chunk(kind, data, crc=None):
@@ -77,6 +81,36 @@ def ply_with_big_face(corners, ascii):
     return out
 
 
+def sphere_ply_parts():
+    """The sphere's PLY (binary little endian, float x y z, uchar int lists): its vertices and
+    triangles."""
+    sphere = SPHERE_PLY.read_bytes()
+    end = sphere.index(b"end_header\n") + len(b"end_header\n")
+    header, body = sphere[:end].decode(), sphere[end:]
+    vertices = int(header.split("element vertex ")[1].split()[0])
+    faces = int(header.split("element face ")[1].split()[0])
+    points = [struct.unpack_from("<3f", body, 12 * k) for k in range(vertices)]
+    triangles = [struct.unpack_from("<3i", body, 12 * vertices + 13 * k + 1) for k in range(faces)]
+    return points, triangles
+
+
+def ply_text(points, triangles, fmt, coordinate="double", count="uchar", index="int"):
+    """A PLY of `points` and `triangles`: ASCII or binary (big or little endian)."""
+    header = (f"ply\nformat {fmt} 1.0\nelement vertex {len(points)}\n"
+              + "".join(f"property {coordinate} {a}\n" for a in "xyz")
+              + f"element face {len(triangles)}\nproperty list {count} {index} vertex_indices\n"
+              + "end_header\n").encode()
+    if fmt == "ascii":
+        lines = [" ".join(repr(c) for c in p) for p in points]
+        lines += ["3 " + " ".join(str(v) for v in t) for t in triangles]
+        return header + ("\n".join(lines) + "\n").encode()
+    order = ">" if fmt == "binary_big_endian" else "<"
+    codes = {"double": "d", "float": "f", "uchar": "B", "ushort": "H", "int": "i", "uint": "I"}
+    out = header + b"".join(struct.pack(order + 3 * codes[coordinate], *p) for p in points)
+    out += b"".join(struct.pack(order + codes[count] + 3 * codes[index], 3, *t) for t in triangles)
+    return out
+
+
 def main():
     OUT.mkdir(exist_ok=True)
     write("baseline-sound.png", SOUND)
@@ -122,6 +156,31 @@ def main():
     for faces in (10000000, 30000000):
         write(f"faces-{faces}.ply", SPHERE_PLY.read_bytes().replace(
             b"element face 320\n", b"element face %d\n" % faces, 1))
+
+    # For the double-precision readers: the sphere as a big-endian PLY of double coordinates,
+    # ushort counts and uint indices (read whole; the sphere far from the origin, where floats
+    # are too coarse, is offset/sphere-at-1e8.ply with its project moved too), and the same cut
+    # inside face 300 of 320 (each 2 + 12 bytes).
+    points, triangles = sphere_ply_parts()
+    whole = ply_text(points, triangles, "binary_big_endian", "double", "ushort", "uint")
+    write("sphere-double-be.ply", whole)
+    write("truncated-double-be.ply", whole[: len(whole) - 14 * 19 - 5])
+    # An ASCII PLY that declares 5 million vertices: the rest of the file holds a few thousand
+    # characters, two a property at least.
+    text = ply_text(points, triangles, "ascii")
+    write("counts-beyond-file-ascii.ply", text.replace(b"element vertex 162\n",
+                                                       b"element vertex 5000000\n", 1))
+    # An infinite coordinate (vertex 5) and a face index past the 162 vertices (face 7).
+    write("inf-vertex.ply", ply_text([(float("inf"), p[1], p[2]) if k == 5 else p
+                                      for k, p in enumerate(points)], triangles, "ascii"))
+    write("index-out-of-range.ply", ply_text(points, [(t[0], t[1], 162) if k == 7 else t
+                                                      for k, t in enumerate(triangles)],
+                                             "binary_little_endian", "float"))
+    # A negative index counting back past the first vertex: -163 on a face after all 162.
+    obj = SPHERE_OBJ.read_text().splitlines(keepends=True)
+    first_face = next(k for k, line in enumerate(obj) if line.startswith("f "))
+    obj[first_face] = "f -1 -2 -163\n"
+    write("negative-index-before-start.obj", "".join(obj).encode())
 
 
 if __name__ == "__main__":

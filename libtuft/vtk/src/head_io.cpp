@@ -1,8 +1,9 @@
-// Reading head files: the reader chosen by the extension, the format's own check first
-// (head_check.h, one file per format), VTK's reader with its messages captured, then the
-// cells checked, triangulated and turned into a HeadMesh; the data folder; the head as
-// polydata. What follows the reading (orientation, transform, the bundled heads' metadata, H)
-// is the core's (tuft/head_load.h), given this reader.
+// Reading head files: the reader chosen by the extension. OBJ and PLY are read in double
+// precision straight into a HeadMesh (head_read_obj.cpp, head_read_ply.cpp); STL and VTP are
+// checked first (head_check.h, one file per format), read by VTK's reader with its messages
+// captured, then the cells checked, triangulated and turned into a HeadMesh. Also the data
+// folder and the head as polydata. What follows the reading (orientation, transform, the bundled
+// heads' metadata, H) is the core's (tuft/head_load.h), given this reader.
 
 #include "tuft/vtk/head_io.h"
 
@@ -17,10 +18,8 @@
 #include <vtkIdList.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSTLReader.h>
@@ -189,19 +188,22 @@ tuft::HeadMesh readStoredHead(const std::string& path) {
   }
 
   const std::string extension = lowercase(fs::path(path).extension().string());
+  if (extension == ".obj" || extension == ".ply") {
+    const std::string format = extension == ".obj" ? "OBJ" : "PLY";
+    tuft::HeadMesh head;
+    try {
+      head = extension == ".obj" ? detail::readObj(path) : detail::readPly(path);
+    } catch (const std::bad_alloc&) {
+      throw InvalidInput(path + ": cannot be read as " + format +
+                         ": it asks for more memory than there is (a corrupt size or count)");
+    }
+    if (head.triangles.empty())
+      throw InvalidInput(path + ": not a triangle mesh (the " + format + " file has no polygons)");
+    return head;
+  }
   vtkSmartPointer<vtkAlgorithm> reader;
   std::string format;
-  if (extension == ".obj") {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-    format = "OBJ";
-  } else if (extension == ".ply") {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-    format = "PLY";
-  } else if (extension == ".stl") {
+  if (extension == ".stl") {
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     // STL stores every triangle's corners on their own; the reader's merging (on by default)
@@ -222,14 +224,7 @@ tuft::HeadMesh readStoredHead(const std::string& path) {
   tuft::HeadMesh head;
   {
     MessageCapture capture;
-    if (format == "PLY") {
-      // Our check first: vtkPLYReader's own reading of the header is not safe on any bytes.
-      detail::checkPly(path);
-      if (!vtkPLYReader::CanReadFile(path.c_str()))
-        throw InvalidInput(path + ": not a PLY file (bad header)");
-    }
     if (format == "STL") detail::checkStl(path);
-    if (format == "OBJ") detail::checkObj(path);
     if (format == "VTP") detail::checkVtp(path);
     // What the checks cannot see, sizes read from inside the data (the cell offsets of a .vtp,
     // say), can still make the reader ask for more memory than there is: a refusal too.

@@ -2,12 +2,14 @@
 
 #include "tuft/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,22 +18,24 @@ namespace tuft::vtk::detail {
 
 namespace {
 
-// The most corners of one PLY face that vtkPLYReader reads as they are (see below).
-constexpr double kMaxPlyFaceCorners = 255;
-
-// vtkPLYReader trusts the file: a truncated or corrupted PLY makes it index past its arrays
-// and crash. So the whole file is walked first, as the header describes it, and refused
-// unless every element is complete and every face index names an existing vertex.
-class PlyCheck {
+// A PLY head read in one pass, as the header describes it, in double precision: VTK 9.1's
+// vtkPLYReader gives float points even for "property double" (a head far from the origin
+// became planar), believed any index and any count (a truncated or corrupted file made it index
+// past its arrays), and kept a face's corner count in a byte. The file is refused unless every
+// element is complete and every face index names an existing vertex.
+//
+// The data are streamed through a buffer (fill), so that the memory of a head is its HeadMesh.
+// What is refused, in which order and in which words, is what the check run before
+// vtkPLYReader refused: a file refused before is refused with the same message.
+class PlyReader {
 public:
   // Only the header is read at first: its counts are checked against the file's size and the
   // limit of a head before the rest of the file is read (readHeader).
-  explicit PlyCheck(const std::string& path) : path_(path), in_(path, std::ios::binary) {}
+  explicit PlyReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {}
 
-  void run() {
+  tuft::HeadMesh run() {
     readHeader();
-    // What vtkPLYReader looks up without checking: x, y, z of "vertex" and the index list of
-    // "face".
+    // What a head is read from: x, y, z of "vertex" and the index list of "face".
     const auto find = [&](const std::string& name) -> const Element* {
       for (const Element& e : elements_)
         if (e.name == name) return &e;
@@ -50,10 +54,11 @@ public:
     if (!face) fail("not a triangle mesh (the PLY file has no face element)");
     if (!has(*face, "vertex_indices", true) && !has(*face, "vertex_index", true))
       fail("the PLY face has no vertex_indices list");
-    // vtkPLYReader reads the data of "vertex" and "face" in header order and does not skip
-    // the data of any other element: an element before them, or one of them declared twice,
-    // makes it read the wrong bytes (garbage vertices, face indices past the arrays). Elements
-    // after both (edges, materials) are never reached and so harmless.
+    // vtkPLYReader read the data of "vertex" and "face" in header order and did not skip the
+    // data of any other element: an element before them, or one of them declared twice, made
+    // it read the wrong bytes. Such files are still refused, as they were, rather than read
+    // differently by other programs than here. Elements after both (edges, materials) are read
+    // past.
     for (std::size_t i = 0; i < elements_.size(); ++i) {
       const Element& e = elements_[i];
       if ((e.name == "vertex" || e.name == "face") && &e != find(e.name))
@@ -65,11 +70,42 @@ public:
              "\" comes before the vertices and faces; such files are not supported (move it "
              "after them)");
     }
+    // Where x, y, z and the index list are among the properties (the first of each name).
+    const auto propertyIndex = [](const Element& e, const std::string& name, bool list) {
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        if (e.properties[k].name == name && e.properties[k].list == list) return k;
+      return e.properties.size();
+    };
+    const std::size_t xyz[3] = {propertyIndex(*vertex, "x", false),
+                                propertyIndex(*vertex, "y", false),
+                                propertyIndex(*vertex, "z", false)};
+    std::size_t indexList = propertyIndex(*face, "vertex_indices", true);
+    if (indexList == face->properties.size())
+      indexList = propertyIndex(*face, "vertex_index", true);
+
+    tuft::HeadMesh head;
+    head.name = path_;
+    // Both counts are within kMaxHeadElements and what the file can hold (checkCounts).
+    head.vertices.reserve(static_cast<std::size_t>(vertex->count));
+    head.triangles.reserve(static_cast<std::size_t>(face->count));
+    PolygonTriangulator triangulator;
+    std::vector<std::uint32_t> corners;
+    // The first face of fewer than 3 corners: refused once the whole file is known to be
+    // complete, so that a truncated file is called truncated first, as it was.
+    std::string shortFace;
     for (const Element& e : elements_) {
+      const bool isVertex = &e == vertex;
+      const bool isFace = &e == face;
       for (std::uint64_t i = 0; i < e.count; ++i) {
-        for (const Property& p : e.properties) {
+        Vec3 position(0.0);
+        corners.clear();
+        for (std::size_t k = 0; k < e.properties.size(); ++k) {
+          const Property& p = e.properties[k];
           if (!p.list) {
-            scalar(p.type, e, i);
+            const double value = scalar(p.type, e, i);
+            if (isVertex)
+              for (int axis = 0; axis < 3; ++axis)
+                if (k == xyz[axis]) position[axis] = ascii_ ? asType(p.type, value) : value;
             continue;
           }
           const double n = scalar(p.countType, e, i);
@@ -77,28 +113,37 @@ public:
             fail("PLY " + e.name + " " + std::to_string(i) + " has a bad list length");
           // Every item takes a byte at least: a longer list cannot be in the file (and the
           // count could be any float).
-          if (n > static_cast<double>(data_.size() - pos_)) truncated(e, i);
-          const bool indices =
-              e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
-          // vtkPLYReader reads a face's corners into a struct whose count is an unsigned char
-          // (its property table asks for the count as PLY_UCHAR whatever the file's type): a
-          // face of 300 corners would be read as its first 44 (300 modulo 256), in silence.
+          if (n > static_cast<double>(left())) truncated(e, i);
+          const bool indices = isFace && k == indexList;
           if (indices && n > kMaxPlyFaceCorners)
             fail("PLY face " + std::to_string(i) + " has " + number(n) +
                  " corners, more than the " + number(kMaxPlyFaceCorners) +
                  " the PLY reader can read (split it into smaller faces)");
-          for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
+          for (std::uint64_t c = 0; c < static_cast<std::uint64_t>(n); ++c) {
             const double index = scalar(p.type, e, i);
-            if (indices && !(index >= 0 && index < static_cast<double>(vertexCount_)))
+            if (!indices) continue;
+            if (!(index >= 0 && index < static_cast<double>(vertexCount_)))
               fail("PLY face " + std::to_string(i) + " refers to vertex " + number(index) + " of " +
                    std::to_string(vertexCount_));
+            corners.push_back(static_cast<std::uint32_t>(index));
           }
         }
         if (ascii_) endOfLine(e, i);
+        if (isVertex) head.vertices.push_back(position);
+        if (isFace) {
+          if (corners.size() >= 3)
+            triangulator.append(head.vertices, corners.data(), corners.size(), head.triangles);
+          else if (shortFace.empty())
+            shortFace = "polygon " + std::to_string(i) + " has " + std::to_string(corners.size()) +
+                        " points, at least 3 are needed";
+        }
       }
     }
-    // vtkPLYReader frees a line twice when the last one has no line break.
-    if (ascii_ && data_.back() != '\n') fail("the PLY data does not end with a line break");
+    // vtkPLYReader freed a line twice when the last one had no line break: such files were
+    // refused, and still are.
+    if (ascii_ && lastByte_ != '\n') fail("the PLY data does not end with a line break");
+    if (!shortFace.empty()) fail(shortFace);
+    return head;
   }
 
 private:
@@ -124,10 +169,10 @@ private:
     throw InvalidInput(path_ + ": " + reason);
   }
 
-  // vtkPLYReader reads the header and ASCII data a line at a time with fgets into a buffer
-  // of 4096 characters and splits it with C string functions: a longer line is read as
-  // two, and a NUL ends a line early, so that it finds fewer words than it indexes (a SEGV in
-  // its number parsing). Such lines are refused rather than read differently here.
+  // vtkPLYReader read the header and ASCII data a line at a time with fgets into a buffer of
+  // 4096 characters and split it with C string functions: a longer line was read as two, and a
+  // NUL ended a line early (a SEGV in its number parsing). Such lines are still refused, so that
+  // no reader reads them differently from this one.
   void checkTextLine(const std::string& line, const char* part) const {
     if (line.size() >= 4000)
       fail("a PLY " + std::string(part) + " line is longer than 4000 characters");
@@ -232,21 +277,39 @@ private:
     }
     pos_ = lineStart;
     checkCounts();
-    while (more()) {
-    }
-    if (ascii_) {
-      for (std::size_t start = pos_; start < data_.size();) {
-        std::size_t end = data_.find('\n', start);
-        if (end == std::string::npos) end = data_.size();
-        checkTextLine(data_.substr(start, end - start), "data");
-        start = end + 1;
-      }
-    }
+    if (ascii_) checkAsciiLines();
     for (const Element& e : elements_)
       if (e.name == "vertex") vertexCount_ = e.count;
   }
 
-  // The header's counts, before the data are read and before vtkPLYReader allocates for
+  // The lines of ASCII data, each checked as a header line is, in one streaming pass before the
+  // data are read (as they were before vtkPLYReader read them); it also notes the file's last
+  // byte. A line is kept only up to the length that refuses it.
+  void checkAsciiLines() {
+    std::ifstream text(path_, std::ios::binary);
+    text.seekg(static_cast<std::streamoff>(pos_));
+    lastByte_ = data_[pos_ - 1];
+    std::string line;
+    char buffer[65536];
+    for (;;) {
+      text.read(buffer, sizeof buffer);
+      const auto got = static_cast<std::size_t>(text.gcount());
+      if (got == 0) break;
+      lastByte_ = buffer[got - 1];
+      for (std::size_t k = 0; k < got; ++k) {
+        if (buffer[k] == '\n') {
+          checkTextLine(line, "data");
+          line.clear();
+        } else {
+          line += buffer[k];
+          if (line.size() >= 4000) checkTextLine(line, "data");
+        }
+      }
+    }
+    if (!line.empty()) checkTextLine(line, "data");
+  }
+
+  // The header's counts, before the data are read and before anything is allocated for
   // them: no more vertices or faces than a head may have, and no more elements than the
   // bytes after the header can hold. Each instance takes at least the size of each scalar
   // property and of each list's count (binary) or two characters a property (ASCII: a
@@ -271,6 +334,16 @@ private:
     }
   }
 
+  // The value of ASCII text for a property of `type`: a float property holds a float (the text
+  // of a float read as the float it names, as vtkPLYReader read it), beyond the floats an
+  // infinity (refused as not finite by validateHead).
+  static double asType(const Type& type, double value) {
+    if (!type.isFloat || type.size != 4 || !std::isfinite(value)) return value;
+    if (std::fabs(value) > static_cast<double>(std::numeric_limits<float>::max()))
+      return std::copysign(std::numeric_limits<double>::infinity(), value);
+    return static_cast<double>(static_cast<float>(value));
+  }
+
   // Reads the next piece of the file into data_; false at its end.
   bool more() {
     char buffer[65536];
@@ -280,13 +353,41 @@ private:
     return got > 0;
   }
 
+  // At least `n` bytes from pos_ in data_, unless the file ends first (false). What was read
+  // already is dropped first, so that data_ stays a buffer of the file, not the file.
+  bool fill(std::size_t n) {
+    if (data_.size() - pos_ >= n) return true;
+    if (pos_ > 0) {
+      data_.erase(0, pos_);
+      base_ += pos_;
+      pos_ = 0;
+    }
+    while (data_.size() < n && more()) {
+    }
+    return data_.size() >= n;
+  }
+
+  // The next byte of the data, or -1 at the end of the file.
+  int peek() {
+    if (pos_ >= data_.size() && !fill(1)) return -1;
+    return static_cast<unsigned char>(data_[pos_]);
+  }
+
+  // The bytes of the file after pos_.
+  std::uint64_t left() const {
+    const std::uint64_t at = base_ + pos_;
+    return fileSize_ > at ? fileSize_ - at : 0;
+  }
+
   double scalar(const Type& type, const Element& e, std::uint64_t i) {
     if (ascii_) {
-      while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t')) ++pos_;
-      const std::size_t start = pos_;
-      while (pos_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
-      if (start == pos_) truncated(e, i);
-      const std::string token = data_.substr(start, pos_ - start);
+      for (int c = peek(); c == ' ' || c == '\t'; c = peek()) ++pos_;
+      std::string token;
+      for (int c = peek(); c >= 0 && !std::isspace(c); c = peek()) {
+        token += static_cast<char>(c);
+        ++pos_;
+      }
+      if (token.empty()) truncated(e, i);
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
       if (end != token.c_str() + token.size())
@@ -294,7 +395,7 @@ private:
       return v;
     }
     const int size = type.size;
-    if (data_.size() - pos_ < static_cast<std::size_t>(size)) truncated(e, i);
+    if (!fill(static_cast<std::size_t>(size))) truncated(e, i);
     unsigned char b[8];
     for (int k = 0; k < size; ++k)
       b[k] = static_cast<unsigned char>(
@@ -321,12 +422,11 @@ private:
   }
 
   void endOfLine(const Element& e, std::uint64_t i) {
-    while (pos_ < data_.size() &&
-           (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\r'))
-      ++pos_;
-    if (pos_ < data_.size() && data_[pos_] != '\n')
+    int c = peek();
+    for (; c == ' ' || c == '\t' || c == '\r'; c = peek()) ++pos_;
+    if (c >= 0 && c != '\n')
       fail("PLY " + e.name + " " + std::to_string(i) + " has more values than its properties");
-    if (pos_ < data_.size()) ++pos_;
+    if (c >= 0) ++pos_;
   }
 
   [[noreturn]] void truncated(const Element& e, std::uint64_t i) const {
@@ -337,8 +437,10 @@ private:
   std::string path_;
   std::ifstream in_;
   std::uint64_t fileSize_ = std::filesystem::file_size(path_);
-  std::string data_;
-  std::size_t pos_ = 0;
+  std::string data_;       // a piece of the file: the header, then a buffer of the data
+  std::uint64_t base_ = 0; // where data_ starts in the file
+  std::size_t pos_ = 0;    // the next byte, in data_
+  char lastByte_ = '\0';   // the file's last byte (ASCII only: checkAsciiLines)
   bool ascii_ = false;
   bool bigEndian_ = false;
   std::uint64_t vertexCount_ = 0;
@@ -347,8 +449,8 @@ private:
 
 } // namespace
 
-void checkPly(const std::string& path) {
-  PlyCheck(path).run();
+tuft::HeadMesh readPly(const std::string& path) {
+  return PlyReader(path).run();
 }
 
 } // namespace tuft::vtk::detail
