@@ -106,6 +106,15 @@ Project editTuft(const Project& project, std::int32_t id, const std::function<vo
   return edited;
 }
 
+Project editSpringSettings(const Project& project,
+                           const std::function<void(SpringSettings&)>& edit) {
+  Project edited = project;
+  SpringSettings spring = project.settings.spring.value_or(SpringSettings{});
+  edit(spring);
+  edited.settings.spring = spring;
+  return edited;
+}
+
 EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurface& head) {
   const Tuft& source = userTuft(project, id);
   Tuft turned = source;

@@ -89,11 +89,19 @@ public:
                        {"radiusTolerance", &scalar},
                        {"minSamplesPerSegment", &scalar},
                        {"maxDepth", &scalar}});
+    rig = object({{"joints", &scalar}, {"jointSpacing", &scalar}});
+    spring = object({{"stiffness", &scalar},
+                     {"gravityPower", &scalar},
+                     {"gravityDir", &vec3},
+                     {"dragForce", &scalar},
+                     {"hitRadiusScale", &scalar}});
     settings = object({{"f", &scalar},
                        {"diameterScale", &scalar},
                        {"k", &scalar},
                        {"sides", &scalar},
-                       {"sampling", &sampling}});
+                       {"sampling", &sampling},
+                       {"rig", &rig},
+                       {"spring", &spring}});
     curl =
         object({{"kind", &scalar}, {"amplitude", &scalar}, {"turns", &scalar}, {"start", &scalar}});
     tuft = object({{"id", &scalar},
@@ -109,7 +117,9 @@ public:
                    {"flatness", &scalar},
                    {"twist", &scalar},
                    {"curl", &curl},
-                   {"keepOutside", &scalar}});
+                   {"keepOutside", &scalar},
+                   {"rig", &rig},
+                   {"spring", &spring}});
     fill = object({{"id", &scalar},
                    {"name", &scalar},
                    {"start", &scalar},
@@ -122,7 +132,9 @@ public:
                    {"resample", &scalar},
                    {"followScalp", &scalar},
                    {"direction", &scalar},
-                   {"keepOutside", &scalar}});
+                   {"keepOutside", &scalar},
+                   {"rig", &rig},
+                   {"spring", &spring}});
     tufts.element = &tuft;
     fills.element = &fill;
     root = object({{"format", &scalar},
@@ -153,7 +165,7 @@ private:
   Shape matrix{Kind::Array, &scalar, 16}; // head.transform
   Shape curve{Kind::Array, &scalar, kMaxProfileCurveValues};
   Shape points{Kind::Array, &vec3, kMaxControlPoints};
-  Shape head, sampling, settings, curl, tuft, fill;
+  Shape head, sampling, rig, spring, settings, curl, tuft, fill;
   Shape tufts{Kind::Array, nullptr, kMaxTufts};
   Shape fills{Kind::Array, nullptr, kMaxFills};
 };
@@ -370,7 +382,53 @@ private:
       if (const Json* depth = find(*sampling, "maxDepth"))
         sweep.maxDepth = static_cast<int>(integer(*depth, member(at, "maxDepth"), kMaxDepthRange));
     }
+    const json_io::Shape& shape = *projectShape().member("settings");
+    if (const Json* rig = find(value, "rig"))
+      settings.rig = readRig(*rig, "settings.rig", *shape.member("rig"));
+    if (const Json* spring = find(value, "spring")) {
+      // The hairstyle's spring has every value: the ones not given are the defaults.
+      const SpringOverrides given = readSpring(*spring, "settings.spring", *shape.member("spring"));
+      SpringSettings& all = settings.spring.emplace();
+      if (given.stiffness) all.stiffness = *given.stiffness;
+      if (given.gravityPower) all.gravityPower = *given.gravityPower;
+      if (given.gravityDir) all.gravityDir = *given.gravityDir;
+      if (given.dragForce) all.dragForce = *given.dragForce;
+      if (given.hitRadiusScale) all.hitRadiusScale = *given.hitRadiusScale;
+    }
     return settings;
+  }
+
+  // The rig and spring keys (docs/project-format.md, "rig and spring"), the same object in
+  // settings, a tuft and a fill.
+  RigSettings readRig(const Json& value, const std::string& path,
+                      const json_io::Shape& shape) const {
+    object(value, path);
+    keys(value, path, shape);
+    const Json* joints = find(value, "joints");
+    const Json* spacing = find(value, "jointSpacing");
+    if (joints && spacing) rules_.fail(path, "give either joints or jointSpacing, not both");
+    RigSettings rig;
+    if (joints)
+      rig.joints = static_cast<int>(integer(*joints, member(path, "joints"), kRigJointsRange));
+    if (spacing) rig.jointSpacing = number(*spacing, member(path, "jointSpacing"));
+    return rig;
+  }
+
+  SpringOverrides readSpring(const Json& value, const std::string& path,
+                             const json_io::Shape& shape) const {
+    object(value, path);
+    keys(value, path, shape);
+    SpringOverrides spring;
+    const auto real = [&](const char* key, std::optional<double>& out) {
+      if (const Json* v = find(value, key)) out = number(*v, member(path, key));
+    };
+    real("stiffness", spring.stiffness);
+    real("gravityPower", spring.gravityPower);
+    if (const Json* dir = find(value, "gravityDir"))
+      spring.gravityDir = vec3(*dir, member(path, "gravityDir"));
+    real("dragForce", spring.dragForce);
+    real("hitRadiusScale", spring.hitRadiusScale);
+    return spring;
   }
 
   Tuft readTuft(const Json& value, const std::string& path) const {
@@ -417,6 +475,11 @@ private:
     readStyle(value, path, tuft);
     if (const Json* margin = find(value, "keepOutside"))
       tuft.keepOutside = number(*margin, member(path, "keepOutside"));
+    const json_io::Shape& shape = *projectShape().member("tufts")->element;
+    if (const Json* rig = find(value, "rig"))
+      tuft.rig = readRig(*rig, member(path, "rig"), *shape.member("rig"));
+    if (const Json* spring = find(value, "spring"))
+      tuft.spring = readSpring(*spring, member(path, "spring"), *shape.member("spring"));
     return tuft;
   }
 
@@ -505,6 +568,11 @@ private:
     }
     if (const Json* margin = find(value, "keepOutside"))
       fill.keepOutside = number(*margin, member(path, "keepOutside"));
+    const json_io::Shape& shape = *projectShape().member("fills")->element;
+    if (const Json* rig = find(value, "rig"))
+      fill.rig = readRig(*rig, member(path, "rig"), *shape.member("rig"));
+    if (const Json* spring = find(value, "spring"))
+      fill.spring = readSpring(*spring, member(path, "spring"), *shape.member("spring"));
     return fill;
   }
 
@@ -547,6 +615,26 @@ void writeStyle(const Tuft& t, Json& tuft) {
   }
 }
 
+// A "rig" object: the keys that are set ({} for one that sets neither, which still turns the
+// rig on in settings).
+Json rigJson(const RigSettings& rig) {
+  Json out = Json::object();
+  if (rig.joints) out["joints"] = *rig.joints;
+  if (rig.jointSpacing) out["jointSpacing"] = *rig.jointSpacing;
+  return out;
+}
+
+// A "spring" object of a tuft or a fill: the keys that are set.
+Json springJson(const SpringOverrides& spring) {
+  Json out = Json::object();
+  if (spring.stiffness) out["stiffness"] = *spring.stiffness;
+  if (spring.gravityPower) out["gravityPower"] = *spring.gravityPower;
+  if (const auto& d = spring.gravityDir) out["gravityDir"] = {d->x, d->y, d->z};
+  if (spring.dragForce) out["dragForce"] = *spring.dragForce;
+  if (spring.hitRadiusScale) out["hitRadiusScale"] = *spring.hitRadiusScale;
+  return out;
+}
+
 } // namespace
 
 std::string serializeProject(const Project& project) {
@@ -577,6 +665,10 @@ std::string serializeProject(const Project& project) {
   sampling["minSamplesPerSegment"] = s.sweep.minSamplesPerSegment;
   sampling["maxDepth"] = s.sweep.maxDepth;
   settings["sampling"] = std::move(sampling);
+  if (s.rig) settings["rig"] = rigJson(*s.rig);
+  if (const auto& spring = s.spring) // every value, as for the other settings
+    settings["spring"] = springJson({spring->stiffness, spring->gravityPower, spring->gravityDir,
+                                     spring->dragForce, spring->hitRadiusScale});
   root["settings"] = std::move(settings);
 
   Json tufts = Json::array();
@@ -596,6 +688,8 @@ std::string serializeProject(const Project& project) {
     if (t.fill) tuft["fill"] = *t.fill;
     writeStyle(t, tuft);
     if (t.keepOutside) tuft["keepOutside"] = *t.keepOutside;
+    if (t.rig) tuft["rig"] = rigJson(*t.rig);
+    if (t.spring) tuft["spring"] = springJson(*t.spring);
     tufts.push_back(std::move(tuft));
   }
   root["tufts"] = std::move(tufts);
@@ -617,6 +711,8 @@ std::string serializeProject(const Project& project) {
     if (f.direction != FillDirection::CounterClockwise)
       fill["direction"] = fillDirectionName(f.direction);
     if (f.keepOutside) fill["keepOutside"] = *f.keepOutside;
+    if (f.rig) fill["rig"] = rigJson(*f.rig);
+    if (f.spring) fill["spring"] = springJson(*f.spring);
     fills.push_back(std::move(fill));
   }
   root["fills"] = std::move(fills);

@@ -33,6 +33,14 @@ constexpr double kMaxDiameterScale = 1e6;
 // The distance under which makeCurve and buriedRoot (stroke.cpp) call two points the same.
 constexpr double kCoincidence = 1e-12;
 constexpr std::array<const char*, 6> kAxes{"+x", "-x", "+y", "-y", "+z", "-z"};
+// The ranges of the rig and spring keys (rig_settings.h; VRMC_springBone's own for stiffness,
+// gravityPower and dragForce, docs/rig.md).
+constexpr double kMaxJointSpacing = 1e6;
+constexpr double kMaxStiffness = 4.0;
+constexpr double kMaxGravityPower = 2.0;
+constexpr double kMaxHitRadiusScale = 4.0;
+// gravityDir is a direction: unit within this, so that it is used as written, never rescaled.
+constexpr double kUnitTolerance = 1e-6;
 
 int axisIndex(const std::string& text) {
   for (std::size_t i = 0; i < kAxes.size(); ++i)
@@ -167,6 +175,39 @@ void Rules::settings(const ProjectSettings& settings) const {
   positiveUpTo(sweep.radiusTolerance, kMaxRadiusTolerance, "settings.sampling.radiusTolerance");
   integer(sweep.minSamplesPerSegment, kMinSamplesRange, "settings.sampling.minSamplesPerSegment");
   integer(sweep.maxDepth, kMaxDepthRange, "settings.sampling.maxDepth");
+  if (settings.rig) rig(*settings.rig, "settings.rig");
+  if (settings.spring) {
+    const SpringSettings& all = *settings.spring;
+    spring({all.stiffness, all.gravityPower, all.gravityDir, all.dragForce, all.hitRadiusScale},
+           "settings.spring");
+  }
+}
+
+void Rules::rig(const RigSettings& rig, const std::string& path) const {
+  // Two ways of saying one thing (docs/project-format.md, "rig").
+  if (rig.joints && rig.jointSpacing) fail(path, "give either joints or jointSpacing, not both");
+  if (rig.joints) integer(*rig.joints, kRigJointsRange, member(path, "joints"));
+  if (rig.jointSpacing)
+    positiveUpTo(*rig.jointSpacing, kMaxJointSpacing, member(path, "jointSpacing"));
+}
+
+void Rules::spring(const SpringOverrides& spring, const std::string& path) const {
+  if (spring.stiffness)
+    realRange(*spring.stiffness, 0.0, kMaxStiffness, "0..4", member(path, "stiffness"));
+  if (spring.gravityPower)
+    realRange(*spring.gravityPower, 0.0, kMaxGravityPower, "0..2", member(path, "gravityPower"));
+  if (spring.gravityDir) {
+    const std::string where = member(path, "gravityDir");
+    const Vec3& d = *spring.gravityDir;
+    for (int i = 0; i < 3; ++i) finite(d[i], element(where, static_cast<std::size_t>(i)));
+    const double length = glm::length(d);
+    if (!(std::abs(length - 1.0) <= kUnitTolerance))
+      fail(where, "must be a unit vector, its length is " + json_io::formatNumber(length));
+  }
+  if (spring.dragForce) realRange(*spring.dragForce, 0.0, 1.0, "0..1", member(path, "dragForce"));
+  if (spring.hitRadiusScale)
+    realRange(*spring.hitRadiusScale, 0.0, kMaxHitRadiusScale, "0..4",
+              member(path, "hitRadiusScale"));
 }
 
 void Rules::tuftCount(std::size_t count) const {
@@ -214,6 +255,8 @@ void Rules::tuft(const Tuft& tuft, std::size_t index) {
   style(tuft.style, path);
   if (tuft.keepOutside)
     realRange(*tuft.keepOutside, 0.0, kMaxOutsideMargin, "0..10", member(path, "keepOutside"));
+  if (tuft.rig) rig(*tuft.rig, member(path, "rig"));
+  if (tuft.spring) spring(*tuft.spring, member(path, "spring"));
 }
 
 // The profile curve (docs/styles.md): kept while another profile is chosen, so that an editor
@@ -262,6 +305,8 @@ void Rules::fill(const Fill& fill, std::size_t index) {
     realRange(*fill.keepOutside, 0.0, kMaxOutsideMargin, "0..10", member(path, "keepOutside"));
   if (!fillDirectionFromName(fillDirectionName(fill.direction)))
     fail(member(path, "direction"), "not a known fill direction");
+  if (fill.rig) rig(*fill.rig, member(path, "rig"));
+  if (fill.spring) spring(*fill.spring, member(path, "spring"));
 }
 
 void Rules::identity(std::int32_t id, std::size_t index, const char* list,

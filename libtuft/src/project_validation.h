@@ -32,6 +32,7 @@ constexpr IntRange kIntRange{std::numeric_limits<int>::min(), std::numeric_limit
 constexpr IntRange kSidesRange{3, 64};
 constexpr IntRange kMinSamplesRange{1, 64};
 constexpr IntRange kMaxDepthRange{0, 12};
+constexpr IntRange kRigJointsRange{kMinRigJoints, kMaxRigJoints}; //!< rig.joints (rig_settings.h)
 
 //! The "format" value of every project file.
 constexpr const char* kFormatName = "tuft-project";
@@ -83,6 +84,10 @@ public:
   void profileCurve(const Tuft& tuft, const std::string& path) const;
   void style(const TuftStyle& style, const std::string& path) const;
   void fill(const Fill& fill, std::size_t index);
+  //! A "rig" object (settings.rig, tufts[i].rig, fills[i].rig) at `path`.
+  void rig(const RigSettings& rig, const std::string& path) const;
+  //! A "spring" object at `path`: the keys that are set (settings.spring has them all).
+  void spring(const SpringOverrides& spring, const std::string& path) const;
 
 private:
   void identity(std::int32_t id, std::size_t index, const char* list,

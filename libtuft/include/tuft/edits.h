@@ -44,6 +44,12 @@ Project updateTuft(const Project& project, const Tuft& tuft);
 //! updateTuft with the tuft `id` changed by `edit` (which must not change the id).
 Project editTuft(const Project& project, std::int32_t id, const std::function<void(Tuft&)>& edit);
 
+//! The hairstyle's spring-bone settings (settings.spring, docs/rig.md) changed by `edit`,
+//! starting from the ones in force (SpringSettings{} when the project sets none); the result
+//! always sets them. The values are not checked here (validateProject does).
+Project editSpringSettings(const Project& project,
+                           const std::function<void(SpringSettings&)>& edit);
+
 //! A copy of the user tuft `id` with the next free id, named "<name> copy", turned by
 //! kDuplicateTurnDegrees about the vertical (Z) axis through H and moved rigidly so that its
 //! root lies on the scalp (snapRootToScalp). It is no baked tuft: `fill` is cleared.

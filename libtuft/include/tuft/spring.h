@@ -109,6 +109,8 @@ public:
 private:
   SpringRig rig_;
   std::vector<std::vector<Vec3>> joints_;
+  std::vector<std::vector<Vec3>> positions_;    //!< joints_ in metres
+  std::vector<std::vector<Vec3>> currentTails_; //!< per bone, metres (the verlet state)
   std::vector<std::vector<Vec3>> previousTails_;
   glm::dmat4 headPose_{1.0};
 };
