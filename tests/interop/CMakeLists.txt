@@ -42,20 +42,34 @@ foreach(project ${samples})
   if(name STREQUAL "fig9")
     set(with_head ON)
   endif()
+  # A sample whose settings have a rig is exported rigged (docs/rig.md): its scene files are
+  # read back with their joints and skins, with the head too (under the head joint), and a
+  # --spring-bones .glb of it is validated as well.
+  file(READ ${project} text)
+  string(JSON rig ERROR_VARIABLE no_rig GET "${text}" settings rig)
+  if(no_rig)
+    set(rig OFF)
+  else()
+    set(rig ON)
+    set(with_head ON)
+  endif()
 
   add_test(NAME interop.${name}.export
     COMMAND ${CMAKE_COMMAND} -DTUFT=$<TARGET_FILE:tuft> -DPROJECT=${project} -DOUT=${out}
-      -DNAME=${name} -DWITH_HEAD=${with_head} -P ${here}/run_exports.cmake)
+      -DNAME=${name} -DWITH_HEAD=${with_head} -DRIG=${rig} -P ${here}/run_exports.cmake)
   set_tests_properties(interop.${name}.export PROPERTIES FIXTURES_SETUP interop-${name}
     LABELS "interop;osmesa" TIMEOUT 300)
 
   add_test(NAME interop.${name}.vtk COMMAND ${python} ${here}/check_vtk.py read ${out} ${name})
   add_test(NAME interop.${name}.assimp
     COMMAND ${CMAKE_COMMAND} -DREADER=$<TARGET_FILE:tuft-interop-read> -DOUT=${out}
-      -DNAME=${name} -DWITH_HEAD=${with_head} -P ${here}/check_assimp.cmake)
+      -DNAME=${name} -DWITH_HEAD=${with_head} -DRIG=${rig} -P ${here}/check_assimp.cmake)
   set(gltf_files ${out}/${name}.gltf ${out}/${name}.glb)
   if(with_head)
     list(APPEND gltf_files ${out}/${name}-head.gltf ${out}/${name}-head.glb)
+  endif()
+  if(rig)
+    list(APPEND gltf_files ${out}/${name}-springs.glb)
   endif()
   add_test(NAME interop.${name}.gltf-validator
     COMMAND ${TUFT_NODE} ${here}/validate-gltf.mjs ${validator} ${gltf_files})

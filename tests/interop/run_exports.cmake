@@ -1,10 +1,11 @@
 # Writes one sample in every format, for the interoperability tests that read the files back
 # (the fixture of tests/interop/CMakeLists.txt). Called as
-#   cmake -DTUFT=<tuft> -DPROJECT=<project> -DOUT=<folder> -DNAME=<name> [-DWITH_HEAD=ON] -P run_exports.cmake
-# Writes OUT/NAME.info.json (`tuft info --json`), OUT/NAME.<ext> for every format, and with
-# WITH_HEAD also OUT/NAME-head.<ext> (--with-head) for .vtp, .gltf, .glb and .fbx.
+#   cmake -DTUFT=<tuft> -DPROJECT=<project> -DOUT=<folder> -DNAME=<name> [-DWITH_HEAD=ON] [-DRIG=ON] -P run_exports.cmake
+# Writes OUT/NAME.info.json (`tuft info --json`), OUT/NAME.<ext> for every format, with
+# WITH_HEAD also OUT/NAME-head.<ext> (--with-head) for .vtp, .gltf, .glb and .fbx, and with RIG
+# (a project with a rig) OUT/NAME-springs.glb (--spring-bones --with-head).
 file(MAKE_DIRECTORY "${OUT}")
-file(GLOB old "${OUT}/${NAME}.*" "${OUT}/${NAME}-head.*")
+file(GLOB old "${OUT}/${NAME}.*" "${OUT}/${NAME}-head.*" "${OUT}/${NAME}-springs.*")
 if(old)
   file(REMOVE ${old})
 endif()
@@ -31,4 +32,7 @@ if(WITH_HEAD)
   foreach(ext vtp gltf glb fbx)
     run(export "${PROJECT}" -o "${OUT}/${NAME}-head.${ext}" --with-head)
   endforeach()
+endif()
+if(RIG)
+  run(export "${PROJECT}" -o "${OUT}/${NAME}-springs.glb" --spring-bones --with-head)
 endif()

@@ -5,8 +5,9 @@
 //
 // VALIDATOR_PREFIX is the folder npm installed gltf-validator into (`npm install --prefix`).
 // Prints one line per file: its numbers of errors, warnings, infos and hints, then each error
-// and warning with its code and JSON pointer. Exit status: 0 when no file has an error, 1
-// when one has, 2 for a bad command line or an unreadable file.
+// and warning with its code and JSON pointer. Exit status: 0 when no file has an error or one
+// of the warnings counted as failures below, 1 when one has, 2 for a bad command line or an
+// unreadable file.
 import { createRequire } from 'node:module';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
@@ -24,6 +25,10 @@ try {
   console.error(`validate-gltf: gltf-validator is not installed under ${prefix} (${e.message})`);
   process.exit(2);
 }
+
+// Warnings that fail too: a skinned mesh under a transformed node is drawn elsewhere by engines
+// that follow the specification (it ignores its parents) than by those that do not.
+const refusedWarnings = new Set(['NODE_SKINNED_MESH_NON_ROOT']);
 
 let failed = false;
 for (const file of files) {
@@ -49,6 +54,7 @@ for (const file of files) {
     if (message.severity <= 1) { // 0 error, 1 warning
       const kind = message.severity === 0 ? 'error' : 'warning';
       console.log(`  ${kind} ${message.code} at ${message.pointer ?? '(file)'}: ${message.message}`);
+      if (refusedWarnings.has(message.code)) failed = true;
     }
   }
   if (issues.numErrors > 0) failed = true;

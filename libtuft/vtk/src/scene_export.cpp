@@ -1,9 +1,11 @@
 #include "tuft/vtk/scene_export.h"
 
 #include "fbx_repair.h"
+#include "gltf_rig.h"
 #include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/vtk/polydata.h"
+#include "tuft/vtk/scene_rig.h"
 
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
@@ -25,6 +27,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -212,8 +215,89 @@ void setMeshes(aiNode* node, std::initializer_list<unsigned> meshes) {
   std::copy(meshes.begin(), meshes.end(), node->mMeshes);
 }
 
+// The FBX skeleton (docs/rig.md, "Export"): the `head` joint under the root, each chain under
+// it, joint k+1 under joint k, translations only, in FBX's frame and unit (centimetres, Y up).
+// Returns the head joint; `chainNodes` gets each chain's joint nodes by tuft id.
+aiNode* makeFbxSkeleton(const HairMesh& mesh, const SceneRig& rig, aiNode* root,
+                        std::unordered_map<std::int32_t, std::vector<aiNode*>>& chainNodes) {
+  aiNode* head = makeNode("head", root);
+  const glm::dvec3 h = detail::toSceneFrame(rig.headJoint, 1.0);
+  head->mTransformation = aiMatrix4x4(aiVector3D(1), aiQuaternion(),
+                                      aiVector3D(ai_real(h.x), ai_real(h.y), ai_real(h.z)));
+  const auto chains = detail::chainsById(rig);
+  std::vector<aiNode*> roots;
+  for (const TuftRange& range : mesh.tufts) {
+    if (range.triangleCount == 0) continue;
+    const TuftRig& chain = *chains.at(range.tuftId);
+    std::vector<aiNode*>& nodes = chainNodes[range.tuftId];
+    aiNode* parent = head;
+    glm::dvec3 from = h;
+    for (std::size_t k = 0; k < chain.joints.size(); ++k) {
+      aiNode* joint =
+          makeNode("tuft " + std::to_string(range.tuftId) + " joint " + std::to_string(k), parent);
+      const glm::dvec3 at = detail::toSceneFrame(chain.joints[k].position, 1.0);
+      const glm::dvec3 step = at - from;
+      joint->mTransformation =
+          aiMatrix4x4(aiVector3D(1), aiQuaternion(),
+                      aiVector3D(ai_real(step.x), ai_real(step.y), ai_real(step.z)));
+      if (k == 0)
+        roots.push_back(joint);
+      else
+        setChildren(parent, {joint});
+      nodes.push_back(joint);
+      parent = joint;
+      from = at;
+    }
+  }
+  setChildren(head, roots);
+  return head;
+}
+
+// The world transform of a node: its parents' transforms and its own.
+aiMatrix4x4 worldOf(const aiNode* node) {
+  aiMatrix4x4 world;
+  for (; node; node = node->mParent) world = node->mTransformation * world;
+  return world;
+}
+
+// The FBX skin of one tuft: a bone per joint of its chain and one for `head` (the writer
+// makes a cluster for every node above a bone, which needs the bone's bind matrix), each
+// with the weights of the mesh vertices it moves and the mesh's bind pose in the bone's space.
+void addFbxBones(aiMesh* out, const MeshPart& part, const SceneRig& rig,
+                 const std::vector<aiNode*>& joints, const aiNode* head, const aiNode* meshNode) {
+  std::vector<std::vector<aiVertexWeight>> weights(joints.size());
+  for (std::size_t i = 0; i < part.source.size(); ++i) {
+    const VertexWeights& w = rig.weights[part.source[i]];
+    for (int k = 0; k < 4; ++k) {
+      if (w.weights[k] > 0)
+        weights[w.joints[k]].emplace_back(static_cast<unsigned>(i), ai_real(w.weights[k]));
+    }
+  }
+  const aiMatrix4x4 meshWorld = worldOf(meshNode);
+  std::vector<aiBone*> bones;
+  auto bone = [&](const aiNode* node, const std::vector<aiVertexWeight>& list) {
+    auto* b = new aiBone();
+    b->mName = node->mName;
+    aiMatrix4x4 inverse = worldOf(node);
+    inverse.Inverse();
+    b->mOffsetMatrix = inverse * meshWorld;
+    b->mNumWeights = static_cast<unsigned>(list.size());
+    if (!list.empty()) {
+      b->mWeights = new aiVertexWeight[list.size()];
+      std::copy(list.begin(), list.end(), b->mWeights);
+    }
+    bones.push_back(b);
+  };
+  bone(head, {});
+  for (std::size_t k = 0; k < joints.size(); ++k) bone(joints[k], weights[k]);
+  out->mNumBones = static_cast<unsigned>(bones.size());
+  out->mBones = new aiBone*[bones.size()];
+  std::copy(bones.begin(), bones.end(), out->mBones);
+}
+
 std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
-                                    const HairFileOptions& options) {
+                                    const HairFileOptions& options,
+                                    std::vector<detail::ScenePart>& parts) {
   auto scene = std::make_unique<aiScene>();
   std::vector<aiMesh*> meshes;
   std::vector<aiMaterial*> materials;
@@ -255,6 +339,11 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
   aiNode* hair = makeNode("hair", root);
   hair->mTransformation = frame;
   rootChildren.push_back(hair);
+  // glTF gets its rig after Assimp wrote the scene (gltf_rig.h); FBX through Assimp's bones.
+  const SceneRig* rig = options.rig;
+  aiNode* headJoint = nullptr;
+  std::unordered_map<std::int32_t, std::vector<aiNode*>> chainNodes;
+  if (rig && !gltf) headJoint = makeFbxSkeleton(mesh, *rig, root, chainNodes);
   std::vector<aiNode*> tuftNodes;
   for (std::size_t i = 0; i < mesh.tufts.size(); ++i) {
     const TuftRange& range = mesh.tufts[i];
@@ -270,11 +359,14 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
     std::string name = "tuft " + std::to_string(range.tuftId);
     if (i < options.tuftNames.size() && !options.tuftNames[i].empty())
       name += " " + options.tuftNames[i];
-    meshes.push_back(makeAiMesh(mesh, splitPart(mesh, range, true), name, found->second, true, true,
-                                fileColor(c, format)));
+    MeshPart part = splitPart(mesh, range, true);
+    meshes.push_back(makeAiMesh(mesh, part, name, found->second, true, true, fileColor(c, format)));
     aiNode* node = makeNode(name, hair);
     setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
     tuftNodes.push_back(node);
+    if (headJoint)
+      addFbxBones(meshes.back(), part, *rig, chainNodes.at(range.tuftId), headJoint, node);
+    if (rig) parts.push_back({static_cast<int>(i), name, std::move(part.source)});
   }
   setChildren(hair, tuftNodes);
 
@@ -282,13 +374,30 @@ std::unique_ptr<aiScene> buildScene(const HairMesh& mesh, SceneFormat format,
     const HairMesh head = headAsHairMesh(*options.head);
     const aiColor4D skin = fileColor(kHeadColor, format);
     materials.push_back(makeMaterial("skin", skin, skin));
-    meshes.push_back(makeAiMesh(head, splitPart(head, head.tufts.front(), false), "head",
-                                static_cast<unsigned>(materials.size() - 1), false, false, skin));
-    aiNode* node = makeNode("head", root);
-    node->mTransformation = frame;
-    setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
-    rootChildren.push_back(node);
+    MeshPart part = splitPart(head, head.tufts.front(), false);
+    meshes.push_back(makeAiMesh(head, part, "head", static_cast<unsigned>(materials.size() - 1),
+                                false, false, skin));
+    if (rig) parts.push_back({-1, "head mesh", std::move(part.source)});
+    if (headJoint) {
+      // Under the `head` joint, which moves it: the frame, less the joint's translation.
+      aiNode* node = makeNode("head mesh", headJoint);
+      aiMatrix4x4 inverse = headJoint->mTransformation;
+      inverse.Inverse();
+      node->mTransformation = inverse * frame;
+      setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
+      std::vector<aiNode*> children(headJoint->mChildren,
+                                    headJoint->mChildren + headJoint->mNumChildren);
+      delete[] headJoint->mChildren;
+      children.push_back(node);
+      setChildren(headJoint, children);
+    } else {
+      aiNode* node = makeNode("head", root);
+      node->mTransformation = frame;
+      setMeshes(node, {static_cast<unsigned>(meshes.size() - 1)});
+      rootChildren.push_back(node);
+    }
   }
+  if (headJoint) rootChildren.push_back(headJoint);
   setChildren(root, rootChildren);
   if (materials.empty()) { // Assimp's writers expect at least one material
     materials.push_back(makeMaterial("hair", white, white));
@@ -327,15 +436,84 @@ void exportScene(const aiScene& scene, SceneFormat format, const std::string& fi
 
 // --- .glb and .fbx: one file each --------------------------------------------------------------
 
-void writeGlb(const aiScene& scene, const std::string& path) {
+// What is added to a glTF Assimp wrote (the rig, gltf_rig.h): its JSON and its one buffer.
+using GltfEdit = std::function<void(nlohmann::json& document, std::string& buffer)>;
+
+std::uint32_t littleEndian32(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+  return v;
+}
+
+void putLittleEndian32(std::string& bytes, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+}
+
+// A GLB's JSON and BIN chunks, edited, as a new GLB (glTF 2.0, "GLB File Format
+// Specification": the JSON padded with spaces, the BIN with zeros, to 4 bytes).
+std::string editGlb(const std::string& glb, const GltfEdit& edit, const AtomicFile& file) {
+  if (glb.size() < 20 || littleEndian32(glb, 16) != 0x4E4F534A)
+    file.failShort("the GLB writer's output has no JSON chunk");
+  const std::size_t jsonLength = littleEndian32(glb, 12);
+  if (20 + jsonLength > glb.size()) file.failShort("the GLB writer's JSON chunk is cut short");
+  nlohmann::json document = nlohmann::json::parse(glb.substr(20, jsonLength), nullptr, false);
+  if (!document.is_object()) file.fail("the GLB writer's JSON chunk is not JSON");
+  std::string buffer;
+  const std::size_t binAt = 20 + jsonLength;
+  if (binAt + 8 <= glb.size()) {
+    const std::size_t binLength = littleEndian32(glb, binAt);
+    if (littleEndian32(glb, binAt + 4) != 0x004E4942 || binAt + 8 + binLength > glb.size())
+      file.failShort("the GLB writer's BIN chunk is cut short");
+    std::size_t used = binLength;
+    if (document.contains("buffers") && document["buffers"].is_array() &&
+        !document["buffers"].empty())
+      used = std::min<std::size_t>(used, document["buffers"][0].value("byteLength", used));
+    buffer = glb.substr(binAt + 8, used);
+  }
+  edit(document, buffer);
+  std::string json = document.dump();
+  while (json.size() % 4 != 0) json.push_back(' ');
+  while (buffer.size() % 4 != 0) buffer.push_back('\0');
+  const std::size_t total = 12 + 8 + json.size() + (buffer.empty() ? 0 : 8 + buffer.size());
+  if (total > 0xffffffffu) file.fail("the rigged GLB would be over 4 GiB");
+  std::string out = "glTF";
+  putLittleEndian32(out, 2);
+  putLittleEndian32(out, static_cast<std::uint32_t>(total));
+  putLittleEndian32(out, static_cast<std::uint32_t>(json.size()));
+  putLittleEndian32(out, 0x4E4F534A);
+  out += json;
+  if (!buffer.empty()) {
+    putLittleEndian32(out, static_cast<std::uint32_t>(buffer.size()));
+    putLittleEndian32(out, 0x004E4942);
+    out += buffer;
+  }
+  return out;
+}
+
+std::string readAll(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeGlb(const aiScene& scene, const std::string& path, const GltfEdit& edit) {
   AtomicFile file(path);
   exportScene(scene, SceneFormat::Glb, file.temporaryPath(), file);
   // The header claims the file's length (glTF 2.0, "GLB File Format Specification").
   const std::vector<std::uint8_t> b = readStart(file.temporaryPath(), 12);
   if (b.size() < 12 || std::string(b.begin(), b.begin() + 4) != "glTF")
     file.failShort("the GLB writer's output has no GLB header");
-  file.commit(std::uint32_t(b[8]) | std::uint32_t(b[9]) << 8 | std::uint32_t(b[10]) << 16 |
-              std::uint32_t(b[11]) << 24);
+  const std::uint32_t length = std::uint32_t(b[8]) | std::uint32_t(b[9]) << 8 |
+                               std::uint32_t(b[10]) << 16 | std::uint32_t(b[11]) << 24;
+  if (edit) {
+    const std::string glb = readAll(file.temporaryPath());
+    if (glb.size() != length)
+      file.failShort(std::to_string(glb.size()) + " of " + std::to_string(length) +
+                     " bytes of the GLB were written");
+    file.write(editGlb(glb, edit, file));
+    file.commit();
+    return;
+  }
+  file.commit(length);
 }
 
 // The FBX file's bytes, made by Assimp into memory and repaired, written to `file`'s
@@ -508,7 +686,7 @@ std::vector<std::string> ownBuffersOf(const std::string& gltf, const std::string
 }
 
 // Returns the name of the .bin beside it (empty for a scene without a buffer).
-std::string writeGltf(const aiScene& scene, const std::string& path) {
+std::string writeGltf(const aiScene& scene, const std::string& path, const GltfEdit& edit) {
   AtomicFile gltf(path);
   const fs::path target(gltf.target());
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -519,11 +697,20 @@ std::string writeGltf(const aiScene& scene, const std::string& path) {
   const fs::path exported = fs::path(work.path()) / kExportName;
   const fs::path exportedBin = fs::path(work.path()) / kExportBuffer;
   exportScene(scene, SceneFormat::Gltf, exported.string(), gltf);
-  std::ifstream in(exported, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+  std::string text = readAll(exported.string());
+  nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
   if (!document.is_object()) gltf.failShort("the glTF writer's output is not JSON");
+  if (edit) {
+    // The rig goes after the buffer Assimp wrote; the JSON is written anew (with Assimp's
+    // "key": value spacing, which the uri replacement below relies on).
+    std::error_code ec;
+    std::string buffer;
+    if (fs::exists(exportedBin, ec)) buffer = readAll(exportedBin.string());
+    const std::size_t before = buffer.size();
+    edit(document, buffer);
+    if (buffer.size() != before) writeFileAtomically(exportedBin.string(), buffer);
+    text = document.dump(2);
+  }
 
   std::string binName;
   std::optional<std::uintmax_t> binSize;
@@ -601,16 +788,30 @@ std::vector<std::string> writeHairScene(const HairMesh& mesh, const std::string&
   validateHairMesh(mesh,
                    options.projectName.empty() ? "hair mesh" : options.projectName + ": hair mesh");
   requireTuftsCoverTriangles(mesh);
-  std::unique_ptr<aiScene> scene = buildScene(mesh, format, options);
+  if (options.rig) {
+    if (options.rig->springBones && format == SceneFormat::Fbx) {
+      throw InvalidInput(path + ": spring bones (VRMC_springBone) are a glTF extension; "
+                                "write .gltf or .glb");
+    }
+    detail::validateSceneRig(mesh, *options.rig);
+  }
+  std::vector<detail::ScenePart> parts;
+  std::unique_ptr<aiScene> scene = buildScene(mesh, format, options, parts);
+  GltfEdit edit;
+  if (options.rig && format != SceneFormat::Fbx) {
+    edit = [&](nlohmann::json& document, std::string& buffer) {
+      detail::addGltfRig(document, buffer, mesh, parts, *options.rig, options.projectName);
+    };
+  }
 
   switch (format) {
   case SceneFormat::Gltf: {
-    const std::string bin = writeGltf(*scene, path);
+    const std::string bin = writeGltf(*scene, path, edit);
     if (bin.empty()) return {path};
     return {path, (fs::path(path).parent_path() / bin).string()};
   }
   case SceneFormat::Glb:
-    writeGlb(*scene, path);
+    writeGlb(*scene, path, edit);
     break;
   case SceneFormat::Fbx:
     writeFbx(*scene, path);

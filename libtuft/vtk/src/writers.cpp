@@ -256,6 +256,11 @@ std::vector<std::string> writeHair(const HairMesh& hair, const std::string& path
   if (const std::optional<SceneFormat> format = sceneFormatFor(path)) {
     return writeHairScene(hair, path, *format, options);
   }
+  if (options.rig) {
+    throw InvalidInput(path + ": a " + ext +
+                       " file cannot carry joints and skins (.gltf, .glb "
+                       "and .fbx can)");
+  }
   // The VTK formats hold one mesh: the head joins it after the hair, with TuftId -1.
   HairMesh merged;
   if (options.head) {

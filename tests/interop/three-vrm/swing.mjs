@@ -137,7 +137,7 @@ const scene = gltf.scene;
 // the scene is computed, so every tail starts where it would be with `head` and its parents at
 // the origin, and the first update flings the chain. An application places the model in its
 // scene and takes the initial state again; so does this: world matrices first, then the rest
-// state, as three-vrm's VRM setup does.
+// state (docs/rig.md, "Checked against three-vrm").
 scene.updateMatrixWorld(true);
 manager.setInitState();
 const restQuaternion = head.quaternion.clone();

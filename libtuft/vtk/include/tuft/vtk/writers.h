@@ -36,12 +36,16 @@ constexpr std::int32_t kHeadTuftId = -1;
 //! The head's colour in files (the skin colour of the renderer).
 constexpr tuft::Color kHeadColor{255, 227, 204};
 
+struct SceneRig;
+
 //! What a hair file holds besides the hair.
 struct HairFileOptions {
   std::string projectName;              //!< .vtp field data, .stl header, glTF/FBX root node name
   const tuft::HeadMesh* head = nullptr; //!< also write this head (see writeHair)
   std::vector<std::string>
       tuftNames; //!< glTF/FBX node names, one per mesh.tufts entry; empty = "tuft <id>"
+  //! .gltf/.glb/.fbx: also the joints and skins (scene_rig.h); the other formats refuse it.
+  const SceneRig* rig = nullptr;
 };
 
 //! Writes `mesh` to `path` in the format of its extension (case-insensitive). With
