@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "messages.h"
+#include "swing.h"
 
 #include "tuft/atomic_file.h"
 #include "tuft/edits.h"
@@ -11,6 +12,8 @@
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
 #include "tuft/vtk/scene.h"
+#include "tuft/vtk/scene_export.h"
+#include "tuft/vtk/scene_rig.h"
 #include "tuft/vtk/writers.h"
 
 #include <nlohmann/json.hpp>
@@ -99,6 +102,18 @@ ExitStatus runExport(const ExportOptions& options) {
     throw InvalidInput(options.output + ": unknown file type \"" + lowerExtension(options.output) +
                        "\"; supported: " + list);
   }
+  // A rig needs a scene format (docs/rig.md, "Export"); spring bones are a glTF extension.
+  const std::string ext = lowerExtension(options.output);
+  const bool sceneFormat = vtk::sceneFormatFor(options.output).has_value();
+  if (options.springBones && ext != ".gltf" && ext != ".glb") {
+    throw InvalidInput("--spring-bones: a " + ext +
+                       " file cannot carry spring bones (VRMC_springBone is a glTF extension); "
+                       "write .gltf or .glb");
+  }
+  if (options.rig && !sceneFormat) {
+    throw InvalidInput("--rig: a " + ext +
+                       " file cannot carry joints and skins; write .gltf, .glb or .fbx");
+  }
   // Before any work, what could not be written anyway; no output replaces an input.
   CommandInputs inputs;
   inputs.add(options.project, "the project");
@@ -117,6 +132,14 @@ ExitStatus runExport(const ExportOptions& options) {
   vtk::HairFileOptions file;
   file.projectName = scene.project.name;
   if (options.withHead) file.head = &scene.head;
+  // A project that has a rig is exported with it into the formats that carry one.
+  const bool rig =
+      options.rig || options.springBones || (sceneFormat && scene.project.settings.rig.has_value());
+  vtk::SceneRig sceneRig;
+  if (rig) {
+    sceneRig = vtk::buildSceneRig(scene, options.springBones);
+    file.rig = &sceneRig;
+  }
   std::map<std::int32_t, std::string> names;
   for (const Tuft& tuft : scene.hairstyle.tufts) names[tuft.id] = tuft.name;
   for (const TuftRange& range : scene.mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
@@ -130,6 +153,12 @@ ExitStatus runExport(const ExportOptions& options) {
   if (options.withHead) {
     std::cout << ", and the head: " << scene.head.vertices.size() << " points, "
               << scene.head.triangles.size() << " triangles";
+  }
+  if (rig) {
+    std::size_t joints = 1; // the head joint
+    for (const TuftRig& chain : sceneRig.chains) joints += chain.joints.size();
+    std::cout << "; rig: " << joints << " joints in " << sceneRig.chains.size() << " chains"
+              << (options.springBones ? ", with spring bones" : "");
   }
   std::cout << "\n";
   return 0;
@@ -167,7 +196,19 @@ ExitStatus runRender(const RenderCommandOptions& options) {
                   "app/cli/osmesa_render.py and VTK's Python wheel through OSMesa "
                   "(docs/interop.md)");
   }
-  vtkSmartPointer<vtkImageData> image = vtk::renderHairstyle(scene.head, scene.mesh, render);
+  vtkSmartPointer<vtkImageData> image;
+  if (options.swingTime >= 0.0) {
+    // A moment of the swing (swing.h), framed as the rest pose is, so that pictures of
+    // several moments line up.
+    HairMesh posedHair;
+    HeadMesh posedHead;
+    std::array<double, 6> restBounds{};
+    poseSwing(scene, options.swingTime, posedHair, posedHead, restBounds);
+    render.frameBounds = restBounds;
+    image = vtk::renderHairstyle(posedHead, posedHair, render);
+  } else {
+    image = vtk::renderHairstyle(scene.head, scene.mesh, render);
+  }
   vtk::writePng(image, options.output);
   std::cout << "wrote " << printable(options.output) << " (" << render.width << "x" << render.height
             << ", " << render.view << ")\n";

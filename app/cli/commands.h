@@ -14,7 +14,7 @@ namespace tuft::cli {
 using ExitStatus = int;
 
 //! `tuft export PROJECT -o OUT.vtp|.ply|.obj|.stl|.gltf|.glb|.fbx [--max-triangles N]
-//! [--sides M] [--samples K] [--with-head]`
+//! [--sides M] [--samples K] [--with-head] [--rig] [--spring-bones]`
 struct ExportOptions {
   std::string project;          //!< project file
   std::string output;           //!< mesh file; its extension picks the format
@@ -23,6 +23,8 @@ struct ExportOptions {
   int samples = 0;       //!< uniform sampling, K samples per Bezier segment (1..64); 0 = not fixed
   bool withHead = false; //!< write the head too
   int threads = 0;       //!< sweep threads, 0 = all
+  bool rig = false;      //!< joints and skins (.gltf/.glb/.fbx); on for a project with a rig
+  bool springBones = false; //!< VRMC_springBone 1.0 (.gltf/.glb); implies rig
 };
 ExitStatus runExport(const ExportOptions& options);
 
@@ -37,6 +39,7 @@ struct RenderCommandOptions {
   std::string baseline;               //!< PNG to compare with; empty = no comparison
   double threshold = 0.15;            //!< largest accepted error (vtkTesting's default)
   int threads = 0;                    //!< sweep threads, 0 = all
+  double swingTime = -1; //!< >= 0: the hair swung to this time (s) of the head's rock (swing.h)
 };
 ExitStatus runRender(const RenderCommandOptions& options);
 
@@ -54,6 +57,18 @@ struct BakeOptions {
   std::string output;  //!< project file to write, every fill replaced by its tufts
 };
 ExitStatus runBake(const BakeOptions& options);
+
+//! `tuft swing PROJECT [--frames N] [--dt S] [--amplitude DEG] [--period S] [--json]`: the
+//! spring bones (tuft/spring.h) swung from rest with the head rocking (tuft::HeadRock).
+struct SwingOptions {
+  std::string project;     //!< project file
+  int frames = 120;        //!< steps after the rest pose
+  double dt = 1.0 / 60.0;  //!< seconds per step
+  double amplitude = 20.0; //!< the rock's amplitude, degrees
+  double period = 1.2;     //!< the rock's period, seconds
+  bool json = false;       //!< every joint of every frame as JSON, glTF frame, metres
+};
+ExitStatus runSwing(const SwingOptions& options);
 
 //! Parses "WIDTHxHEIGHT" (e.g. "800x600"); throws InvalidInput naming `what`.
 void parseSize(const std::string& text, const std::string& what, int& width, int& height);

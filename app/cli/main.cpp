@@ -75,6 +75,26 @@ CLI::Validator finiteNonNegative() {
       "T >= 0");
 }
 
+// A finite number in [low, high] (above `low` only, when lowOpen), for the simulation's times
+// and angles: "1e400", "nan" and "inf" are refused by name.
+CLI::Validator finiteBetween(double low, double high, bool lowOpen, const std::string& what) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        const bool above = lowOpen ? value > low : value >= low;
+        if (used != text.size() || text.empty() || !std::isfinite(value) || !above || value > high)
+          return text + " is not " + what;
+        return "";
+      },
+      "S");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -123,6 +143,12 @@ int main(int argc, char** argv) {
   exportCommand->add_flag("--with-head", exportOptions.withHead,
                           "write the head too (its own node in .gltf/.glb/.fbx, TuftId -1 in "
                           "the others)");
+  exportCommand->add_flag("--rig", exportOptions.rig,
+                          "also write a joint chain per tuft and skin weights (.gltf, .glb, "
+                          ".fbx); on for a project whose settings have a rig");
+  exportCommand->add_flag("--spring-bones", exportOptions.springBones,
+                          "also write the spring-bone physics as VRMC_springBone 1.0 (.gltf, "
+                          ".glb); implies --rig");
 
   tuft::cli::RenderCommandOptions renderOptions;
   CLI::App* renderCommand =
@@ -152,6 +178,13 @@ int main(int argc, char** argv) {
       ->needs(baseline)
       ->capture_default_str();
 
+  renderCommand
+      ->add_option("--swing-time", renderOptions.swingTime,
+                   "pose the hair at T seconds of its spring bones swinging, the head rocking "
+                   "20 degrees about its vertical axis every 1.2 s (as tuft swing does; "
+                   "docs/rig.md)")
+      ->check(finiteBetween(0.0, 600.0, false, "a time from 0 to 600 seconds"));
+
   tuft::cli::InfoOptions infoOptions;
   CLI::App* infoCommand =
       app.add_subcommand("info", "print the tuft, fill, point and triangle counts");
@@ -164,14 +197,39 @@ int main(int argc, char** argv) {
   bakeCommand->add_option("PROJECT", bakeOptions.project, "project file (*.tuft.json)")->required();
   bakeCommand->add_option("-o,--output", bakeOptions.output, "OUT.tuft.json")->required();
 
+  tuft::cli::SwingOptions swingOptions;
+  CLI::App* swingCommand = app.add_subcommand(
+      "swing", "swing the hair's spring bones with the head rocking, from rest, and print how "
+               "the tips move");
+  swingCommand->add_option("PROJECT", swingOptions.project, "project file (*.tuft.json)")
+      ->required();
+  swingCommand->add_option("--frames", swingOptions.frames, "time steps after the rest pose")
+      ->check(CLI::Range(0, 36000))
+      ->capture_default_str();
+  swingCommand->add_option("--dt", swingOptions.dt, "seconds per step")
+      ->check(finiteBetween(0.0, 1.0, true, "a time step of more than 0 and at most 1 second"))
+      ->default_str("0.0166667 (1/60)");
+  swingCommand
+      ->add_option("--amplitude", swingOptions.amplitude,
+                   "the head turns this many degrees each way about its vertical axis")
+      ->check(finiteBetween(0.0, 90.0, false, "an angle from 0 to 90 degrees"))
+      ->capture_default_str();
+  swingCommand->add_option("--period", swingOptions.period, "seconds of one rock, there and back")
+      ->check(finiteBetween(0.0, 3600.0, true, "a period of more than 0 and at most 3600 seconds"))
+      ->capture_default_str();
+  swingCommand->add_flag("--json", swingOptions.json,
+                         "print every joint's position at every frame as one JSON object "
+                         "(glTF frame, metres)");
+
   // CLI11 would report a misspelt command as a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
     const auto known =
         app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == word; });
     if (known.empty()) {
-      return fail(kExitBadInput, "unknown command \"" + word +
-                                     "\"; use export, render, info or bake (see tuft --help)");
+      return fail(kExitBadInput,
+                  "unknown command \"" + word +
+                      "\"; use export, render, info, bake or swing (see tuft --help)");
     }
   }
 
@@ -209,6 +267,10 @@ int main(int argc, char** argv) {
     if (*bakeCommand) {
       file = bakeOptions.project, verb = "bake";
       return tuft::cli::runBake(bakeOptions);
+    }
+    if (*swingCommand) {
+      file = swingOptions.project, verb = "swing";
+      return tuft::cli::runSwing(swingOptions);
     }
     return fail(kExitBadInput, "no command given (see tuft --help)");
   } catch (const tuft::RefusedOutput& e) {

@@ -2,6 +2,7 @@
 //   fig9.tuft.json       the three strokes of the paper's Fig. 9, each with its two (d, p)
 //   anime-bob.tuft.json  a full anime bob: fringe, side locks, back, crown and an ahoge, kept
 //                        outside the head (docs/method.md); fig9 is the paper's, as drawn
+//   anime-bob-rig.tuft.json  the anime bob with joint chains and spring bones (docs/rig.md)
 // Every tuft is described by where its root sits (azimuth and elevation seen from H) and by the
 // path its control points take around the head, so the strokes follow the real scalp: each
 // point is placed at a height above the head surface found by a ray from H.
@@ -134,11 +135,50 @@ tuft::Project animeBob(const Placer& at) {
   return project;
 }
 
+// The anime bob with a joint chain per tuft and spring bones (docs/rig.md): the locks that
+// hang (back, sides) swing freely, the fringe and the curtain under the back less, the tufts
+// lying on the crown and the temples hardly at all, and the ahoge, without gravity and with
+// little drag, bounces.
+tuft::Project rigged(tuft::Project project) {
+  project.name = "Anime bob, rigged";
+  tuft::RigSettings rig;
+  rig.jointSpacing = 2.5;
+  project.settings.rig = rig;
+  tuft::SpringSettings spring;
+  spring.stiffness = 1.0;
+  spring.gravityPower = 0.3;
+  spring.dragForce = 0.45;
+  project.settings.spring = spring;
+  auto starts = [](const std::string& name, const char* prefix) {
+    return name.rfind(prefix, 0) == 0;
+  };
+  for (tuft::Tuft& tuft : project.tufts) {
+    tuft::SpringOverrides own;
+    if (starts(tuft.name, "fringe") || starts(tuft.name, "under")) {
+      own.stiffness = 2.0;
+    } else if (starts(tuft.name, "crown") || starts(tuft.name, "temple")) {
+      own.stiffness = 4.0;
+      own.gravityPower = 0.1;
+      own.dragForce = 0.7;
+    } else if (starts(tuft.name, "ahoge")) {
+      own.stiffness = 1.5;
+      own.gravityPower = 0.0;
+      own.dragForce = 0.2;
+    } else {
+      continue;
+    }
+    tuft.spring = own;
+  }
+  return project;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   return tuft::tools::runSampleTool(argc, argv, "tuft-make-samples", [](const Placer& at) {
-    return tuft::tools::SampleProjects{{"fig9.tuft.json", fig9(at)},
-                                       {"anime-bob.tuft.json", keptOutside(animeBob(at))}};
+    return tuft::tools::SampleProjects{
+        {"fig9.tuft.json", fig9(at)},
+        {"anime-bob.tuft.json", keptOutside(animeBob(at))},
+        {"anime-bob-rig.tuft.json", rigged(keptOutside(animeBob(at)))}};
   });
 }

@@ -125,7 +125,7 @@ tuft_add_cli_test(NAME cli.help ARGS --help EXPECT_STDOUT "export.*render.*info.
 tuft_add_cli_test(NAME cli.no-command EXPECT_EXIT 2
   EXPECT_STDERR "^tuft: A subcommand is required")
 tuft_add_cli_test(NAME cli.unknown-command ARGS frobnicate ${tiny} EXPECT_EXIT 2
-  EXPECT_STDERR "^tuft: unknown command \"frobnicate\"; use export, render, info or bake")
+  EXPECT_STDERR "^tuft: unknown command \"frobnicate\"; use export, render, info, bake or swing")
 tuft_add_cli_test(NAME cli.export.no-output ARGS export ${tiny} EXPECT_EXIT 2
   EXPECT_STDERR "^tuft: --output is required")
 tuft_add_cli_test(NAME cli.render.bad-size ARGS render ${tiny} -o ${out}/bad-size.png --size 12
@@ -299,3 +299,40 @@ tuft_add_cli_test(NAME cli.error.gltf-folder-missing
   NO_FILE ${out}/missing-folder/tiny.gltf ${out}/missing-folder/tiny.bin)
 tuft_add_cli_test(NAME cli.error.fbx-unwritable-folder ARGS export ${tiny} -o /proc/tiny.fbx
   EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write /proc/tiny\\.fbx: " NO_FILE /proc/tiny.fbx)
+
+# --- tuft swing and render --swing-time (docs/cli.md, docs/rig.md) -------------------------
+# At rest nothing has moved; lock 1's root joint is its first control point (cm, Z up) in the
+# glTF frame (metres, Y up): (4.0958, 7.0941, 5.7358) -> (0.040958, 0.057358, -0.070941).
+tuft_add_cli_test(NAME cli.swing.rest ARGS swing ${tiny} --frames 0
+  EXPECT_STDOUT "^swing: .*tiny\\.tuft\\.json: 8 tufts, 0 frames of 16\\.67 ms, the head rocking 20 degrees every 1\\.2 s\ntips \\(cm\\): [^\n]*\n  tuft 1 \"lock 1\": 5 joints, travel 0\\.00, swing 0\\.00\n.*most: travel 0\\.00 cm, swing 0\\.00 cm\n$")
+tuft_add_cli_test(NAME cli.swing.json ARGS swing ${tiny} --frames 0 --json
+  EXPECT_STDOUT "^{\"dt\":0\\.016666666666666666,\"frames\":0,\"amplitudeDegrees\":20\\.0,\"period\":1\\.2,\"head\":\\[[^]]*\\],\"chains\":\\[{\"tuft\":1,\"joints\":5},.*\"positions\":\\[\\[\\[\\[0\\.040957999999999994,0\\.057358000000000006,-0\\.070941\\],")
+# Half a rock (0.5 s): the exact tip travel of lock 1 and the largest of the project.
+tuft_add_cli_test(NAME cli.swing.moves ARGS swing ${tiny} --frames 30
+  EXPECT_STDOUT "\n  tuft 1 \"lock 1\": 5 joints, travel 3\\.71, swing 2\\.25\n.*\nmost: travel 4\\.73 cm, swing 4\\.57 cm\n$")
+tuft_add_cli_test(NAME cli.error.swing-frames ARGS swing ${tiny} --frames 36001
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --frames: Value 36001 not in range 0 to 36000 \\(see tuft --help\\)\n$")
+tuft_add_cli_test(NAME cli.error.swing-dt ARGS swing ${tiny} --dt nan
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --dt: nan is not a time step of more than 0 and at most 1 second \\(see tuft --help\\)\n$")
+tuft_add_cli_test(NAME cli.error.swing-missing ARGS swing ${out}/no-such.tuft.json
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: .*/no-such\\.tuft\\.json: no such file\n$")
+tuft_add_cli_test(NAME cli.error.render-swing-time ARGS render ${tiny} -o ${out}/tiny-swing-bad.png --swing-time -1
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --swing-time: -1 is not a time from 0 to 600 seconds \\(see tuft --help\\)\n$"
+  NO_FILE ${out}/tiny-swing-bad.png)
+# At time 0 the picture is the rest picture to the pixel (the same framing, the identity pose);
+# at 0.3 s (the head turned 20 degrees, the hair behind it) it is not.
+tuft_add_cli_test(NAME cli.render.swing-rest-picture DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-swing-rest.png --size 160x120 --view front
+  EXPECT_FILE ${out}/tiny-swing-rest.png)
+tuft_add_cli_test(NAME cli.render.swing-time-0 DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-swing-0.png --size 160x120 --view front --swing-time 0
+    --baseline ${out}/tiny-swing-rest.png --threshold 0
+  EXPECT_STDOUT "\ncompared with .*: error 0, threshold 0, picture 160x120, baseline 160x120: passed\n$")
+tuft_add_cli_test(NAME cli.render.swing-time-moves DISPLAY
+  ARGS render ${tiny} -o ${out}/tiny-swing-03.png --size 160x120 --view front --swing-time 0.3
+    --baseline ${out}/tiny-swing-rest.png --threshold 0
+  EXPECT_EXIT 3 EXPECT_STDOUT ": FAILED\n$")
+# Appended: the display fixture is required already.
+set_property(TEST cli.render.swing-rest-picture APPEND PROPERTY FIXTURES_SETUP tiny_swing_rest)
+set_property(TEST cli.render.swing-time-0 cli.render.swing-time-moves APPEND PROPERTY
+  FIXTURES_REQUIRED tiny_swing_rest)

@@ -10,7 +10,7 @@ set_tests_properties(samples.remake PROPERTIES FIXTURES_SETUP samples-dir LABELS
 set_tests_properties(samples.run-tool samples.run-fill-tool PROPERTIES FIXTURES_REQUIRED samples-dir
   FIXTURES_SETUP samples-remade LABELS samples
   ENVIRONMENT "TUFT_DATA_DIR=${TUFT_TEST_DATA_DIR}")
-foreach(sample fig9 anime-bob fig10-base fig11a fig11b fig11c fig11d fig11e fig11f fig11g
+foreach(sample fig9 anime-bob anime-bob-rig fig10-base fig11a fig11b fig11c fig11d fig11e fig11f fig11g
     fig11h anime-fill)
   tuft_add_is_current_test(NAME samples.${sample}-is-current FIXTURE samples-remade
     LABELS samples
