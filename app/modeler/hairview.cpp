@@ -25,6 +25,7 @@
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImplicitPlaneWidget2.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -364,6 +365,34 @@ void HairView::hairChanged() {
   hairLocatorStale_ = true;
 }
 
+void HairView::setPose(vtkPolyData* posed, const glm::dmat4& headPose) {
+  if (posed) {
+    if (!restHair_) restHair_ = hairData_;
+    if (hairData_ != posed) setHair(posed);
+    headPose_ = headPose;
+  } else {
+    if (restHair_) setHair(restHair_);
+    restHair_ = nullptr;
+    headPose_ = glm::dmat4(1.0);
+  }
+  applyHeadPose();
+  updateVisibility();
+}
+
+void HairView::applyHeadPose() {
+  // The head actor (and its toon outline) drawn through the pose; the identity leaves no
+  // matrix, so that the rest frame is drawn as before the preview.
+  vtkSmartPointer<vtkMatrix4x4> matrix;
+  if (headPose_ != glm::dmat4(1.0)) {
+    matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    for (int row = 0; row < 4; ++row)
+      for (int column = 0; column < 4; ++column)
+        matrix->SetElement(row, column, headPose_[column][row]); // GLM is column-major
+  }
+  headActor_->SetUserMatrix(matrix);
+  if (headOutline_) headOutline_->SetUserMatrix(matrix);
+}
+
 void HairView::setHighlight(const std::vector<const HairMesh*>& tufts) {
   auto* mapper = static_cast<vtkPolyDataMapper*>(highlightActor_->GetMapper());
   if (tufts.empty()) {
@@ -437,8 +466,9 @@ void HairView::setPlaneNormal(const Vec3& normal) {
 void HairView::updateVisibility() {
   headActor_->SetVisibility(headVisible_);
   if (headOutline_) headOutline_->SetVisibility(headVisible_);
-  handleActor_->SetVisibility(handlesVisible_);
-  polygonActor_->SetVisibility(handlesVisible_);
+  handleActor_->SetVisibility(handlesVisible_ && !posed());
+  polygonActor_->SetVisibility(handlesVisible_ && !posed());
+  highlightActor_->SetVisibility(!posed());
   // The widget's On/Off also connects and disconnects its event observers, so a hidden
   // plane cannot be grabbed.
   const bool plane = planeShown_ && planeVisible_;
@@ -475,6 +505,7 @@ void HairView::setToon(bool toon) {
     static_cast<vtkPolyDataMapper*>(coarseOutline_->GetMapper())
         ->SetInputConnection(lodFilter_->GetOutputPort());
     coarseOutline_->VisibilityOff();
+    applyHeadPose();
     renderer_->AddActor(headOutline_);
     renderer_->AddActor(hairOutline_);
     renderer_->AddActor(coarseOutline_);

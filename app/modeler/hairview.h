@@ -15,6 +15,8 @@
 #include <QElapsedTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <glm/mat4x4.hpp>
+
 #include <vtkActor.h>
 #include <vtkImageData.h>
 #include <vtkImplicitPlaneRepresentation.h>
@@ -78,6 +80,18 @@ public:
   void setHair(vtkPolyData* hair);
   //! The hair's content changed: picking rebuilds its locator on the next pick.
   void hairChanged();
+
+  //! The Swing preview (swing.h): shows `posed` in place of the hair and the head moved by
+  //! `headPose` (a rigid transform of the modelling frame); null `posed` shows the hair and the
+  //! head at rest again. While posed, the selection's outline and the handles are hidden: they
+  //! show the rest pose.
+  void setPose(vtkPolyData* posed, const glm::dmat4& headPose);
+  //! Whether the Swing preview's pose is shown.
+  bool posed() const { return restHair_ != nullptr; }
+  //! The head's transform as shown (the identity at rest).
+  const glm::dmat4& headPose() const { return headPose_; }
+  //! The hair shown: the one of setHair, or the posed copy of setPose.
+  vtkPolyData* shownHair() const { return hairData_; }
 
   //! Tufts outlined as selected (their swept meshes): a silhouette in the selection colour
   //! around them, their own colour left as it is; empty for none.
@@ -186,6 +200,7 @@ protected:
 private:
   void updateToonViewport();
   void updateVisibility();
+  void applyHeadPose();
   void placePlane();
   void frameFinished();
   void frameStarting();
@@ -213,6 +228,8 @@ private:
   vtkSmartPointer<vtkActor> previewActor_;
   vtkSmartPointer<vtkPolyData> headData_;
   vtkSmartPointer<vtkPolyData> hairData_;
+  vtkSmartPointer<vtkPolyData> restHair_; //!< the hair while a pose is shown (setPose)
+  glm::dmat4 headPose_{1.0};
   vtkSmartPointer<vtkCellPicker> headPicker_;
   vtkSmartPointer<vtkCellPicker> tuftPicker_;
   vtkSmartPointer<vtkStaticCellLocator> headLocator_;

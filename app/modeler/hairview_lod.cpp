@@ -14,6 +14,8 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -192,6 +194,32 @@ vtkSmartPointer<vtkPolyData> coarseHair(vtkPolyData* hair, int ringStep, int sid
                 ringStep, sideStep);
 }
 
+vtkSmartPointer<vtkPolyData> coarseHead(vtkPolyData* head, double keep) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  if (!head) return out;
+  vtkCellArray* polys = head->GetPolys();
+  const vtkIdType cells = head->GetNumberOfCells();
+  const bool triangles = polys && polys->GetNumberOfCells() == cells &&
+                         polys->GetNumberOfConnectivityIds() == 3 * cells;
+  if (!triangles || cells < kMinCoarseHeadTriangles || !(keep > 0.0 && keep < 1.0)) {
+    out->ShallowCopy(head);
+    return out;
+  }
+  auto decimate = vtkSmartPointer<vtkQuadricDecimation>::New();
+  decimate->SetInputData(head);
+  decimate->SetTargetReduction(1.0 - keep);
+  decimate->VolumePreservationOn();
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputConnection(decimate->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOff(); // the head is outward-oriented, and decimation keeps that
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  out->ShallowCopy(normals->GetOutput());
+  return out;
+}
+
 vtkStandardNewMacro(CoarseHairFilter);
 
 int CoarseHairFilter::RequestData(vtkInformation*, vtkInformationVector** inputs,
@@ -200,6 +228,18 @@ int CoarseHairFilter::RequestData(vtkInformation*, vtkInformationVector** inputs
   vtkPolyData* out = vtkPolyData::GetData(output);
   if (!in || !out) return 0;
   out->ShallowCopy(coarseHair(in));
+  ++executions_;
+  return 1;
+}
+
+vtkStandardNewMacro(CoarseHeadFilter);
+
+int CoarseHeadFilter::RequestData(vtkInformation*, vtkInformationVector** inputs,
+                                  vtkInformationVector* output) {
+  vtkPolyData* in = vtkPolyData::GetData(inputs[0]);
+  vtkPolyData* out = vtkPolyData::GetData(output);
+  if (!in || !out) return 0;
+  out->ShallowCopy(coarseHead(in));
   ++executions_;
   return 1;
 }

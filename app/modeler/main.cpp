@@ -2,7 +2,9 @@
 //! sample hairstyle (data/samples/anime-bob.tuft.json) as an untitled copy when there is one,
 //! else an empty project on the builtin mannequin head.
 
+#include "hairview.h"
 #include "mainwindow.h"
+#include "swing.h"
 
 #include "tuft/vtk/head_io.h"
 
@@ -17,6 +19,7 @@
 #include <QTimer>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkRenderWindow.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -58,6 +61,47 @@ void printOrbitBenchmark(tuft::modeler::HairView& view, int frames) {
                frames, static_cast<long long>(view.hairTriangles()),
                static_cast<long long>(view.coarseHairTriangles()), onMs, 1000.0 / onMs,
                on.coarseFrames, offMs, 1000.0 / offMs, off.coarseFrames, offMs / onMs);
+}
+
+// --swing-benchmark: the Swing preview's frames as its timer makes them (one fixed step,
+// the skinning, the upload, a render waited for), each part timed (docs/performance.md,
+// "Swing in the modeler"). False when Swing cannot start.
+bool printSwingBenchmark(tuft::modeler::MainWindow& window, int frames) {
+  if (!window.setSwing(true)) return false;
+  tuft::modeler::SwingPreview* swing = window.swing();
+  tuft::modeler::HairView* view = window.view();
+  swing->setTimerEnabled(false);
+  for (int i = 0; i < 2; ++i) { // the posed polydata uploaded once, the shaders compiled
+    swing->advance(1);
+    view->render();
+  }
+  std::vector<double> total, simulate, pose, upload, render;
+  for (int i = 0; i < frames; ++i) {
+    QElapsedTimer clock;
+    clock.start();
+    swing->advance(1);
+    const double made = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    view->render();
+    view->renderWindow()->WaitForCompletion();
+    total.push_back(static_cast<double>(clock.nsecsElapsed()) / 1e6);
+    render.push_back(total.back() - made);
+    simulate.push_back(swing->lastTiming().simulate);
+    pose.push_back(swing->lastTiming().pose);
+    upload.push_back(swing->lastTiming().upload);
+  }
+  std::size_t joints = 0;
+  for (const tuft::SpringChain& chain : swing->simulation()->rig().chains)
+    joints += chain.rest.size();
+  const std::size_t chains = swing->simulation()->rig().chains.size();
+  const double frameMs = median(total);
+  std::fprintf(stderr,
+               "tuft-modeler: swing of %d frames, %zu chains (%zu joints), hair %lld triangles: "
+               "median frame %.1f ms (%.1f frames/s): simulation %.2f ms, skinning %.2f ms, "
+               "upload %.2f ms, render %.1f ms\n",
+               frames, chains, joints, static_cast<long long>(view->hairTriangles()), frameMs,
+               1000.0 / frameMs, median(simulate), median(pose), median(upload), median(render));
+  window.setSwing(false);
+  return true;
 }
 
 } // namespace
@@ -113,7 +157,13 @@ int main(int argc, char* argv[]) {
   parser.addOption(view);
   parser.addOption(toon);
   parser.addOption(draw);
+  const QCommandLineOption swingBenchmark(
+      "swing-benchmark",
+      "Once the first frame is drawn, run the Swing preview for FRAMES frames; print the frame "
+      "times to stderr and quit.",
+      "FRAMES");
   parser.addOption(orbit);
+  parser.addOption(swingBenchmark);
   parser.process(app);
 
   tuft::modeler::MainWindowOptions options;
@@ -143,6 +193,14 @@ int main(int argc, char* argv[]) {
                        QTimer::singleShot(200, &window, [&window, frames] {
                          printOrbitBenchmark(*window.view(), frames);
                          QApplication::exit(0);
+                       });
+                     });
+  } else if (parser.isSet(swingBenchmark)) {
+    const int frames = std::max(2, parser.value(swingBenchmark).toInt());
+    QObject::connect(window.view(), &tuft::modeler::HairView::firstFrame, &window,
+                     [&window, frames] {
+                       QTimer::singleShot(200, &window, [&window, frames] {
+                         QApplication::exit(printSwingBenchmark(window, frames) ? 0 : 1);
                        });
                      });
   } else if (parser.isSet(quitAfterFirstFrame)) {

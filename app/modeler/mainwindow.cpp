@@ -10,6 +10,7 @@
 #include "hairview.h"
 #include "panels.h"
 #include "recovery.h"
+#include "swing.h"
 #include "tufttree.h"
 
 #include "tuft/error.h"
@@ -55,6 +56,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   buildActions();
   buildMenus();
   buildDocks();
+  buildSwing();
   statusBar()->addWidget(statusLabel_, 1);
   statusBar()->addPermanentWidget(countLabel_);
   // A message (what was just done, an error) stays a few seconds; then the status bar says
@@ -131,6 +133,9 @@ QString MainWindow::statusText() const {
 }
 
 QString MainWindow::stateText() const {
+  if (swing_ && swing_->running())
+    return tr("Swing: the head rocks and the hair follows. Drag to turn the camera; press W to "
+              "stop and edit again");
   if (tools_->tool() == Tool::Draw) {
     const std::size_t points = tools_->draftPoints().size();
     if (points == 0) return tr("Draw: click on the head to place the root of a new tuft");
@@ -314,6 +319,7 @@ void MainWindow::projectChanged() {
   clock.start();
   view_->hairChanged();
   tools_->refresh();
+  swingProjectChanged();
   if (tree_->rebuild(*document_)) tree_->showSelection(tools_->selection());
   updatePanels();
   updateFillPreview();

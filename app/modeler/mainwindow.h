@@ -17,6 +17,7 @@
 #include <vector>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QScrollArea;
@@ -32,6 +33,8 @@ class FillPanel;
 class FillPreview;
 class HairView;
 class Recovery;
+class SwingPanel;
+class SwingPreview;
 class TuftPanel;
 class TuftTree;
 
@@ -69,6 +72,13 @@ public:
   FillPreview* fillPreview() const { return fillPreview_.get(); }
   DefaultsPanel* defaultsPanel() const { return defaultsPanel_; }
   TuftTree* tuftTree() const { return tree_; }
+  //! The Swing preview (swing.h) and its dock's panel (mainwindow_swing.cpp).
+  SwingPreview* swing() const { return swing_; }
+  SwingPanel* swingPanel() const { return swingPanel_; }
+  QDockWidget* swingDock() const { return swingDock_; }
+  //! Turns the Swing preview on or off (the "swing" action does); editing is off while it
+  //! runs. False (and reported) when it cannot start.
+  bool setSwing(bool on);
   //! A menu action by its object name (e.g. "undo", "draw", "view-front").
   QAction* action(const QString& name) const;
   //! What the status bar says: the last message while it lasts, then the current state.
@@ -123,6 +133,13 @@ private:
   void buildActions();
   void buildMenus();
   void buildDocks();
+  void buildSwing();
+  //! One spring parameter of the hairstyle ("stiffness", "gravityPower", "dragForce") as an
+  //! undo step; the steps of one spin box edit merge.
+  void editSpring(const QString& field, double value);
+  //! The Swing panel and preview after a project change.
+  void swingProjectChanged();
+  void updateSwingNote();
   void connectDocument();
   void projectChanged();
   void selectionChanged();
@@ -187,6 +204,10 @@ private:
   int editSession_ = 0;
   QString lastError_;
   std::unique_ptr<FillPreview> fillPreview_;
+  SwingPreview* swing_ = nullptr;
+  SwingPanel* swingPanel_ = nullptr;
+  QDockWidget* swingDock_ = nullptr;
+  QTimer* swingNoteTimer_ = nullptr;
   bool choosingFill_ = false;        // the preview is shown (see updateFillPreview)
   bool fullCircleConfirmed_ = false; // during confirmFullCircle
 };

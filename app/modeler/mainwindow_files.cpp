@@ -4,6 +4,7 @@
 
 #include "mainwindow.h"
 
+#include "commands.h"
 #include "document.h"
 #include "hairview.h"
 #include "progress.h"
@@ -22,6 +23,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QUndoStack>
 
 namespace tuft::modeler {
 
@@ -32,10 +34,27 @@ namespace {
 // (docs/reliability.md, "Outputs"): the head's own file (absolute in memory, see document.h)
 // or a bundled head's mesh and its description, and with `project` the project file too
 // (Save replaces that one on purpose; an export or a screenshot must not). Baking keeps the
-// head, so a baked project reads the same files.
+// head, so a baked project reads the same files. The heads of the undo history are the
+// document's too: those still loaded (recentHeads) are what an undo shows, and a step's head
+// that is no longer loaded is read again when it is undone or redone, so replacing one would
+// leave the history pointing at hair or a picture.
 void declareInputs(CommandInputs& inputs, const Document& document, bool project) {
-  // The head's path is absolute in memory.
+  // The head's path is absolute in memory, in the history too; the current head is declared
+  // first, so that a refusal over it names it "the head".
   vtk::declareHeadFiles(inputs, document.project().head, std::string());
+  const auto declareHistoryHead = [&inputs](const HeadReference& head) {
+    if (head.path.empty())
+      vtk::declareHeadFiles(inputs, head, std::string()); // a bundled head's files
+    else
+      inputs.add(head.path, "a head of the undo history");
+  };
+  for (const auto& head : document.state()->recentHeads) declareHistoryHead(head->reference);
+  const QUndoStack* undo = document.undoStack();
+  for (int i = 0; i < undo->count(); ++i)
+    if (const auto* step = dynamic_cast<const ProjectCommand*>(undo->command(i))) {
+      declareHistoryHead(step->before().head);
+      declareHistoryHead(step->after().head);
+    }
   if (project && !document.path().isEmpty())
     inputs.add(document.path().toStdString(), "the project");
 }

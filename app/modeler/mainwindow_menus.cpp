@@ -133,6 +133,11 @@ void MainWindow::buildActions() {
          [this](bool on) { view_->setPlaneVisible(on); });
   toggle("toon", tr("&Toon Shading"), QKeySequence("T"), false,
          [this](bool on) { view_->setToon(on); });
+  // The Swing preview (mainwindow_swing.cpp): the hair on its spring bones, the head rocking.
+  QAction* swing = add("swing", tr("S&wing"), QKeySequence("W"), {});
+  swing->setCheckable(true);
+  swing->setStatusTip(tr("Rock the head and let the hair swing on its spring bones"));
+  connect(swing, &QAction::toggled, this, [this](bool on) { setSwing(on); });
 }
 
 void MainWindow::buildMenus() {
@@ -166,6 +171,8 @@ void MainWindow::buildMenus() {
   viewMenu->addSeparator();
   for (const char* name : {"show-head", "show-points", "show-plane", "toon"})
     viewMenu->addAction(action(name));
+  viewMenu->addSeparator();
+  viewMenu->addAction(action("swing"));
 
   QMenu* toolsMenu = menuBar()->addMenu(tr("&Tools"));
   toolsMenu->addAction(action("select"));
@@ -196,6 +203,7 @@ void MainWindow::buildMenus() {
     bar->addAction(action(name));
   bar->addSeparator();
   bar->addAction(action("toon"));
+  bar->addAction(action("swing"));
 
   // The draw tool's settings on a row of their own.
   addToolBarBreak();

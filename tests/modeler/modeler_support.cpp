@@ -250,7 +250,8 @@ std::pair<std::int32_t, std::int32_t> ModelerTest::drawTwoBackTufts(MainWindow& 
 
 std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
   // Two side locks seen from the front, out and down over the ears, a fill between them
-  // around the back of the head, then the first lock made wider.
+  // around the back of the head (then not kept outside the head), then the first lock made
+  // wider.
   std::vector<Project> states = {window.document()->project()};
   const std::int32_t a = drawTuft(window, {0.75, -0.25, 0.6}, {{22, 15}, {38, 80}, {40, 150}});
   states.push_back(window.document()->project());
@@ -264,6 +265,14 @@ std::vector<Project> ModelerTest::scriptedSession(MainWindow& window) {
   panel->followScalpBox()->setChecked(false);
   panel->mWControl()->spinBox()->setValue(60);
   QTest::mouseClick(panel->createButton(), Qt::LeftButton);
+  states.push_back(window.document()->project());
+  // Rigid neck tufts kept outside the head wrap round the neck like a collar: the fill is
+  // unticked from Keep outside the head, as its picture shows the paper's tufts.
+  if (window.document()->project().fills.empty()) return {};
+  window.action("select")->trigger();
+  window.tools()->select({Selection::Kind::Fill, window.document()->project().fills.back().id});
+  if (!panel->keepOutsideBox()->isEnabled() || !panel->keepOutsideBox()->isChecked()) return {};
+  panel->keepOutsideBox()->click();
   states.push_back(window.document()->project());
   window.tools()->select({Selection::Kind::Tuft, a});
   window.tuftPanel()->dControl()->slider()->setValue(75);

@@ -154,5 +154,6 @@ std::unique_ptr<QObject> makeFirstHourTest();     //!< test_modeler_first_hour.c
 std::unique_ptr<QObject> makeOutsideTest();       //!< test_modeler_outside.cpp
 std::unique_ptr<QObject> makeExportInputsTest();  //!< test_modeler_export_inputs.cpp
 std::unique_ptr<QObject> makeKeepOutsideTest();   //!< test_modeler_keep_outside.cpp
+std::unique_ptr<QObject> makeSwingTest();         //!< test_modeler_swing.cpp
 
 } // namespace tuft::modeler::testing

@@ -54,9 +54,9 @@ void FilesTest::undoRedoRestoreEachState() {
   auto window = makeWindow();
   Document* document = window->document();
   const std::vector<Project> states = scriptedSession(*window);
-  QCOMPARE(states.size(), std::size_t(5));
+  QCOMPARE(states.size(), std::size_t(6));
   for (std::size_t i = 1; i < states.size(); ++i) QVERIFY(!(states[i] == states[i - 1]));
-  QCOMPARE(document->undoStack()->count(), 4);
+  QCOMPARE(document->undoStack()->count(), 5);
 
   std::vector<std::size_t> triangles;
   for (std::size_t i = states.size(); i-- > 0;) {
@@ -82,9 +82,9 @@ void FilesTest::undoRedoRestoreEachState() {
   window->activateWindow();
   if (QTest::qWaitForWindowActive(window.get())) {
     QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
-    QVERIFY(document->project() == states[3]);
-    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(document->project() == states[4]);
+    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(document->project() == states[5]);
   } else {
     qWarning("the window is not active: the key presses were not checked");
   }
