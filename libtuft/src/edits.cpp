@@ -61,6 +61,7 @@ EditResult addDerived(const Project& project, const Tuft& source, Tuft derived,
   derived.name =
       source.name.empty() ? "Tuft " + std::to_string(source.id) + suffix : source.name + suffix;
   derived.fill.reset();
+  derived.mirrorOf.reset(); // a copy is nobody's twin (symmetry.h)
   snapRootToScalp(derived, head);
   EditResult result{project, derived.id, {}};
   result.project.tufts.push_back(std::move(derived));
@@ -84,6 +85,8 @@ EditResult deleteTuft(const Project& project, std::int32_t id) {
   EditResult result{project, 0, {}};
   Project& edited = result.project;
   edited.tufts.erase(findUserTuft(edited, id));
+  for (Tuft& t : edited.tufts) // its twin, if any, is a twin no longer (symmetry.h)
+    if (t.mirrorOf == id) t.mirrorOf.reset();
   for (const Fill& f : edited.fills)
     if (f.start == id || f.end == id) result.removedFills.push_back(f.id);
   edited.fills.erase(std::remove_if(edited.fills.begin(), edited.fills.end(),

@@ -29,7 +29,7 @@ bool Tuft::operator==(const Tuft& o) const {
   return id == o.id && name == o.name && points == o.points && d == o.d && p == o.p &&
          profile == o.profile && color == o.color && fill == o.fill &&
          profileCurve == o.profileCurve && style == o.style && keepOutside == o.keepOutside &&
-         rig == o.rig && spring == o.spring;
+         rig == o.rig && spring == o.spring && mirrorOf == o.mirrorOf;
 }
 
 bool Fill::operator==(const Fill& o) const {

@@ -119,7 +119,8 @@ public:
                    {"curl", &curl},
                    {"keepOutside", &scalar},
                    {"rig", &rig},
-                   {"spring", &spring}});
+                   {"spring", &spring},
+                   {"mirrorOf", &scalar}});
     fill = object({{"id", &scalar},
                    {"name", &scalar},
                    {"start", &scalar},
@@ -212,6 +213,7 @@ public:
         project.tufts.push_back(readTuft((*tufts)[i], element("tufts", i)));
         rules_.tuft(project.tufts.back(), i);
       }
+      rules_.twins(project.tufts);
     }
     if (const Json* fills = find(root, "fills")) {
       array(*fills, "fills");
@@ -480,6 +482,8 @@ private:
       tuft.rig = readRig(*rig, member(path, "rig"), *shape.member("rig"));
     if (const Json* spring = find(value, "spring"))
       tuft.spring = readSpring(*spring, member(path, "spring"), *shape.member("spring"));
+    if (const Json* twin = find(value, "mirrorOf"))
+      tuft.mirrorOf = static_cast<std::int32_t>(integer(*twin, member(path, "mirrorOf"), kIdRange));
     return tuft;
   }
 
@@ -690,6 +694,7 @@ std::string serializeProject(const Project& project) {
     if (t.keepOutside) tuft["keepOutside"] = *t.keepOutside;
     if (t.rig) tuft["rig"] = rigJson(*t.rig);
     if (t.spring) tuft["spring"] = springJson(*t.spring);
+    if (t.mirrorOf) tuft["mirrorOf"] = *t.mirrorOf;
     tufts.push_back(std::move(tuft));
   }
   root["tufts"] = std::move(tufts);

@@ -257,6 +257,23 @@ void Rules::tuft(const Tuft& tuft, std::size_t index) {
     realRange(*tuft.keepOutside, 0.0, kMaxOutsideMargin, "0..10", member(path, "keepOutside"));
   if (tuft.rig) rig(*tuft.rig, member(path, "rig"));
   if (tuft.spring) spring(*tuft.spring, member(path, "spring"));
+  if (tuft.mirrorOf) integer(*tuft.mirrorOf, kIdRange, member(path, "mirrorOf"));
+}
+
+void Rules::twins(const std::vector<Tuft>& tufts) const {
+  for (std::size_t i = 0; i < tufts.size(); ++i) {
+    if (!tufts[i].mirrorOf) continue;
+    const std::int32_t twin = *tufts[i].mirrorOf;
+    const std::string where = member(element("tufts", i), "mirrorOf");
+    if (twin == tufts[i].id) fail(where, "names the tuft itself (a twin is another tuft)");
+    const auto it = tuftIndex_.find(twin);
+    if (it == tuftIndex_.end()) fail(where, "no tuft with id " + std::to_string(twin));
+    const Tuft& other = tufts[it->second];
+    if (other.mirrorOf != tufts[i].id)
+      fail(where, "tuft " + std::to_string(twin) + " (" + element("tufts", it->second) +
+                      ") does not name tuft " + std::to_string(tufts[i].id) +
+                      " back in its mirrorOf (twins name each other)");
+  }
 }
 
 // The profile curve (docs/styles.md): kept while another profile is chosen, so that an editor
@@ -390,6 +407,7 @@ void validateProject(const Project& project, const std::string& source,
   rules.settings(project.settings);
   rules.tuftCount(project.tufts.size());
   for (std::size_t i = 0; i < project.tufts.size(); ++i) rules.tuft(project.tufts[i], i);
+  rules.twins(project.tufts);
   rules.fillCount(project.fills.size());
   for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
 }

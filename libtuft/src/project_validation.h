@@ -81,6 +81,9 @@ public:
   void fillCount(std::size_t count) const;
   void pointCount(std::size_t count, const std::string& path) const;
   void tuft(const Tuft& tuft, std::size_t index);
+  //! The mirrorOf links (symmetry.h), once every tuft has been checked: each names another
+  //! tuft of the project that names it back.
+  void twins(const std::vector<Tuft>& tufts) const;
   void profileCurve(const Tuft& tuft, const std::string& path) const;
   void style(const TuftStyle& style, const std::string& path) const;
   void fill(const Fill& fill, std::size_t index);

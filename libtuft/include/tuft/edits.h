@@ -34,7 +34,8 @@ constexpr double kDuplicateTurnDegrees = 10.0;
 EditResult addTuft(const Project& project, Tuft tuft);
 
 //! Removes the user tuft `id` and every fill that starts or ends at it (a fill cannot outlive
-//! its tufts); their ids are in removedFills, in project order. InvalidInput for an unknown id.
+//! its tufts); their ids are in removedFills, in project order. Its mirror twin (symmetry.h), if
+//! any, stays and is unlinked. InvalidInput for an unknown id.
 EditResult deleteTuft(const Project& project, std::int32_t id);
 
 //! Replaces the user tuft whose id is `tuft.id` by `tuft` (a property edit). InvalidInput
@@ -52,12 +53,13 @@ Project editSpringSettings(const Project& project,
 
 //! A copy of the user tuft `id` with the next free id, named "<name> copy", turned by
 //! kDuplicateTurnDegrees about the vertical (Z) axis through H and moved rigidly so that its
-//! root lies on the scalp (snapRootToScalp). It is no baked tuft: `fill` is cleared.
+//! root lies on the scalp (snapRootToScalp). It is no baked tuft and no twin: `fill` and
+//! `mirrorOf` are cleared.
 EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurface& head);
 
 //! The mirror image of the user tuft `id` in the head's plane of symmetry x = H.x, with the
 //! next free id, named "<name> mirrored", its root snapped onto the scalp (snapRootToScalp);
-//! `fill` is cleared.
+//! `fill` and `mirrorOf` are cleared (addTwin in symmetry.h links the two).
 EditResult mirrorTuft(const Project& project, std::int32_t id, const HeadSurface& head);
 
 //! Moves control point `index` of the user tuft `tuftId` to `position`. The root (index 0)

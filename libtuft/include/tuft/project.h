@@ -62,6 +62,8 @@ struct Tuft {
   std::optional<double> keepOutside;
   std::optional<RigSettings> rig;        //!< overrides the fill's and the hairstyle's rig
   std::optional<SpringOverrides> spring; //!< overrides the fill's and the hairstyle's spring
+  //! The id of its mirror twin (tuft/symmetry.h), which names this tuft back; unset = none.
+  std::optional<std::int32_t> mirrorOf;
   bool operator==(const Tuft& o) const;
 };
 

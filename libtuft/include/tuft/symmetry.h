@@ -1,0 +1,48 @@
+#pragma once
+//! \file symmetry.h
+//! Mirror twins (live symmetry): two user tufts linked by Tuft::mirrorOf, each the mirror image
+//! of the other in the head's plane of symmetry x = H.x (the plane mirrorTuft uses). An editor
+//! with symmetry on applies each edit of a tuft to its twin with these functions, in one undo
+//! step; the file keeps the links (docs/project-format.md, "mirrorOf"). Like edits.h, each
+//! function leaves its input untouched and throws InvalidInput, naming the tuft, when the edit
+//! cannot be made.
+
+#include "tuft/edits.h"
+#include "tuft/head.h"
+#include "tuft/project.h"
+
+#include <cstdint>
+
+namespace tuft {
+
+//! The id of the twin of the user tuft `id` (its mirrorOf), or 0 when it has none or there is
+//! no such tuft.
+std::int32_t twinOf(const Project& project, std::int32_t id);
+
+//! `twin` made the mirror image of `source`: every control point of `source` with x replaced
+//! by 2 H.x - x and the root snapped onto the scalp (snapRootToScalp), as mirrorTuft makes it;
+//! every other property copied (d, p, profile and its curve, colour, style, keepOutside, rig,
+//! spring). The twin keeps its own id, name, mirrorOf and fill.
+void mirrorInto(const Tuft& source, Tuft& twin, const HeadSurface& head);
+
+//! mirrorTuft of the user tuft `id` (the new tuft's id is EditResult::id) with both tufts
+//! linked to each other. InvalidInput for an unknown tuft or one that already has a twin.
+EditResult addTwin(const Project& project, std::int32_t id, const HeadSurface& head);
+
+//! Links the user tufts `a` and `b` as twins without changing their geometry. InvalidInput
+//! for an unknown tuft, a == b, or a tuft that already has another twin.
+Project linkTwins(const Project& project, std::int32_t a, std::int32_t b);
+
+//! The twin of the user tuft `id` made its mirror image again (mirrorInto), after an edit of
+//! `id`. A tuft without a twin: the project unchanged. InvalidInput for an unknown tuft.
+Project propagateToTwin(const Project& project, std::int32_t id, const HeadSurface& head);
+
+//! deleteTuft of the user tuft `id` and of its twin, if it has one, with every fill that starts
+//! or ends at either (removedFills, in project order). InvalidInput for an unknown tuft.
+EditResult deleteWithTwin(const Project& project, std::int32_t id);
+
+//! The user tuft `id` and its twin no longer linked; both geometries unchanged. InvalidInput
+//! for an unknown tuft or one without a twin.
+Project unlinkTwin(const Project& project, std::int32_t id);
+
+} // namespace tuft
