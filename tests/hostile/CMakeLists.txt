@@ -771,3 +771,30 @@ foreach(pair "v|20000001|20000001 vertices \\(v lines\\), more than a head may h
     PROJECT ${generated}/${case}.tuft.json FILES heads/${file}=${generated}/${file}
     STDERR "^tuft: [^\n]*/heads/${escaped}: ${message}\n$")
 endforeach()
+
+# === Peak memory of reading an .obj or .ply head (docs/reliability.md, "Limits") ================
+# 1 000 000 vertices and 2 000 000 triangles (make_large_heads.py, run here: 62 MB in the build
+# tree), every vertex at the origin: read whole, then refused as degenerate before anything else
+# is built from the head, so that `tuft info` holds what the reader made at its peak. Our readers
+# take about 24 bytes a triangle (the mesh itself: 76 MB resident in all, under 128 MiB of
+# address space); VTK's readers with their checks took about 90 (214 MB for the .ply, 222 MB for
+# the .obj, and more than 256 MiB of address space). Under a cap of 192 MiB.
+if(Python3_Interpreter_FOUND)
+  set(large ${generated}/large)
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_large_heads.py
+    ${large} RESULT_VARIABLE made)
+  if(NOT made EQUAL 0)
+    message(FATAL_ERROR "make_large_heads.py failed: ${made}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/make_large_heads.py)
+  foreach(ext ply obj)
+    set(file degenerate-2000000.${ext})
+    set(case head-degenerate-2000000-${ext})
+    set(HEAD ${file})
+    configure_file(head-case.tuft.json.in ${generated}/${case}.tuft.json @ONLY)
+    tuft_hostile_bounded(${case} CAP 201326592 COMMAND info
+      PROJECT ${generated}/${case}.tuft.json FILES heads/${file}=${large}/${file}
+      STDERR "^tuft: [^\n]*/heads/degenerate-2000000\\.${ext}: no triangle with a non-zero area: all 2000000 are degenerate\n$")
+  endforeach()
+endif()
