@@ -280,6 +280,14 @@ foreach(budget 60000000 700000000)
     EXPECT_FILE ${out}/tiny-${budget}.glb)
   set_tests_properties(cli.tiny.export.budget-${budget} PROPERTIES TIMEOUT 120)
 endforeach()
+# The same on a sample of 40 tufts (once a search of 9 s that ended blaming settings it had
+# chosen itself): the densest settings, 1.3 million triangles, in about a second.
+tuft_add_cli_test(NAME cli.anime-bob.export.budget-60000000
+  ARGS export ${TUFT_TEST_DATA_DIR}/samples/anime-bob.tuft.json -o ${out}/anime-bob-60000000.vtp
+    --max-triangles 60000000
+  EXPECT_STDOUT "^sweep: 64 sides, adaptive sampling \\(max angle 1 degrees, radius tolerance 0\\.00333, 4 samples per segment, up to 6 refinements\\): 1289984 triangles \\(2\\.15% of --max-triangles 60000000\\)\nwrote .*/anime-bob-60000000\\.vtp: 40 tufts, 645072 points, 1289984 triangles\n$"
+  EXPECT_STDERR "^$" EXPECT_FILE ${out}/anime-bob-60000000.vtp)
+set_tests_properties(cli.anime-bob.export.budget-60000000 PROPERTIES TIMEOUT 120)
 tuft_add_cli_test(NAME cli.error.budget-too-large ARGS export ${tiny} -o ${out}/tiny-y.glb --max-triangles 700000001
   EXPECT_EXIT 2
   EXPECT_STDERR "^tuft: --max-triangles: 700000001 is not a number of triangles from 1 to 700000000"
