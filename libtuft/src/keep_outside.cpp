@@ -126,22 +126,27 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
     previousMoved = moved;
   }
 
-  // The curve between them: where it dips below the margin, a point at its deepest sample. A
-  // spiral's reach counts at the control points only: points added for it would bend the
-  // stroke, and a bent stroke takes a smaller curl (the fold limit of docs/styles.md).
+  // The curve between them: where it dips below the margin, a point at its deepest sample.
+  // A spiral's reach is not met that way: points added for it would bend the stroke, and a
+  // bent stroke takes a smaller curl (the fold limit of docs/styles.md). Where the curve
+  // clears the margin but not the margin and the reach, the two control points around the
+  // dip are lifted further out along the normal instead, which moves the stroke away from
+  // the head without bending it.
   KeepOutsideOptions alongTheCurve = options;
   alongTheCurve.curlReach = 0;
   const int samples = std::max(options.samplesPerSegment, 2);
-  for (int pass = 0; pass < options.passes; ++pass) {
+  struct Dip {
+    std::size_t segment = 0;
+    double deficit = 0;
+    Vec3 point{0.0};
+    double need = 0;
+  };
+  // The deepest dip of each segment of the curve through `result` below the clearance of
+  // `clearance`, deeper than the tolerance.
+  const auto findDips = [&](const KeepOutsideOptions& clearance) {
     const Stroke stroke = makeStroke(result, center, f);
     // Arc lengths from S_1 by the samples' chords: segment k of the stroke runs from
     // P_k to P_{k+1}, P_0 the buried root, so the part after the root is segments 1.. .
-    struct Dip {
-      std::size_t segment = 0;
-      double deficit = 0;
-      Vec3 point{0.0};
-      double need = 0;
-    };
     std::vector<Dip> dips;
     std::vector<Vec3> curve;
     std::vector<std::size_t> segmentOf;
@@ -163,7 +168,7 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
       previous = curve[i];
     }
     for (std::size_t i = 0; i < curve.size(); ++i) {
-      const double need = clearanceAt(arc[i], length, alongTheCurve);
+      const double need = clearanceAt(arc[i], length, clearance);
       const double deficit = need - head.nearest(curve[i]).signedDistance;
       if (!(deficit > tolerance)) continue;
       const std::size_t k = segmentOf[i];
@@ -172,6 +177,10 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
       else if (deficit > dips.back().deficit)
         dips.back() = {k, deficit, curve[i], need};
     }
+    return dips;
+  };
+  for (int pass = 0; pass < options.passes; ++pass) {
+    const std::vector<Dip> dips = findDips(alongTheCurve);
     if (dips.empty()) break;
     // Inserted from the last segment back, so that the earlier indices stay valid. Segment k
     // ends at stroke point k + 1, which is result[k].
@@ -187,6 +196,30 @@ std::vector<Vec3> keepOutside(const std::vector<Vec3>& points, const HeadSurface
       added = true;
     }
     if (!added) break;
+  }
+  if (options.curlReach > 0) {
+    for (int pass = 0; pass < 2 * options.passes; ++pass) {
+      const std::vector<Dip> dips = findDips(options);
+      if (dips.empty()) break;
+      // How far each control point goes out: the deepest dip of the segments on either side
+      // of it (the root S_1 stays).
+      std::vector<double> lift(result.size(), 0.0);
+      for (const Dip& dip : dips) {
+        const std::size_t at = dip.segment; // between result[at - 1] and result[at]
+        if (at >= 2) lift[at - 1] = std::max(lift[at - 1], dip.deficit);
+        lift[at] = std::max(lift[at], dip.deficit);
+      }
+      bool lifted = false;
+      for (std::size_t i = 1; i < result.size(); ++i) {
+        if (!(lift[i] > 0)) continue;
+        const double now = head.nearest(result[i]).signedDistance;
+        const Vec3 p = pushOut(head, result[i], now + lift[i] + 0.5 * tolerance);
+        if (!(glm::length(p - result[i - 1]) > kLeastChord)) continue;
+        lifted = lifted || p != result[i];
+        result[i] = p;
+      }
+      if (!lifted) break;
+    }
   }
   return result;
 }

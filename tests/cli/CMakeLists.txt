@@ -52,17 +52,14 @@ tuft_add_cli_test(NAME cli.tiny.info.json.figures
   ARGS info ${tiny} --json
   EXPECT_STDOUT "\"name\": \"tiny\",.*\"userTufts\": 2,\n  \"fills\": \\[\n    {\n      \"id\": 1,\n      \"name\": \"back\",\n      \"around\": 2,\n      \"crown\": 0,\n      \"neck\": 4\n    }\n  \\],\n  \"totalTufts\": 8,")
 # Hair inside the head (docs/method.md, "Hair inside the head"): the samples kept outside the
-# head have none, but for the wide spiral of styles-curls, whose reach counts at its control
-# points only (docs/method.md, "Keeping hair outside the head"); Fig. 11 (e), the paper's rigid
-# rotation into the nape, has some.
-foreach(sample anime-bob anime-fill styles-hairstyle styles-shapes styles-twists)
+# head have none, the spirals of styles-curls and styles-hairstyle included (their strokes
+# lifted for the spiral's reach, docs/method.md, "Keeping hair outside the head"); Fig. 11 (e),
+# the paper's rigid rotation into the nape, has some.
+foreach(sample anime-bob anime-fill styles-curls styles-hairstyle styles-shapes styles-twists)
   tuft_add_cli_test(NAME cli.${sample}.info.inside
     ARGS info ${TUFT_TEST_DATA_DIR}/samples/${sample}.tuft.json
     EXPECT_STDOUT "\ninside head: none\n$")
 endforeach()
-tuft_add_cli_test(NAME cli.styles-curls.info.inside
-  ARGS info ${TUFT_TEST_DATA_DIR}/samples/styles-curls.tuft.json
-  EXPECT_STDOUT "\ninside head: 0\\.0728% of the points \\(15 in 1 tuft\\), up to 0\\.193 deeper than the tube's radius\n$")
 tuft_add_cli_test(NAME cli.fig11e.info.inside
   ARGS info ${TUFT_TEST_DATA_DIR}/samples/fig11e.tuft.json
   EXPECT_STDOUT "\ninside head: 9\\.21% of the points \\(493 in 8 tufts\\), up to 4\\.84 deeper than the tube's radius\n$")

@@ -11,6 +11,10 @@
 //! that were far enough out are left exactly as they were, so the stroke keeps its shape; a stroke
 //! kept outside is kept outside as it is. Points pushed out to (nearly) the same place become
 //! one, and a push that finds no way out leaves the point as it is: the points are always finite.
+//! A spiral's reach (KeepOutsideOptions::curlReach) is added to the margin; where the curve
+//! clears the margin but not that, no point is added (it would bend the stroke, and a bent
+//! stroke takes a smaller curl, docs/styles.md): the control points on either side of the dip
+//! are lifted further out along the normal by the deficit, until the curve clears it.
 
 #include "tuft/head.h"
 #include "tuft/project.h"
@@ -32,9 +36,9 @@ struct KeepOutsideOptions {
   double curlReach = 0.0; //!< how far a spiral moves the centre line off the stroke (world units)
   double curlStart = 0.0; //!< where the curl starts: arc fraction from S_1 to the tip, [0, 1)
   double curlTurns = 0.0; //!< |turns| of the spiral, which set how fast its reach grows in
-  double rampMargins = 10.0;       //!< the margin grows from 0 at the root over this many margins
-  int samplesPerSegment = 24;      //!< checks of the curve per segment between two points
-  int passes = 8;                  //!< rounds of added points at most
+  double rampMargins = 10.0;  //!< the margin grows from 0 at the root over this many margins
+  int samplesPerSegment = 24; //!< checks of the curve per segment between two points
+  int passes = 8; //!< rounds of added points at most (twice as many of lifts for a spiral)
   std::size_t maxAddedPoints = 32; //!< points added at most
 };
 
