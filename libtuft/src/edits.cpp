@@ -274,3 +274,9 @@ Project relocateProject(Project project, const std::string& projectDir,
 }
 
 } // namespace tuft
+  project = withAbsoluteReferencePaths(std::move(project), projectDir); // references.h
+  project = withReferencePathsRelativeTo(std::move(project), folder); // references.h
+  // Reference images may lie anywhere (references.h): relative to the target's folder.
+  project = withReferencePathsRelativeTo(
+      withAbsoluteReferencePaths(std::move(project), projectDir),
+      fs::absolute(fs::path(targetFile)).parent_path().lexically_normal().string());

@@ -41,7 +41,7 @@ bool Fill::operator==(const Fill& o) const {
 
 bool Project::operator==(const Project& o) const {
   return version == o.version && name == o.name && head == o.head && settings == o.settings &&
-         tufts == o.tufts && fills == o.fills;
+         tufts == o.tufts && fills == o.fills && references == o.references;
 }
 
 const Tuft* Project::findTuft(std::int32_t id) const {

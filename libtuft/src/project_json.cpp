@@ -136,15 +136,22 @@ public:
                    {"keepOutside", &scalar},
                    {"rig", &rig},
                    {"spring", &spring}});
+    reference = object({{"view", &scalar},
+                        {"image", &scalar},
+                        {"opacity", &scalar},
+                        {"height", &scalar},
+                        {"offset", &vec2}});
     tufts.element = &tuft;
     fills.element = &fill;
+    references.element = &reference;
     root = object({{"format", &scalar},
                    {"version", &scalar},
                    {"name", &scalar},
                    {"head", &head},
                    {"settings", &settings},
                    {"tufts", &tufts},
-                   {"fills", &fills}});
+                   {"fills", &fills},
+                   {"references", &references}});
   }
   ProjectShape(const ProjectShape&) = delete;
   ProjectShape& operator=(const ProjectShape&) = delete;
@@ -169,6 +176,9 @@ private:
   Shape head, sampling, rig, spring, settings, curl, tuft, fill;
   Shape tufts{Kind::Array, nullptr, kMaxTufts};
   Shape fills{Kind::Array, nullptr, kMaxFills};
+  Shape vec2{Kind::Array, &scalar, 2}; // references[i].offset
+  Shape reference;
+  Shape references{Kind::Array, nullptr, 5}; // one per view (referenceViews)
 };
 
 const json_io::Shape& projectShape() {
@@ -223,6 +233,12 @@ public:
         project.fills.push_back(readFill((*fills)[i], element("fills", i)));
         rules_.fill(project.fills.back(), i);
       }
+    }
+    if (const Json* references = find(root, "references")) {
+      array(*references, "references");
+      for (std::size_t i = 0; i < references->size(); ++i)
+        project.references.push_back(readReference((*references)[i], element("references", i)));
+      rules_.references(project.references);
     }
     return project;
   }
@@ -328,6 +344,27 @@ private:
   bool boolean(const Json& value, const std::string& path) const {
     if (!value.is_boolean()) rules_.fail(path, "expected true or false, got " + describe(value));
     return value.get<bool>();
+  }
+
+  // A reference image (references.h): its values here, their rules in references.cpp.
+  ReferenceImage readReference(const Json& value, const std::string& path) const {
+    object(value, path);
+    keys(value, path, *projectShape().member("references")->element);
+    ReferenceImage reference;
+    reference.view = string(required(value, path, "view"), member(path, "view"));
+    reference.image = string(required(value, path, "image"), member(path, "image"));
+    if (const Json* opacity = find(value, "opacity"))
+      reference.opacity = number(*opacity, member(path, "opacity"));
+    if (const Json* height = find(value, "height"))
+      reference.height = number(*height, member(path, "height"));
+    if (const Json* offset = find(value, "offset")) {
+      const std::string at = member(path, "offset");
+      if (!offset->is_array() || offset->size() != 2)
+        rules_.fail(at, "expected [right, up], got " + describeSized(*offset));
+      reference.offset = {number((*offset)[0], element(at, 0)),
+                          number((*offset)[1], element(at, 1))};
+    }
+    return reference;
   }
 
   HeadReference readHead(const Json& value) const {
@@ -721,6 +758,19 @@ std::string serializeProject(const Project& project) {
     fills.push_back(std::move(fill));
   }
   root["fills"] = std::move(fills);
+  if (!project.references.empty()) { // absent: the files of before, byte for byte
+    Json references = Json::array();
+    for (const ReferenceImage& r : project.references) {
+      Json reference = Json::object();
+      reference["view"] = r.view;
+      reference["image"] = r.image;
+      reference["opacity"] = r.opacity;
+      if (r.height) reference["height"] = *r.height;
+      if (r.offset != std::array<double, 2>{0, 0}) reference["offset"] = r.offset;
+      references.push_back(std::move(reference));
+    }
+    root["references"] = std::move(references);
+  }
   return json_io::writeText(root);
 }
 

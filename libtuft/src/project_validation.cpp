@@ -410,6 +410,7 @@ void validateProject(const Project& project, const std::string& source,
   rules.twins(project.tufts);
   rules.fillCount(project.fills.size());
   for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
+  rules.references(project.references);
 }
 
 } // namespace tuft

@@ -91,6 +91,8 @@ public:
   void rig(const RigSettings& rig, const std::string& path) const;
   //! A "spring" object at `path`: the keys that are set (settings.spring has them all).
   void spring(const SpringOverrides& spring, const std::string& path) const;
+  //! The "references" list (references.h; references.cpp): known views, one image per view.
+  void references(const std::vector<ReferenceImage>& references) const;
 
 private:
   void identity(std::int32_t id, std::size_t index, const char* list,

@@ -114,18 +114,21 @@ Project bakeAllFills(const Project& project, const HeadSurface& head);
 //! The project with a relative head path made absolute against `projectDir` (the current
 //! folder when empty), lexically normalised; other projects unchanged. Editors keep head paths
 //! absolute in memory so that the project does not depend on where it will be saved.
+//! Reference image paths are made absolute too (withAbsoluteReferencePaths, references.h).
 Project withAbsoluteHeadPath(Project project, const std::string& projectDir);
 
 //! The project with an absolute head path made relative to `folder` where that is possible
 //! (lexically, "../" included); other projects unchanged. For files that are read back only
-//! through editors that resolve the path again (the modeler's recovery files).
+//! through editors that resolve the path again (the modeler's recovery files). Reference image
+//! paths are made relative too (withReferencePathsRelativeTo, references.h).
 Project withHeadPathRelativeTo(Project project, const std::string& folder);
 
 //! The project as it is to be written to the file `targetFile`, when it was read from (or its
 //! relative head path is relative to) `projectDir`: the head path made relative to the target's
 //! folder. The format keeps head files inside the project's folder (docs/project-format.md), so
 //! a target whose folder the head file is not inside is refused with InvalidInput naming
-//! `targetFile`, the head file and a folder that would do.
+//! `targetFile`, the head file and a folder that would do. Reference image paths are made
+//! relative to the target's folder as well, "../" allowed (references.h).
 Project relocateProject(Project project, const std::string& projectDir,
                         const std::string& targetFile);
 

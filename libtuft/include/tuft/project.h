@@ -6,6 +6,7 @@
 //! The format is documented in docs/project-format.md.
 
 #include "tuft/profile.h"
+#include "tuft/references.h"
 #include "tuft/rig_settings.h"
 #include "tuft/style.h"
 #include "tuft/sweep.h"
@@ -108,6 +109,7 @@ struct Project {
   ProjectSettings settings;            //!< settings
   std::vector<Tuft> tufts;             //!< user tufts (and baked ones)
   std::vector<Fill> fills;             //!< generators
+  std::vector<ReferenceImage> references; //!< pictures shown behind the head (references.h)
   bool operator==(const Project& o) const;
 
   const Tuft* findTuft(std::int32_t id) const;
