@@ -21,16 +21,62 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace {
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
+// The command line's arguments and the most of each that a message repeats (messages.h): set
+// before anything can fail, so that an option given 100 000 characters is not echoed whole.
+std::vector<tuft::cli::EchoedArgument> echoed;
+
 int fail(int status, const std::string& message) {
-  std::cerr << "tuft: " << tuft::cli::printable(message) << "\n";
+  std::cerr << "tuft: " << tuft::cli::printable(tuft::cli::withShortenedArguments(message, echoed))
+            << "\n";
   return status;
+}
+
+// What a message may repeat of each argument: kMaxEchoedValue of the value of an option in
+// `valueOptions` (given as "--name VALUE" or "--name=VALUE"), kMaxEchoedPath of anything else
+// (a path); while the command line is parsed, kMaxEchoedValue of every argument (CLI11 names
+// values and stray words, never a path whole).
+std::vector<tuft::cli::EchoedArgument>
+echoedArguments(int argc, char** argv, const std::set<std::string>& valueOptions, bool parsing) {
+  using tuft::cli::kMaxEchoedPath;
+  using tuft::cli::kMaxEchoedValue;
+  std::vector<tuft::cli::EchoedArgument> out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string text = argv[i];
+    const bool value = i > 1 && valueOptions.count(argv[i - 1]) > 0;
+    out.push_back({text, parsing || value ? kMaxEchoedValue : kMaxEchoedPath});
+    const std::size_t equals = text.find('=');
+    if (text.rfind("--", 0) == 0 && equals != std::string::npos &&
+        valueOptions.count(text.substr(0, equals)) > 0)
+      out.push_back({text.substr(equals + 1), kMaxEchoedValue});
+  }
+  return out;
+}
+
+// The long names ("--size") of the options of `app` and its commands that take a value which
+// is not a file.
+std::set<std::string> valueOptionNames(const CLI::App& app,
+                                       const std::set<const CLI::Option*>& files) {
+  std::set<std::string> names;
+  const auto add = [&](const CLI::App& command) {
+    for (const CLI::Option* option : command.get_options()) {
+      if (option->get_positional() || option->get_type_size_max() == 0 || files.count(option))
+        continue;
+      for (const std::string& name : option->get_lnames()) names.insert("--" + name);
+    }
+  };
+  add(app);
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; }))
+    add(*command);
+  return names;
 }
 
 // VTK prints its errors and warnings itself, several coloured lines each, through its output
@@ -109,12 +155,15 @@ int main(int argc, char** argv) {
   tuft::cli::ExportOptions exportOptions;
   CLI::App* exportCommand =
       app.add_subcommand("export", "sweep the hairstyle and write it as a mesh file");
-  exportCommand->add_option("PROJECT", exportOptions.project, "project file (*.tuft.json)")
-      ->required();
-  exportCommand
-      ->add_option("-o,--output", exportOptions.output,
-                   "OUT.vtp, .ply, .obj, .stl, .gltf (with its .bin), .glb or .fbx")
-      ->required();
+  // The options whose values are files: repeated whole in messages (up to kMaxEchoedPath).
+  std::set<const CLI::Option*> files;
+  files.insert(
+      exportCommand->add_option("PROJECT", exportOptions.project, "project file (*.tuft.json)")
+          ->required());
+  files.insert(exportCommand
+                   ->add_option("-o,--output", exportOptions.output,
+                                "OUT.vtp, .ply, .obj, .stl, .gltf (with its .bin), .glb or .fbx")
+                   ->required());
   exportCommand
       ->add_option("--max-triangles", exportOptions.maxTriangles,
                    "fit the hair into N triangles: chooses the ring sides and the sampling, and "
@@ -153,9 +202,11 @@ int main(int argc, char** argv) {
   tuft::cli::RenderCommandOptions renderOptions;
   CLI::App* renderCommand =
       app.add_subcommand("render", "render the hairstyle on its head to a PNG picture");
-  renderCommand->add_option("PROJECT", renderOptions.project, "project file (*.tuft.json)")
-      ->required();
-  renderCommand->add_option("-o,--output", renderOptions.output, "OUT.png")->required();
+  files.insert(
+      renderCommand->add_option("PROJECT", renderOptions.project, "project file (*.tuft.json)")
+          ->required());
+  files.insert(
+      renderCommand->add_option("-o,--output", renderOptions.output, "OUT.png")->required());
   renderCommand->add_option("--size", renderOptions.size, "picture size WIDTHxHEIGHT")
       ->capture_default_str();
   renderCommand->add_option("--view", renderOptions.view, "camera position")
@@ -171,6 +222,7 @@ int main(int argc, char** argv) {
   CLI::Option* baseline =
       renderCommand->add_option("--baseline", renderOptions.baseline,
                                 "compare with this PNG; exit 3 when it differs or does not exist");
+  files.insert(baseline);
   renderCommand
       ->add_option("--threshold", renderOptions.threshold,
                    "largest accepted comparison error (vtkTesting's legacy metric)")
@@ -188,21 +240,25 @@ int main(int argc, char** argv) {
   tuft::cli::InfoOptions infoOptions;
   CLI::App* infoCommand =
       app.add_subcommand("info", "print the tuft, fill, point and triangle counts");
-  infoCommand->add_option("PROJECT", infoOptions.project, "project file (*.tuft.json)")->required();
+  files.insert(infoCommand->add_option("PROJECT", infoOptions.project, "project file (*.tuft.json)")
+                   ->required());
   infoCommand->add_flag("--json", infoOptions.json, "print one JSON object");
 
   tuft::cli::BakeOptions bakeOptions;
   CLI::App* bakeCommand =
       app.add_subcommand("bake", "replace every fill by the tufts it makes, as plain tufts");
-  bakeCommand->add_option("PROJECT", bakeOptions.project, "project file (*.tuft.json)")->required();
-  bakeCommand->add_option("-o,--output", bakeOptions.output, "OUT.tuft.json")->required();
+  files.insert(bakeCommand->add_option("PROJECT", bakeOptions.project, "project file (*.tuft.json)")
+                   ->required());
+  files.insert(
+      bakeCommand->add_option("-o,--output", bakeOptions.output, "OUT.tuft.json")->required());
 
   tuft::cli::SwingOptions swingOptions;
   CLI::App* swingCommand = app.add_subcommand(
       "swing", "swing the hair's spring bones with the head rocking, from rest, and print how "
                "the tips move");
-  swingCommand->add_option("PROJECT", swingOptions.project, "project file (*.tuft.json)")
-      ->required();
+  files.insert(
+      swingCommand->add_option("PROJECT", swingOptions.project, "project file (*.tuft.json)")
+          ->required());
   swingCommand->add_option("--frames", swingOptions.frames, "time steps after the rest pose")
       ->check(CLI::Range(0, 36000))
       ->capture_default_str();
@@ -220,6 +276,9 @@ int main(int argc, char** argv) {
   swingCommand->add_flag("--json", swingOptions.json,
                          "print every joint's position at every frame as one JSON object "
                          "(glTF frame, metres)");
+
+  const std::set<std::string> valueOptions = valueOptionNames(app, files);
+  echoed = echoedArguments(argc, argv, valueOptions, true);
 
   // CLI11 would report a misspelt command as a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -245,6 +304,7 @@ int main(int argc, char** argv) {
     return fail(kExitBadInput, std::string(e.what()) + " (see tuft --help)");
   }
 
+  echoed = echoedArguments(argc, argv, valueOptions, false);
   quietVtk();
   vtkOnOneThread();
   // What the command works on, named by a failure that is not the library's own.

@@ -1,5 +1,6 @@
 #include "messages.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <new>
 #include <stdexcept>
@@ -96,6 +97,31 @@ std::string printable(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string shortened(std::string_view text, std::size_t limit) {
+  if (text.size() <= limit) return std::string(text);
+  std::size_t cut = limit;
+  // Not inside a UTF-8 sequence: back to the start of the character the cut falls in.
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
+std::string withShortenedArguments(std::string message,
+                                   const std::vector<EchoedArgument>& arguments) {
+  std::vector<const EchoedArgument*> order;
+  for (const EchoedArgument& argument : arguments)
+    if (argument.text.size() > argument.limit) order.push_back(&argument);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->text.size() > b->text.size(); });
+  for (const EchoedArgument* argument : order) {
+    const std::string replacement = shortened(argument->text, kMaxEchoedValue);
+    for (std::size_t at = message.find(argument->text); at != std::string::npos;
+         at = message.find(argument->text, at + replacement.size())) {
+      message.replace(at, argument->text.size(), replacement);
+    }
+  }
+  return message;
 }
 
 std::string describeUnexpected(const std::exception& error, const std::string& file,

@@ -3,9 +3,11 @@
 //! What the `tuft` command line prints about files and failures: one line each, printable
 //! characters only (docs/cli.md, "Exit status and errors").
 
+#include <cstddef>
 #include <exception>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tuft::cli {
 
@@ -16,6 +18,29 @@ namespace tuft::cli {
 //! Names and paths come from project files and the command line: every message and every
 //! "wrote ..." line goes through this.
 std::string printable(std::string_view text);
+
+//! The most bytes of a command-line argument a message repeats whole: the value of an option
+//! that is not a file (a number, a size, a choice) and a word the command line does not
+//! expect; and a path, up to the longest the system takes (PATH_MAX). Beyond its limit an
+//! argument is repeated as its first kMaxEchoedValue bytes (a longer path names no file).
+constexpr std::size_t kMaxEchoedValue = 40;
+constexpr std::size_t kMaxEchoedPath = 4096;
+
+//! `text` cut to its first `limit` bytes (whole UTF-8 characters), then "..." and its length:
+//! "1111111111111111111111111111111111111111... (100000 bytes)". Shorter text is unchanged.
+std::string shortened(std::string_view text, std::size_t limit);
+
+//! A command-line argument and the most of it a message may repeat.
+struct EchoedArgument {
+  std::string text;
+  std::size_t limit = kMaxEchoedPath;
+};
+
+//! `message` with every occurrence of an argument longer than its limit replaced by
+//! shortened(argument, kMaxEchoedValue) (the longest arguments first), so that a value of
+//! 100 000 characters makes a message of one readable line, not 100 000 characters.
+std::string withShortenedArguments(std::string message,
+                                   const std::vector<EchoedArgument>& arguments);
 
 //! The one-line message for an exception that is no tuft::Error (the library's own messages
 //! name the file and the reason themselves): out of memory (std::bad_alloc, and the

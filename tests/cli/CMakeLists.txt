@@ -136,6 +136,47 @@ tuft_add_cli_test(NAME cli.render.bad-view ARGS render ${tiny} -o ${out}/bad-vie
 tuft_add_cli_test(NAME cli.render.threshold-needs-baseline
   ARGS render ${tiny} -o ${out}/t.png --threshold 0.2
   EXPECT_EXIT 2 EXPECT_STDERR "^tuft: --threshold requires --baseline" NO_FILE ${out}/t.png)
+# Values of 100 000 characters (docs/cli.md, "Exit status and errors"): every option that takes
+# a value other than a file, a stray argument and a command are repeated as their first 40
+# bytes, "..." and their length, so that the message is one short line (they were repeated
+# whole: 100 000 characters on stderr). A path is repeated whole up to the 4 096 bytes a path may
+# have (two names of 200 characters below), a longer one as a value.
+string(REPEAT "1" 100000 long)
+string(REPEAT "a" 200 name_a)
+string(REPEAT "b" 200 name_b)
+set(cut "1111111111111111111111111111111111111111\\.\\.\\. \\(100000 bytes\\)")
+set(help "\\(see tuft --help\\)")
+foreach(case
+    "threads|--threads: Value ${cut} not in range 0 to 1024 ${help}|--threads;${long};info;${tiny}"
+    "max-triangles|--max-triangles: ${cut} is not a number of triangles from 1 to 700000000 ${help}|export;${tiny};-o;${out}/long.vtp;--max-triangles;${long}"
+    "sides|--sides: Value ${cut} not in range 3 to 64 ${help}|export;${tiny};-o;${out}/long.vtp;--sides;${long}"
+    "samples|--samples: Value ${cut} not in range 1 to 64 ${help}|export;${tiny};-o;${out}/long.vtp;--samples;${long}"
+    "size|--size \"${cut}\": expected WIDTHxHEIGHT in pixels, e\\.g\\. 800x600|render;${tiny};-o;${out}/long.png;--size;${long}"
+    "size-equals|--size \"1x11111111111111111111111111111111111111\\.\\.\\. \\(100003 bytes\\)\": expected WIDTHxHEIGHT in pixels, e\\.g\\. 800x600|render;${tiny};-o;${out}/long.png;--size=1x1${long}"
+    "view|--view: ${cut} not in \\{front,back,left,right,top,three-quarter\\} ${help}|render;${tiny};-o;${out}/long.png;--view;${long}"
+    "style|--style: ${cut} not in \\{shaded,flat,wireframe,toon\\} ${help}|render;${tiny};-o;${out}/long.png;--style;${long}"
+    "threshold|--threshold: ${cut} is not a finite number of 0 or more ${help}|render;${tiny};-o;${out}/long.png;--baseline;${out}/long-baseline.png;--threshold;${long}"
+    "swing-time|--swing-time: ${cut} is not a time from 0 to 600 seconds ${help}|render;${tiny};-o;${out}/long.png;--swing-time;${long}"
+    "frames|--frames: Value ${cut} not in range 0 to 36000 ${help}|swing;${tiny};--frames;${long}"
+    "dt|--dt: ${cut} is not a time step of more than 0 and at most 1 second ${help}|swing;${tiny};--dt;${long}"
+    "amplitude|--amplitude: ${cut} is not an angle from 0 to 90 degrees ${help}|swing;${tiny};--amplitude;${long}"
+    "period|--period: ${cut} is not a period of more than 0 and at most 3600 seconds ${help}|swing;${tiny};--period;${long}"
+    "stray-argument|The following argument was not expected: ${cut} ${help}|info;${tiny};${long}"
+    "command|unknown command \"${cut}\". use export, render, info, bake or swing ${help}|${long};${tiny}"
+    "project-path|${cut}: cannot read: File name too long|info;${long}")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 name)
+  list(GET case 1 message)
+  list(SUBLIST case 2 -1 args)
+  tuft_add_cli_test(NAME cli.error.long-value.${name} ARGS ${args}
+    EXPECT_EXIT 2 EXPECT_STDERR "^tuft: ${message}\n$")
+endforeach()
+tuft_add_cli_test(NAME cli.error.long-value.output-path ARGS export ${tiny} -o ${long}.vtp
+  EXPECT_EXIT 1 EXPECT_STDERR "^tuft: cannot write 1111111111111111111111111111111111111111\\.\\.\\. \\(100004 bytes\\): File name too long\n$")
+tuft_add_cli_test(NAME cli.error.long-value.path-kept-whole
+  ARGS info ${out}/${name_a}/${name_b}.tuft.json
+  EXPECT_EXIT 2 EXPECT_STDERR "^tuft: [^\n]*/${name_a}/${name_b}\\.tuft\\.json: no such file\n$")
+unset(long)
 
 # --- Bad input: exit 2, the file and the problem named, nothing written -----------------------
 tuft_add_cli_test(NAME cli.error.bad-d ARGS export ${projects}/bad-d.tuft.json -o ${out}/bad-d.vtp
