@@ -37,6 +37,28 @@ std::vector<Fill>::iterator findFill(Project& project, std::int32_t id) {
   return it;
 }
 
+// A tuft baked from `fill` (the fill is about to go): its rig and spring become the tuft's own,
+// under what the tuft sets itself, so that its chain and its spring settings stay as they were
+// (buildRigs takes a tuft's rig, else its fill's; buildSpringRig the fill's keys, then the
+// tuft's). A fill without them changes nothing.
+void takeFillRig(Tuft& tuft, const Fill& fill) {
+  const auto sets = [](const std::optional<RigSettings>& rig) {
+    return rig && (rig->joints || rig->jointSpacing);
+  };
+  if (fill.rig && !sets(tuft.rig) && (!tuft.rig || sets(fill.rig))) tuft.rig = fill.rig;
+  if (fill.spring) {
+    SpringOverrides merged = *fill.spring;
+    if (const std::optional<SpringOverrides>& own = tuft.spring) {
+      if (own->stiffness) merged.stiffness = own->stiffness;
+      if (own->gravityPower) merged.gravityPower = own->gravityPower;
+      if (own->gravityDir) merged.gravityDir = own->gravityDir;
+      if (own->dragForce) merged.dragForce = own->dragForce;
+      if (own->hitRadiusScale) merged.hitRadiusScale = own->hitRadiusScale;
+    }
+    tuft.spring = merged;
+  }
+}
+
 void checkFillEnds(const Project& project, const Fill& fill) {
   const std::string what = fill.id ? "fill " + std::to_string(fill.id) : std::string("new fill");
   if (!project.findTuft(fill.start))
@@ -217,10 +239,18 @@ Project updateFill(const Project& project, const Fill& fill) {
 
 Project bakeFill(const Project& project, std::int32_t id, const HeadSurface& head) {
   Project baked = project;
-  baked.fills.erase(findFill(baked, id));
+  const auto gone = findFill(baked, id);
+  const Fill fill = *gone;
+  baked.fills.erase(gone);
+  // A tuft baked from it before keeps what the fill gave it too.
+  for (Tuft& tuft : baked.tufts)
+    if (tuft.fill == id) takeFillRig(tuft, fill);
   Hairstyle style = expandHairstyle(project, head);
-  for (std::size_t i = 0; i < style.tufts.size(); ++i)
-    if (style.generatingFill(i) == id) baked.tufts.push_back(std::move(style.tufts[i]));
+  for (std::size_t i = 0; i < style.tufts.size(); ++i) {
+    if (style.generatingFill(i) != id) continue;
+    takeFillRig(style.tufts[i], fill);
+    baked.tufts.push_back(std::move(style.tufts[i]));
+  }
   return baked;
 }
 
@@ -228,6 +258,13 @@ Project bakeAllFills(const Project& project, const HeadSurface& head) {
   Hairstyle style = expandHairstyle(project, head);
   Project baked = project;
   baked.fills.clear();
+  // Every tuft that names a fill of the project (generated ones, and user tufts baked before)
+  // keeps that fill's rig and spring.
+  for (std::size_t i = 0; i < style.tufts.size(); ++i) {
+    Tuft& tuft = i < style.userTufts ? baked.tufts[i] : style.tufts[i];
+    if (!tuft.fill) continue;
+    if (const Fill* fill = project.findFill(*tuft.fill)) takeFillRig(tuft, *fill);
+  }
   // The user's own tufts as the project has them (a stroke kept outside the head keeps the
   // points it was drawn with, and its option), then every generated one.
   baked.tufts.insert(
