@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -212,4 +214,175 @@ TEST(SpringSimulation, AgreesWithThreeVrm) {
     if (f == 300) compare(frame300, f);
   }
   RecordProperty("worstMetres", std::to_string(worst));
+}
+
+TEST(SpringSimulation, IsDeterministicAndResetsToRest) {
+  const HeadRock rock = tiltedRock();
+  SpringSimulation a(handMadeRig());
+  SpringSimulation b(handMadeRig());
+  const std::vector<std::vector<Vec3>> rest = a.joints();
+  for (std::size_t c = 0; c < rest.size(); ++c) EXPECT_EQ(rest[c], handMadeRig().chains[c].rest);
+  for (int f = 1; f <= 120; ++f) {
+    a.step(headPoseAt(rock, f * kDt), kDt);
+    b.step(headPoseAt(rock, f * kDt), kDt);
+  }
+  // The same steps give the same joints to the bit, and they moved.
+  EXPECT_EQ(a.joints(), b.joints());
+  EXPECT_NE(a.joints(), rest);
+  // Back to rest: exactly the rest joints, and the next steps repeat the first run.
+  a.reset();
+  EXPECT_EQ(a.joints(), rest);
+  SpringSimulation fresh(handMadeRig());
+  for (int f = 1; f <= 30; ++f) {
+    a.step(headPoseAt(rock, f * kDt), kDt);
+    fresh.step(headPoseAt(rock, f * kDt), kDt);
+  }
+  EXPECT_EQ(a.joints(), fresh.joints());
+}
+
+TEST(SpringSimulation, RootsFollowTheHeadAndBonesKeepTheirLengths) {
+  const HeadRock rock = tiltedRock();
+  const SpringRig rig = handMadeRig();
+  SpringSimulation sim(rig);
+  double worstLength = 0, worstRoot = 0;
+  for (int f = 1; f <= 300; ++f) {
+    const glm::dmat4 pose = headPoseAt(rock, f * kDt);
+    sim.step(pose, kDt);
+    for (std::size_t c = 0; c < rig.chains.size(); ++c) {
+      const std::vector<Vec3>& rest = rig.chains[c].rest;
+      const std::vector<Vec3>& now = sim.joints()[c];
+      ASSERT_EQ(now.size(), rest.size());
+      // The root joint moves rigidly with the head.
+      worstRoot = std::max(worstRoot, glm::length(now[0] - apply(pose, rest[0])));
+      // VRMC_springBone's length constraint: every bone keeps its rest length.
+      for (std::size_t k = 0; k + 1 < rest.size(); ++k) {
+        const double restLength = glm::length(rest[k + 1] - rest[k]);
+        worstLength =
+            std::max(worstLength, std::abs(glm::length(now[k + 1] - now[k]) - restLength));
+      }
+    }
+  }
+  EXPECT_LT(worstRoot, 1e-12);
+  EXPECT_LT(worstLength, 1e-9);
+}
+
+TEST(SpringSimulation, AStillHeadLetsTheHairSettle) {
+  // The head held still: gravity and stiffness find a balance and drag stops the motion.
+  SpringSimulation sim(handMadeRig());
+  const glm::dmat4 still(1.0);
+  for (int f = 0; f < 1200; ++f) sim.step(still, kDt);
+  const std::vector<std::vector<Vec3>> settled = sim.joints();
+  sim.step(still, kDt);
+  double moved = 0;
+  for (std::size_t c = 0; c < settled.size(); ++c)
+    for (std::size_t k = 0; k < settled[c].size(); ++k)
+      moved = std::max(moved, glm::length(sim.joints()[c][k] - settled[c][k]));
+  EXPECT_LT(moved, 1e-9);
+  // The side chain hangs lower than at rest (gravity pulls its tip down).
+  EXPECT_LT(settled[0].back().z, handMadeRig().chains[0].rest.back().z);
+}
+
+TEST(SpringSimulation, CollidersPushTheHairOut) {
+  // A chain hanging straight down through the cranium sphere (radius 4) from a root near its
+  // surface, a little off the axis: with the collider its simulated joints end up outside the
+  // sphere (their rest distances from its centre are 2.26 and 0.54); without it, they stay
+  // where they are (gravity power 0, the chain at rest).
+  SpringRig rig;
+  rig.chains.push_back(
+      chain({{0.5, 0, 4.2}, {0.5, 0, 2.2}, {0.5, 0, 0.2}}, {0.5, 0.5, 0}, 1, 0, 0.4));
+  SpringSimulation free(rig);
+  rig.colliders.spheres.push_back({Vec3(0, 0, 0), 4});
+  SpringSimulation blocked(rig);
+  for (int f = 0; f < 120; ++f) {
+    free.step(glm::dmat4(1.0), kDt);
+    blocked.step(glm::dmat4(1.0), kDt);
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_LT(glm::length(free.joints()[0][k] - rig.chains[0].rest[k]), 1e-12) << "joint " << k;
+    if (k > 0) EXPECT_GT(glm::length(blocked.joints()[0][k]), 4.0) << "joint " << k;
+  }
+}
+
+TEST(SpringSkinning, RestTransformsAreTheIdentityAndPoseMovesByWeight) {
+  const SpringRig rig = handMadeRig();
+  std::vector<std::vector<Vec3>> rest;
+  for (const SpringChain& c : rig.chains) rest.push_back(c.rest);
+  const std::vector<std::vector<glm::dmat4>> identity = jointTransforms(rig, rest, glm::dmat4(1.0));
+  ASSERT_EQ(identity.size(), rig.chains.size());
+  for (std::size_t c = 0; c < identity.size(); ++c) {
+    ASSERT_EQ(identity[c].size(), rest[c].size());
+    for (const glm::dmat4& m : identity[c]) EXPECT_EQ(m, glm::dmat4(1.0));
+  }
+  // The head moved without the hair swinging yet (the joints carried rigidly): every joint's
+  // transform is the head's pose.
+  const glm::dmat4 pose = headPoseAt(tiltedRock(), 0.3);
+  std::vector<std::vector<Vec3>> carried = rest;
+  for (auto& chainJoints : carried)
+    for (Vec3& p : chainJoints) p = apply(pose, p);
+  for (const auto& chainTransforms : jointTransforms(rig, carried, pose))
+    for (const glm::dmat4& m : chainTransforms)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_NEAR(m[i][j], pose[i][j], 1e-12);
+
+  // Linear blend skinning by hand: one tuft of three vertices, weighted 1 to joint 0, 1 to
+  // joint 1, and half and half.
+  HairMesh mesh;
+  mesh.resize(3, 1);
+  const glm::vec3 positions[3] = {{1, 0, 0}, {0, 2, 0}, {0, 0, 4}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    mesh.positions[i] = positions[i];
+    mesh.normals[i] = glm::vec3(0, 0, 1);
+    mesh.texCoords[i] = glm::vec2(0);
+    mesh.radius[i] = 1;
+    mesh.arcFraction[i] = 0;
+    mesh.vertexTuft[i] = 7;
+    mesh.triangles[i] = static_cast<std::uint32_t>(i);
+  }
+  mesh.triangleTuft[0] = 7;
+  mesh.tufts.push_back({7, 0, 3, 0, 1, {}});
+  std::vector<VertexWeights> weights(3);
+  weights[0].weights = {1, 0, 0, 0};
+  weights[1].joints = {1, 0, 0, 0};
+  weights[1].weights = {1, 0, 0, 0};
+  weights[2].joints = {0, 1, 0, 0};
+  weights[2].weights = {0.5f, 0.5f, 0, 0};
+  const glm::dmat4 shift0 = glm::translate(glm::dmat4(1.0), Vec3(2, 0, 0));
+  const glm::dmat4 shift1 = glm::translate(glm::dmat4(1.0), Vec3(0, 4, 0));
+  HairMesh posed;
+  poseMesh(mesh, weights, {{glm::dmat4(1.0), glm::dmat4(1.0)}}, posed);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(posed.positions[i], mesh.positions[i]);
+  poseMesh(mesh, weights, {{shift0, shift1}}, posed);
+  EXPECT_EQ(posed.positions[0], glm::vec3(3, 0, 0));
+  EXPECT_EQ(posed.positions[1], glm::vec3(0, 6, 0));
+  EXPECT_EQ(posed.positions[2], glm::vec3(1, 2, 4));
+  // Translations leave normals as they are.
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(posed.normals[i], glm::vec3(0, 0, 1));
+}
+
+TEST(SpringColliders, TheMannequinsSphereAndCapsuleLieInsideItsSurface) {
+  const HeadMesh mesh = readMannequin();
+  const HeadSurface head(mesh);
+  const HeadColliders colliders = fitHeadColliders(head);
+  ASSERT_EQ(colliders.spheres.size(), 1u);
+  ASSERT_EQ(colliders.capsules.size(), 1u);
+  const SphereCollider& sphere = colliders.spheres[0];
+  const CapsuleCollider& neck = colliders.capsules[0];
+  // The sphere: inside the head (its centre at least its radius below the surface), and a
+  // cranium's size (the mannequin's head is about 20 cm across).
+  const NearestSurfacePoint centre = head.nearest(sphere.center);
+  EXPECT_LT(centre.signedDistance, 0);
+  EXPECT_GE(-centre.signedDistance, sphere.radius);
+  EXPECT_GT(sphere.radius, 5.0);
+  EXPECT_LT(sphere.radius, 11.0);
+  // The capsule runs down the neck, below the sphere, inside the surface along its length.
+  EXPECT_LT(std::max(neck.a.z, neck.b.z), sphere.center.z);
+  for (int i = 0; i <= 20; ++i) {
+    const Vec3 p = neck.a + (neck.b - neck.a) * (i / 20.0);
+    const NearestSurfacePoint n = head.nearest(p);
+    EXPECT_LT(n.signedDistance, 0) << "sample " << i;
+    EXPECT_GE(-n.signedDistance, neck.radius * 0.999) << "sample " << i;
+  }
+  EXPECT_GT(neck.radius, 2.0);
+  RecordProperty("sphereRadius", std::to_string(sphere.radius));
+  RecordProperty("neckRadius", std::to_string(neck.radius));
 }
