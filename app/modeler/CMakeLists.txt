@@ -15,6 +15,7 @@ add_library(tuft_modeler STATIC
   progress.cpp progress.h
   recovery.cpp recovery.h
   swing.cpp swing.h swing_panel.cpp swing_panel.h mainwindow_swing.cpp
+  mainwindow_symmetry.cpp
   tools.cpp tools.h
   tufttree.cpp tufttree.h)
 target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -55,6 +55,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   fillPreview_ = std::make_unique<FillPreview>(view_->renderer());
   buildActions();
   buildMenus();
+  buildSymmetry();
   buildDocks();
   buildSwing();
   statusBar()->addWidget(statusLabel_, 1);

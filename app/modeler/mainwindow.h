@@ -120,6 +120,9 @@ public:
   bool deleteSelection();
   bool duplicateSelection();
   bool mirrorSelection();
+  //! Unlinks the selected tuft from its mirror twin (mainwindow_symmetry.cpp); false (and
+  //! reported) without one.
+  bool unlinkSelectedTwin();
   bool bakeSelectedFill();
   bool bakeAllFills();
 
@@ -134,6 +137,10 @@ private:
   void buildMenus();
   void buildDocks();
   void buildSwing();
+  //! The Symmetry toggle and Unlink Twin (mainwindow_symmetry.cpp).
+  void buildSymmetry();
+  //! `edited` with the twin of tuft `id` made its mirror image again when symmetry is on.
+  tuft::Project withTwinFollowing(const tuft::Project& edited, std::int32_t id) const;
   //! One spring parameter of the hairstyle ("stiffness", "gravityPower", "dragForce") as an
   //! undo step; the steps of one spin box edit merge.
   void editSpring(const QString& field, double value);

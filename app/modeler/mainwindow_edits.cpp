@@ -12,6 +12,7 @@
 #include "tuft/edits.h"
 #include "tuft/error.h"
 #include "tuft/keep_outside.h"
+#include "tuft/symmetry.h"
 
 #include <QLabel>
 
@@ -41,7 +42,8 @@ void MainWindow::editSelectedTuft(const QString& text, const QString& property,
                           ? QString()
                           : QString("tuft:%1:%2:%3").arg(s.id).arg(property).arg(editSession_);
   applyChange(
-      text, [&] { return editTuft(document_->project(), s.id, edit); }, key);
+      text, [&] { return withTwinFollowing(editTuft(document_->project(), s.id, edit), s.id); },
+      key);
 }
 
 void MainWindow::editSelectedFill(const QString& control) {
@@ -129,17 +131,27 @@ bool MainWindow::deleteSelection() {
     return false;
   }
   EditResult deleted;
+  // With symmetry on, its twin goes in the same step (mainwindow_symmetry.cpp).
+  const std::int32_t twin = tools_->symmetry() ? twinOf(project, s.id) : 0;
   if (!applyChange(tr("Delete tuft"), [&] {
-        deleted = deleteTuft(project, s.id);
+        deleted = twin ? deleteWithTwin(project, s.id) : deleteTuft(project, s.id);
         return deleted.project;
       }))
     return false;
   tools_->select({});
   const auto removedFills = static_cast<int>(deleted.removedFills.size());
-  showStatus(
-      removedFills
-          ? tr("Tuft %1 deleted, with the %2 fill(s) that used it").arg(s.id).arg(removedFills)
-          : tr("Tuft %1 deleted").arg(s.id));
+  if (twin)
+    showStatus(removedFills ? tr("Tuft %1 and its twin %2 deleted, with the %3 fill(s) that used "
+                                 "them")
+                                  .arg(s.id)
+                                  .arg(twin)
+                                  .arg(removedFills)
+                            : tr("Tuft %1 and its twin %2 deleted").arg(s.id).arg(twin));
+  else
+    showStatus(
+        removedFills
+            ? tr("Tuft %1 deleted, with the %2 fill(s) that used it").arg(s.id).arg(removedFills)
+            : tr("Tuft %1 deleted").arg(s.id));
   return true;
 }
 

@@ -30,9 +30,9 @@ namespace {
 // The actions that edit the project or start an edit: off while Swing runs, since the view
 // shows the posed hair, not the one they would edit. Undo and redo stay (their stack keeps
 // them enabled): the preview follows what they do (SwingPreview::documentChanged).
-constexpr const char* kEditingActions[] = {"select",      "draw",       "delete",    "duplicate",
-                                           "mirror",      "new-fill",   "bake-fill", "bake-all",
-                                           "import-head", "select-none"};
+constexpr const char* kEditingActions[] = {"select",      "draw",        "delete",     "duplicate",
+                                           "mirror",      "new-fill",    "bake-fill",  "bake-all",
+                                           "import-head", "select-none", "unlink-twin"};
 
 // How often the dock's note (time, frame cost) is written while Swing runs.
 constexpr int kNoteIntervalMs = 500;

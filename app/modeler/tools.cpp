@@ -8,6 +8,7 @@
 #include "tuft/inside.h"
 #include "tuft/keep_outside.h"
 #include "tuft/sweep.h"
+#include "tuft/symmetry.h"
 
 #include <QKeyEvent>
 
@@ -230,6 +231,9 @@ void ToolController::finishDrawing() {
   EditResult added;
   try {
     added = addTuft(document_->project(), tuft);
+    // With symmetry on, its twin is made in the same step (the drawn tuft stays selected).
+    if (symmetry_)
+      added.project = addTwin(added.project, added.id, *document_->head().surface).project;
     document_->change(tr("Draw tuft"), added.project);
   } catch (const tuft::Error& e) {
     emit failed(QString::fromStdString(e.what()));
@@ -325,9 +329,11 @@ void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButto
     if (!target) return;
     try {
       // The window shows the change (and the handles through refresh) and renders.
-      document_->setProject(moveControlPoint(document_->project(), selection_.id,
-                                             static_cast<std::size_t>(dragIndex_), *target,
-                                             *document_->head().surface));
+      const HeadSurface& head = *document_->head().surface;
+      Project moved = moveControlPoint(document_->project(), selection_.id,
+                                       static_cast<std::size_t>(dragIndex_), *target, head);
+      if (symmetry_) moved = propagateToTwin(moved, selection_.id, head); // its twin follows
+      document_->setProject(moved);
       dragMoved_ = true;
     } catch (const tuft::Error&) {
       // A position the stroke cannot take (on top of a neighbour): wait for the next one.

@@ -64,6 +64,11 @@ public:
   int defaultP() const { return defaultP_; }
   const tuft::Color& defaultColor() const { return defaultColor_; }
 
+  //! Live symmetry (tuft/symmetry.h, docs/modeler.md): a tuft drawn gets its mirror twin, and a
+  //! control point moved moves in the twin too, in the same undo step.
+  void setSymmetry(bool on) { symmetry_ = on; }
+  bool symmetry() const { return symmetry_; }
+
   //! The points of the tuft being drawn (root first); empty when none is.
   const std::vector<tuft::Vec3>& draftPoints() const { return draft_; }
   //! Ends the tuft being drawn: with 2 points or more it becomes a tuft (selected).
@@ -127,6 +132,7 @@ private:
   Selection selection_;
 
   int defaultD_ = 50;
+  bool symmetry_ = false; // see setSymmetry
   int defaultP_ = 50;
   tuft::Color defaultColor_;
 

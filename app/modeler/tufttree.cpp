@@ -28,6 +28,7 @@ void labelTuft(QTreeWidgetItem& item, const Tuft& t) {
   item.setText(0, tuftLabel(t));
   QString info = QObject::tr("%1 pts  d %2  p %3").arg(t.points.size()).arg(t.d).arg(t.p);
   if (t.fill) info += QObject::tr(", baked from fill %1").arg(*t.fill);
+  if (t.mirrorOf) info += QObject::tr(", twin of %1").arg(*t.mirrorOf);
   item.setText(1, info);
   item.setData(0, kKindRole, TuftTree::kTuftRow);
   item.setData(0, kIdRole, t.id);
