@@ -177,7 +177,7 @@ TEST(ProjectSyntax, UnknownKeys) {
   EXPECT_EQ(parseError(json),
             message("tufts[0].width", "unknown key (expected one of: id, name, points, d, p, "
                                       "profile, color, fill, profileCurve, shape, flatness, "
-                                      "twist, curl, keepOutside, rig, spring)"));
+                                      "twist, curl, keepOutside, rig, spring, mirrorOf)"));
   json = validJson();
   json["fills"][0]["mw"] = 3;
   EXPECT_EQ(parseError(json), message("fills[0].mw", "unknown key (did you mean \"mW\"?)"));
