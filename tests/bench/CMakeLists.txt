@@ -13,6 +13,8 @@ list(FILTER TUFT_BENCH_SOURCES EXCLUDE REGEX "/bench_(render|modeler)\\.cpp$")
 add_executable(tuft_bench ${TUFT_BENCH_SOURCES})
 target_link_libraries(tuft_bench PRIVATE tuft::vtk benchmark::benchmark_main tuft_warnings)
 vtk_module_autoinit(TARGETS tuft_bench MODULES ${VTK_LIBRARIES})
+# bench_spring.cpp reads the rigged sample.
+target_compile_definitions(tuft_bench PRIVATE TUFT_BENCH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/data/samples")
 
 # Repetitions and medians: the machine is shared, so single runs are noise.
 set(TUFT_BENCH_REPETITIONS 5 CACHE STRING "Repetitions of every benchmark in `make bench`")
