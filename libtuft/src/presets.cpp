@@ -126,6 +126,8 @@ Preset makePreset(const Project& project, const std::vector<std::int32_t>& tuftI
     for (Vec3& p : tuft.points) p = (p - center) / scale;
     scaleLengths(tuft.keepOutside, tuft.rig, 1.0 / scale);
     tuft.fill.reset();
+    // A mirror twin link (tuft/symmetry.h) goes with the preset only when both twins do.
+    if (tuft.mirrorOf && !chosen.count(*tuft.mirrorOf)) tuft.mirrorOf.reset();
     preset.tufts.push_back(std::move(tuft));
   }
   for (const Fill& source : project.fills) {
@@ -169,6 +171,16 @@ PresetInsertion insertPreset(const Project& project, const Preset& preset,
     snapRootToScalp(tuft, head);
     result.tufts.push_back(tuft.id);
     result.project.tufts.push_back(std::move(tuft));
+  }
+  // Mirror twins stay twins under their new ids; a link to a tuft the preset lacks is dropped.
+  for (std::size_t i = project.tufts.size(); i < result.project.tufts.size(); ++i) {
+    std::optional<std::int32_t>& twin = result.project.tufts[i].mirrorOf;
+    if (!twin) continue;
+    const auto found = newIds.find(*twin);
+    if (found == newIds.end())
+      twin.reset();
+    else
+      twin = found->second;
   }
   next = firstFill;
   for (const Fill& source : preset.fills) {

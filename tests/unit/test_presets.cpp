@@ -250,6 +250,30 @@ TEST(Presets, InsertedTuftsAndFillsGetFreshIdsAndTheFillsFollowTheirTufts) {
             "fill 3: start tuft 1 is not in the preset");
 }
 
+TEST(Presets, MirrorTwinsStayTwinsWhenBothGo) {
+  Project project = threeTufts();
+  project.tufts[0].mirrorOf = 3;
+  project.tufts[2].mirrorOf = 1;
+  // Tuft 1 without its twin: no link (the preset would not load again with one).
+  const Preset alone = tuft::makePreset(project, {1, 2}, boxHead());
+  EXPECT_FALSE(alone.tufts[0].mirrorOf.has_value());
+  // Both twins: linked under their new ids 4 and 5 (tufts 1 and 3 of the preset).
+  const Preset both = tuft::makePreset(project, {1, 3}, boxHead());
+  EXPECT_EQ(both.tufts[0].mirrorOf, 3);
+  EXPECT_EQ(both.tufts[1].mirrorOf, 1);
+  const Project p = tuft::insertPreset(project, both, boxHead()).project;
+  ASSERT_EQ(p.tufts.size(), 5u);
+  EXPECT_EQ(p.tufts[3].mirrorOf, 5);
+  EXPECT_EQ(p.tufts[4].mirrorOf, 4);
+  EXPECT_EQ(p.tufts[0].mirrorOf, 3); // the project's own twins are untouched
+  EXPECT_NO_THROW(tuft::validateProject(p));
+  // A preset made in memory whose twin is missing: the link is dropped.
+  Preset half = both;
+  half.tufts.pop_back();
+  half.fills.clear();
+  EXPECT_FALSE(tuft::insertPreset(project, half, boxHead()).project.tufts[3].mirrorOf.has_value());
+}
+
 TEST(Presets, TheFileIsTheProjectsTuftsAndFillsUnderAFormatOfItsOwn) {
   Project project;
   project.tufts = {lock(4, {{0, 0, 10}, {0, 0, 12}}, "tip")};

@@ -52,8 +52,9 @@ double presetHeadScale(const HeadSurface& head);
 //! A preset of the user tufts `tuftIds` of `project` (in project order, whatever the order of
 //! `tuftIds`; a repeated id counts once) and of every fill whose start and end tufts are both
 //! among them, their lengths divided into head units of `head` (H and presetHeadScale). The
-//! tufts' `fill` is cleared. InvalidInput "tuft <id> is not a user tuft of the project" for an
-//! unknown id, "a preset needs at least one tuft" for none.
+//! tufts' `fill` is cleared, and so is a `mirrorOf` whose twin is not among them. InvalidInput
+//! "tuft <id> is not a user tuft of the project" for an unknown id, "a preset needs at least one
+//! tuft" for none.
 Preset makePreset(const Project& project, const std::vector<std::int32_t>& tuftIds,
                   const HeadSurface& head, const std::string& name = "");
 
@@ -72,7 +73,8 @@ struct PresetInsertion {
 //! s' of `head`), each stroke moved rigidly so that its root lies on the scalp
 //! (snapRootToScalp), the other lengths times s'. The tufts get the ids from
 //! Project::nextTuftId on, the fills from Project::nextFillId on, in the preset's order, and
-//! each fill's start and end are the new ids of its tufts; names, styles and every other value
+//! each fill's start and end are the new ids of its tufts, and each `mirrorOf` the new id of
+//! its twin (cleared when the twin is not in the preset); names, styles and every other value
 //! are kept. InvalidInput when a fill's start or end is not a tuft of the preset ("fill <id>:
 //! start tuft <id> is not in the preset"), or the ids would pass the largest id a project
 //! allows. The result is not validated (validateProject does that).
