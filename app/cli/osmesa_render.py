@@ -9,7 +9,7 @@ which can draw into an OSMesa (software, offscreen) window:
     VENV/bin/python app/cli/osmesa_render.py hair.vtp -o hair.png [--size 800x800] [--view front]
 
 VENV is a virtual environment with `vtk==9.5.2` from PyPI (the tests make one in the build tree:
-build/<preset>/interop-tools/venv) and Debian's libosmesa6 must be installed. The camera, the
+build/<preset>/python-tools/venv) and Debian's libosmesa6 must be installed. The camera, the
 lights and the colours follow tuft::vtk::renderScene: the same views, the per-tuft colours
 from the file (.vtp "Colors", .ply RGB), the head part (TuftId -1) in the colour it was
 written with. The pictures come from another VTK, so they are compared with their own

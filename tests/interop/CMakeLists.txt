@@ -22,13 +22,15 @@ add_executable(tuft-interop-read read_assimp.cpp)
 target_link_libraries(tuft-interop-read PRIVATE assimp::assimp tuft_warnings)
 
 set(tools ${CMAKE_BINARY_DIR}/interop-tools)
-set(python ${tools}/venv/bin/python)
+# VTK's wheel is in the Python tests' venv (tests/python/setup-venv.sh), installed once.
+set(python_tools ${CMAKE_BINARY_DIR}/python-tools)
+set(python ${python_tools}/venv/bin/python)
 set(validator ${tools}/node)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(temp ${CMAKE_BINARY_DIR}/Testing/Temporary)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_test(NAME interop.tools COMMAND ${here}/setup-tools.sh ${tools})
+add_test(NAME interop.tools COMMAND ${here}/setup-tools.sh ${tools} ${python_tools})
 # The first run downloads the wheel (about 110 MB) and the validator.
 set_tests_properties(interop.tools PROPERTIES FIXTURES_SETUP interop-tools
   LABELS "interop;osmesa" TIMEOUT 900)

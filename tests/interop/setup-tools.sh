@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
 # Installs the readers the interoperability tests prove our files with, into TOOLS_DIR (a
 # folder inside the build tree; the ctest fixture "interop-tools" runs this):
-#   TOOLS_DIR/venv   a Python virtual environment with VTK's wheel (vtk==9.5.2): its readers
+#   VENV_TOOLS_DIR/venv  the Python tests' virtual environment (tests/python/setup-venv.sh
+#                    --packages, one per build tree) with VTK's wheel (vtk==9.5.2): its readers
 #                    open .vtp/.ply/.obj/.stl, and it renders through OSMesa (Debian's
 #                    libosmesa6) where there is no X server at all;
 #   TOOLS_DIR/node   the Khronos glTF validator (npm gltf-validator 2.0.0-dev.3.10);
 #   TOOLS_DIR/three-vrm  three.js (npm three 0.187.0) with pixiv's VRMC_springBone runtime
 #                    (npm @pixiv/three-vrm-springbone 3.5.5): the engine an exported .glb's
 #                    spring bones are swung in (three-vrm/swing.mjs).
-# Usage: setup-tools.sh TOOLS_DIR
+# Usage: setup-tools.sh TOOLS_DIR VENV_TOOLS_DIR
 # Idempotent and quick when done: a stamp file per tool records its pinned version, and a tool
 # is reinstalled only when its stamp is missing or names another version. Both come from
 # their package registries (PyPI, npm), so the first run needs the network; without it this
 # fails with a message saying what is missing, and so do the tests that need the tools.
 set -euo pipefail
-tools=${1:?usage: setup-tools.sh TOOLS_DIR}
+tools=${1:?usage: setup-tools.sh TOOLS_DIR VENV_TOOLS_DIR}
+venv_tools=${2:?usage: setup-tools.sh TOOLS_DIR VENV_TOOLS_DIR}
 vtk_version=9.5.2
 validator_version=2.0.0-dev.3.10
 three_version=0.187.0
@@ -26,31 +28,15 @@ fail() {
   exit 1
 }
 
-# --- VTK's Python wheel -----------------------------------------------------------------------
-venv=$tools/venv
-stamp=$venv/.tuft-vtk-$vtk_version
-if [[ ! -f $stamp ]]; then
-  # Debian's own Python first (python3-venv provides ensurepip), then whatever python3 is first
-  # on the PATH.
-  python=""
-  for candidate in /usr/bin/python3 python3; do
-    if command -v "$candidate" >/dev/null 2>&1 &&
-      "$candidate" -c 'import venv, ensurepip' >/dev/null 2>&1; then
-      python=$candidate
-      break
-    fi
-  done
-  [[ -n $python ]] || fail "no Python 3 with the venv module (install python3-venv: ./setup.sh does)"
-  rm -rf "$venv"
-  echo "setup-tools.sh: creating $venv and installing vtk==$vtk_version from PyPI"
-  "$python" -m venv "$venv" || fail "cannot create a virtual environment in $venv"
-  "$venv/bin/python" -m pip install --disable-pip-version-check --no-input -q \
-    "vtk==$vtk_version" ||
-    fail "pip could not install vtk==$vtk_version into $venv (it comes from PyPI: is the network reachable?)"
-  "$venv/bin/python" -c 'import vtkmodules.vtkCommonCore' ||
-    fail "vtk==$vtk_version was installed into $venv but cannot be imported"
-  touch "$stamp"
-fi
+# --- VTK's Python wheel: in the venv of the Python tests --------------------------------------
+# setup-venv.sh pins the same vtk==$vtk_version; it makes the venv only when its stamp is
+# missing, and waits for a run of its own that is making it.
+"$(dirname "$0")/../python/setup-venv.sh" --packages "$venv_tools" ||
+  fail "could not make the Python environment in $venv_tools (its message is above)"
+venv=$venv_tools/venv
+"$venv/bin/python" -c 'import sys, importlib.metadata as m, vtkmodules.vtkCommonCore
+sys.exit(m.version("vtk") != sys.argv[1])' "$vtk_version" ||
+  fail "$venv has no vtk==$vtk_version that can be imported (tests/python/setup-venv.sh pins it)"
 # grep reads the whole list: with pipefail, `grep -q` quitting at the first match could make
 # ldconfig die of SIGPIPE and the check fail with the library installed.
 if ! ldconfig -p 2>/dev/null | grep 'libOSMesa\.so' >/dev/null; then
