@@ -182,7 +182,14 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
 
   headData_ = vtkSmartPointer<vtkPolyData>::New();
   headActor_ = makeActor(headData_);
+  headMapper_ = static_cast<vtkPolyDataMapper*>(headActor_->GetMapper());
   tuft::vtk::applyHeadMaterial(headActor_->GetProperty());
+  // The coarse head, drawn with the coarse hair (frameStarting); decimated once per head.
+  headLodFilter_ = vtkSmartPointer<CoarseHeadFilter>::New();
+  headLodFilter_->SetInputData(headData_);
+  headLodMapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  headLodMapper_->SetInputConnection(headLodFilter_->GetOutputPort());
+  headLodMapper_->ScalarVisibilityOff();
   renderer_->AddActor(headActor_);
 
   hairData_ = vtkSmartPointer<vtkPolyData>::New();
@@ -317,6 +324,8 @@ void HairView::frameStarting() {
   const bool coarse = levelOfDetail_ && moving && lastFullFrameSeconds_ * rate > 1.0;
   vtkPolyDataMapper* mapper = coarse ? lodMapper_.Get() : hairMapper_.Get();
   if (hairActor_->GetMapper() != mapper) hairActor_->SetMapper(mapper);
+  vtkPolyDataMapper* headMapper = coarse ? headLodMapper_.Get() : headMapper_.Get();
+  if (headActor_->GetMapper() != headMapper) headActor_->SetMapper(headMapper);
   if (hairOutline_) {
     hairOutline_->SetVisibility(!coarse);
     coarseOutline_->SetVisibility(coarse);
@@ -520,6 +529,15 @@ void HairView::setToon(bool toon) {
     coarseOutline_ = nullptr;
   }
   updateVisibility();
+}
+
+vtkIdType HairView::coarseHeadTriangles() const {
+  vtkPolyData* coarse = headLodFilter_->GetOutput();
+  return coarse ? coarse->GetNumberOfCells() : 0;
+}
+
+vtkPolyData* HairView::shownHead() const {
+  return static_cast<vtkPolyDataMapper*>(headActor_->GetMapper())->GetInput();
 }
 
 vtkIdType HairView::coarseHairTriangles() const {

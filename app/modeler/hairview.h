@@ -133,7 +133,7 @@ public:
   //! StillUpdateRate).
   void setLevelOfDetail(bool on);
   bool levelOfDetail() const { return levelOfDetail_; }
-  //! Whether the last frame drew the coarse hair.
+  //! Whether the last frame drew the coarse hair (and the coarse head with it).
   bool lastFrameCoarse() const { return lastFrameCoarse_; }
   //! The interactor's DesiredUpdateRate (frames a second) with the level of detail on.
   static constexpr double kInteractiveUpdateRate = 15.0;
@@ -142,6 +142,14 @@ public:
   //! Triangles of the hair and of its coarse level of detail (as last made).
   vtkIdType hairTriangles() const { return hairData_->GetNumberOfCells(); }
   vtkIdType coarseHairTriangles() const;
+  //! The coarse head's filter (hairview_lod.h), drawn with the coarse hair; its output and
+  //! run count are for the tests.
+  CoarseHeadFilter* coarseHeadFilter() const { return headLodFilter_; }
+  //! Triangles of the head and of its coarse level of detail (as last made).
+  vtkIdType headTriangles() const { return headData_->GetNumberOfCells(); }
+  vtkIdType coarseHeadTriangles() const;
+  //! The head as the last frame drew it: the head, or the coarse head during a camera move.
+  vtkPolyData* shownHead() const;
 
   //! Frame times of a camera turn drawn as a camera drag draws it.
   struct OrbitTiming {
@@ -215,6 +223,9 @@ private:
   double lastFullFrameSeconds_ = 0.0; //!< wall clock, the frame waited for
   QElapsedTimer frameClock_;          //!< since the start of the frame being drawn
   vtkSmartPointer<CoarseHairFilter> lodFilter_;
+  vtkSmartPointer<vtkPolyDataMapper> headMapper_;
+  vtkSmartPointer<vtkPolyDataMapper> headLodMapper_;
+  vtkSmartPointer<CoarseHeadFilter> headLodFilter_;
   bool levelOfDetail_ = true;
   bool lastFrameCoarse_ = false;
   vtkSmartPointer<vtkActor> headOutline_;

@@ -55,11 +55,14 @@ void printOrbitBenchmark(tuft::modeler::HairView& view, int frames) {
   view.setLevelOfDetail(true);
   const double onMs = median(on.frameMs), offMs = median(off.frameMs);
   std::fprintf(stderr,
-               "tuft-modeler: orbit of %d frames, hair %lld triangles (coarse %lld): level of "
+               "tuft-modeler: orbit of %d frames, hair %lld triangles (coarse %lld), head %lld "
+               "(coarse %lld): level of "
                "detail on: median %.1f ms (%.1f frames/s), %d coarse frames; off: median %.1f ms "
                "(%.1f frames/s), %d coarse frames; off / on %.2f\n",
                frames, static_cast<long long>(view.hairTriangles()),
-               static_cast<long long>(view.coarseHairTriangles()), onMs, 1000.0 / onMs,
+               static_cast<long long>(view.coarseHairTriangles()),
+               static_cast<long long>(view.headTriangles()),
+               static_cast<long long>(view.coarseHeadTriangles()), onMs, 1000.0 / onMs,
                on.coarseFrames, offMs, 1000.0 / offMs, off.coarseFrames, offMs / onMs);
 }
 

@@ -29,6 +29,8 @@
 #include <QWindow>
 
 #include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 
@@ -133,6 +135,7 @@ private slots:
   void toonButtonShowsItsState();
   void cameraMoveDrawsCoarseHair();
   void coarseHairCounts();
+  void cameraMoveDrawsCoarseHead();
 };
 
 void FirstHourTest::bundledSampleOpensAsUntitledCopy() {
@@ -429,6 +432,61 @@ void FirstHourTest::coarseHairCounts() {
   const int keptSides = sides / 2;
   QCOMPARE(coarse->GetNumberOfPoints(), vtkIdType(keptRings * keptSides + 2));
   QCOMPARE(coarse->GetNumberOfCells(), vtkIdType(2 * keptRings * keptSides));
+}
+
+// The head is drawn coarse with the coarse hair: decimated once per head to about a quarter
+// of its triangles, and drawn whole again when the camera stops.
+void FirstHourTest::cameraMoveDrawsCoarseHead() {
+  auto window = openSampleCopy(temp_, "anime-fill", [] {
+    auto w = std::make_unique<MainWindow>(quietOptions());
+    w->resize(1000, 700);
+    w->show();
+    return w;
+  });
+  QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+  HairView* view = window->view();
+  view->interactor()->SetDesiredUpdateRate(1e6);
+  view->render();
+  const vtkIdType full = view->headTriangles();
+  QVERIFY2(full > 4 * kMinCoarseHeadTriangles, qPrintable(QString::number(full)));
+  QCOMPARE(view->shownHead()->GetNumberOfCells(), full);
+  QCOMPARE(view->coarseHeadFilter()->GetExecutions(), 0); // not made before it is drawn
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  // Two drags: the coarse head is made on the first one's first coarse frame only.
+  for (int drag = 0; drag < 2; ++drag) {
+    send(view, QEvent::MouseMove, centre, Qt::NoButton, Qt::NoButton);
+    send(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+    int coarseFrames = 0;
+    for (int i = 1; i <= 4; ++i) {
+      send(view, QEvent::MouseMove, centre + QPoint(15 * i, 0), Qt::NoButton, Qt::LeftButton);
+      view->renderWindow()->Render();
+      if (!view->lastFrameCoarse()) {
+        QCOMPARE(view->shownHead()->GetNumberOfCells(), full);
+        continue;
+      }
+      ++coarseFrames;
+      const vtkIdType coarse = view->shownHead()->GetNumberOfCells();
+      QCOMPARE(coarse, view->coarseHeadTriangles());
+      // vtkQuadricDecimation to a quarter, within a percent of the head.
+      QVERIFY2(std::abs(4 * coarse - full) < full / 25,
+               qPrintable(QString("%1 of %2").arg(coarse).arg(full)));
+      QCOMPARE(view->shownHead()->GetPointData()->GetNormals() != nullptr, true);
+    }
+    QVERIFY(coarseFrames > 0);
+    send(view, QEvent::MouseButtonRelease, centre + QPoint(60, 0), Qt::LeftButton, Qt::NoButton);
+    view->renderWindow()->Render();
+    QVERIFY(!view->lastFrameCoarse());
+    QCOMPARE(view->shownHead()->GetNumberOfCells(), full);
+    QCOMPARE(view->coarseHeadFilter()->GetExecutions(), 1);
+  }
+  // Off: the head is drawn whole while the camera moves.
+  view->setLevelOfDetail(false);
+  send(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  send(view, QEvent::MouseMove, centre + QPoint(20, 0), Qt::NoButton, Qt::LeftButton);
+  view->renderWindow()->Render();
+  QCOMPARE(view->shownHead()->GetNumberOfCells(), full);
+  send(view, QEvent::MouseButtonRelease, centre + QPoint(20, 0), Qt::LeftButton, Qt::NoButton);
+  QCOMPARE(view->coarseHeadFilter()->GetExecutions(), 1);
 }
 
 std::unique_ptr<QObject> tuft::modeler::testing::makeFirstHourTest() {
