@@ -2,7 +2,9 @@
 //! down the face (kept outside the head, as the tuft made of it will be) is made and shown, and
 //! a preview that cannot be made leaves the last one shown and says why in the status bar
 //! instead of ending the modeler. The Tuft and Fill panels' "Keep outside the head" and its
-//! margin edit the selected tuft or fill, each change one undo step.
+//! margin edit the selected tuft or fill, each change one undo step. Random clicks and moves of
+//! the draw tool, on the head and beside it, never make a preview with a position that is not
+//! finite.
 
 #include "modeler_support.h"
 
@@ -18,6 +20,7 @@
 #include <QUndoStack>
 
 #include <cmath>
+#include <random>
 
 using namespace tuft;
 using namespace tuft::modeler;
@@ -48,6 +51,7 @@ private slots:
   void failedPreviewKeepsTheLastOne();
   void tuftPanelSwitchesKeepOutside();
   void fillPanelSwitchesKeepOutside();
+  void previewOfRandomClicksIsFinite();
 };
 
 // A stroke straight down the face from the brow, its points 30 and 70 pixels below the root,
@@ -190,8 +194,53 @@ void KeepOutsideTest::fillPanelSwitchesKeepOutside() {
   QCOMPARE(document->project().findFill(fillId)->keepOutside, std::optional<double>(0.2));
 }
 
+// Strokes of random clicks anywhere in the view (on the head, beside it, on one spot twice),
+// every mouse move and click between them previewed, a fixed seed: no preview, and no tuft
+// made of one, has a position that is not finite, and the modeler stays up.
+void KeepOutsideTest::previewOfRandomClicksIsFinite() {
+  auto window = makeWindow();
+  HairView* view = window->view();
+  Document* document = window->document();
+  window->action("draw")->trigger();
+  std::mt19937 random(20261225u);
+  std::uniform_int_distribution<int> xs(0, view->width() - 1), ys(0, view->height() - 1);
+  std::uniform_int_distribution<int> clicks(1, 6), small(-3, 3);
+  int previews = 0, made = 0;
+  for (int stroke = 0; stroke < 24; ++stroke) {
+    QPoint at(xs(random), ys(random));
+    const int n = clicks(random);
+    for (int i = 0; i < n; ++i) {
+      // Far or near: a new random place, or a pixel or two from the last (a double click).
+      const QPoint next =
+          (i % 3 == 2) ? at + QPoint(small(random), small(random)) : QPoint(xs(random), ys(random));
+      for (int step = 1; step <= 4; ++step) {
+        send(view, QEvent::MouseMove, at + (next - at) * step / 4, Qt::NoButton, Qt::NoButton);
+        QVERIFY2(allFinite(window->tools()->draftPreview()),
+                 qPrintable(QString("stroke %1, point %2, step %3").arg(stroke).arg(i).arg(step)));
+        if (window->tools()->draftPreview().triangleCount() > 0) ++previews;
+      }
+      at = next;
+      click(view, at);
+      QVERIFY2(allFinite(window->tools()->draftPreview()),
+               qPrintable(QString("stroke %1, click %2").arg(stroke).arg(i)));
+    }
+    if (stroke % 2 == 0 && window->tools()->draftPoints().size() >= 2) {
+      QTest::keyClick(view, Qt::Key_Return);
+      ++made;
+      QVERIFY2(allFinite(document->mesh()), qPrintable(QString("stroke %1 made").arg(stroke)));
+    }
+    window->tools()->cancelDrawing();
+    QVERIFY(window->tools()->draftPoints().empty());
+  }
+  // The strokes were seen: most moves previewed something, and some tufts were made.
+  QVERIFY2(previews > 100, qPrintable(QString::number(previews)));
+  QVERIFY2(made > 3, qPrintable(QString::number(made)));
+  QVERIFY(allFinite(document->mesh()));
+}
+
 std::unique_ptr<QObject> tuft::modeler::testing::makeKeepOutsideTest() {
   return std::make_unique<KeepOutsideTest>();
 }
 
 #include "test_modeler_keep_outside.moc"
+
