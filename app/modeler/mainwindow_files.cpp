@@ -14,6 +14,8 @@
 #include "tuft/error.h"
 #include "tuft/vtk/head_io.h"
 #include "tuft/vtk/render.h"
+#include "tuft/vtk/scene_export.h"
+#include "tuft/vtk/scene_rig.h"
 #include "tuft/vtk/writers.h"
 
 #include <QCloseEvent>
@@ -24,6 +26,9 @@
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QUndoStack>
+
+#include <map>
+#include <optional>
 
 namespace tuft::modeler {
 
@@ -67,6 +72,36 @@ QString writeFailure(const tuft::Error& e) {
   return QObject::tr("%1. Nothing was written and nothing was replaced: choose another file "
                      "name.")
       .arg(reason);
+}
+
+// What a rigged export writes (docs/rig.md, "Export"; docs/modeler.md, "Export"): a project
+// whose settings have a rig is exported with its joints and skins into .gltf, .glb and .fbx,
+// as `tuft export` does; one whose settings have spring-bone parameters (the Swing dock sets
+// them) gets the VRMC_springBone extension too, and so the rig, into .gltf and .glb, as
+// `tuft export --spring-bones` writes it. Nothing otherwise: the plain export.
+struct RigExport {
+  bool springBones = false;
+};
+
+std::optional<RigExport> rigExportFor(const Project& project, const std::string& path) {
+  const std::optional<vtk::SceneFormat> format = vtk::sceneFormatFor(path);
+  if (!format) return std::nullopt;
+  const bool springBones = project.settings.spring.has_value() && *format != vtk::SceneFormat::Fbx;
+  if (!project.settings.rig && !springBones) return std::nullopt;
+  return RigExport{springBones};
+}
+
+// The file options of `tuft export` (app/cli/commands.cpp, runExport) without --with-head: the
+// project's name, each tuft's name as its glTF/FBX node name, and the rig.
+vtk::HairFileOptions rigExportOptions(const Project& project, const Hairstyle& hairstyle,
+                                      const HairMesh& mesh, const vtk::SceneRig& rig) {
+  vtk::HairFileOptions file;
+  file.projectName = project.name;
+  file.rig = &rig;
+  std::map<std::int32_t, std::string> names;
+  for (const Tuft& tuft : hairstyle.tufts) names[tuft.id] = tuft.name;
+  for (const TuftRange& range : mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
+  return file;
 }
 
 } // namespace
@@ -202,11 +237,23 @@ bool MainWindow::importHead(const QString& path, const QString& up, const QStrin
 
 bool MainWindow::exportHair(const QString& path) {
   std::vector<std::string> written;
+  const std::optional<RigExport> rig = rigExportFor(document_->project(), path.toStdString());
   try {
     CommandInputs inputs;
     declareInputs(inputs, *document_, true);
     runWithProgress(this, tr("Exporting %1...").arg(QFileInfo(path).fileName()), [&] {
-      written = vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
+      if (!rig) {
+        written = vtk::writeHair(document_->mesh(), path.toStdString(), document_->project().name);
+        return;
+      }
+      // Rigged, as `tuft export` writes it (docs/rig.md, "Export"): the same options.
+      const HeadData& head = document_->head();
+      const vtk::SceneRig sceneRig =
+          vtk::buildSceneRig(document_->project(), document_->hairstyle(), document_->mesh(),
+                             head.mesh, head.surface.get(), rig->springBones);
+      const vtk::HairFileOptions options = rigExportOptions(
+          document_->project(), document_->hairstyle(), document_->mesh(), sceneRig);
+      written = vtk::writeHair(document_->mesh(), path.toStdString(), options);
     });
   } catch (const tuft::Error& e) {
     reportError(tr("Export hair"), writeFailure(e));
@@ -215,7 +262,9 @@ bool MainWindow::exportHair(const QString& path) {
   QStringList names;
   for (const std::string& file : written)
     names << QFileInfo(QString::fromStdString(file)).fileName();
-  showStatus(tr("Exported %1").arg(names.join(tr(" and "))));
+  QString status = tr("Exported %1").arg(names.join(tr(" and ")));
+  if (rig) status += rig->springBones ? tr(", rigged with spring bones") : tr(", rigged");
+  showStatus(status);
   return true;
 }
 

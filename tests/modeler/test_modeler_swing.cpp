@@ -11,10 +11,18 @@
 #include "tools.h"
 #include "tufttree.h"
 
+#include "tuft/project.h"
 #include "tuft/rig.h"
 #include "tuft/spring.h"
+#include "tuft/vtk/scene.h"
+#include "tuft/vtk/scene_export.h"
+#include "tuft/vtk/scene_rig.h"
+#include "tuft/vtk/writers.h"
+
+#include "files.h"
 
 #include <QAction>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QScrollArea>
@@ -32,6 +40,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <string>
 #include <vector>
 
 using namespace tuft;
@@ -70,6 +80,60 @@ bool samePicture(vtkImageData* a, vtkImageData* b) {
                      static_cast<std::size_t>(pa->GetDataSize())) == 0;
 }
 
+// What `tuft export PROJECT OUTPUT [--spring-bones]` writes (app/cli/commands.cpp, runExport,
+// without --with-head), through the same core calls: the scene loaded and swept with the
+// project's settings, the rig of a project whose settings have one (or with springBones), the
+// tuft names. Returns the files written.
+std::vector<std::string> exportAsTheCliDoes(const std::string& project, const std::string& output,
+                                            bool springBones) {
+  tuft::vtk::Scene scene = tuft::vtk::loadSceneUnswept(project);
+  tuft::vtk::sweepScene(scene, scene.project.settings.sweep);
+  tuft::vtk::HairFileOptions file;
+  file.projectName = scene.project.name;
+  const bool rig = springBones || (tuft::vtk::sceneFormatFor(output).has_value() &&
+                                   scene.project.settings.rig.has_value());
+  tuft::vtk::SceneRig sceneRig;
+  if (rig) {
+    sceneRig = tuft::vtk::buildSceneRig(scene, springBones);
+    file.rig = &sceneRig;
+  }
+  std::map<std::int32_t, std::string> names;
+  for (const Tuft& tuft : scene.hairstyle.tufts) names[tuft.id] = tuft.name;
+  for (const TuftRange& range : scene.mesh.tufts) file.tuftNames.push_back(names[range.tuftId]);
+  return tuft::vtk::writeHair(scene.mesh, output, file);
+}
+
+// The modeler's Export Hair of `project` (opened in `window`) into `folder`/hair<ext> and the
+// CLI's into `folder`/cli/hair<ext>: the same files, byte for byte (a .gltf's buffer too).
+// Returns the modeler's main file's bytes ("" when anything differs or failed).
+std::string exportBothWays(MainWindow& window, const QDir& folder, const std::string& project,
+                           const std::string& extension, bool springBones) {
+  folder.mkpath("cli");
+  const QString ours = folder.filePath(QString::fromStdString("hair" + extension));
+  if (!window.exportHair(ours)) {
+    qWarning("export failed: %s", qPrintable(window.lastError()));
+    return "";
+  }
+  const std::string theirs =
+      folder.filePath(QString::fromStdString("cli/hair" + extension)).toStdString();
+  const std::vector<std::string> written = exportAsTheCliDoes(project, theirs, springBones);
+  for (const std::string& file : written) {
+    const std::string name = QFileInfo(QString::fromStdString(file)).fileName().toStdString();
+    const std::string mine =
+        tuft::test::readFile(folder.filePath(QString::fromStdString(name)).toStdString());
+    if (mine.empty() || mine != tuft::test::readFile(file)) {
+      qWarning("%s differs from tuft export's", name.c_str());
+      return "";
+    }
+  }
+  if (written.size() != (extension == ".gltf" ? 2u : 1u)) return "";
+  return tuft::test::readFile(ours.toStdString());
+}
+
+bool contains(const std::string& bytes, const char* text) {
+  return bytes.find(text) != std::string::npos;
+}
+
 // Every joint of the simulation, flattened.
 std::vector<Vec3> jointsOf(const SwingPreview& swing) {
   std::vector<Vec3> all;
@@ -98,6 +162,9 @@ private slots:
   void swingOnAnEmptyProjectRocksTheHead();
   void swingWithoutARigUsesTheDefaults();
   void editingIsOffWhileSwinging();
+  void exportOfARiggedProjectIsTuftExports();
+  void exportWithoutSpringSettingsHasNoSpringBones();
+  void exportOfAProjectWithoutRigIsPlain();
 };
 
 // The action turns it on; the timer steps it (in real time): after some frames the shown hair
@@ -304,6 +371,73 @@ void SwingTest::editingIsOffWhileSwinging() {
   QVERIFY(window->tuftTree()->isEnabled());
   click(view, screenPoint(view, first.points[first.points.size() / 2]));
   QCOMPARE(window->tools()->selection().kind, Selection::Kind::Tuft);
+}
+
+// Export Hair of a project whose settings have a rig and spring settings (the rigged sample):
+// .gltf and .glb rigged with spring bones, .fbx rigged, each byte for byte what `tuft export`
+// (with --spring-bones for glTF) writes; the project stays unmodified.
+void SwingTest::exportOfARiggedProjectIsTuftExports() {
+  auto window = openSampleCopy(temp_, "anime-bob-rig", [this] { return makeWindow(); });
+  const std::string project = temp_.filePath("anime-bob-rig.tuft.json").toStdString();
+  const QDir folder(temp_.filePath("rigged"));
+  QVERIFY(QDir().mkpath(folder.path()));
+  const std::string glb = exportBothWays(*window, folder, project, ".glb", true);
+  QVERIFY(!glb.empty());
+  QVERIFY(contains(glb, "JOINTS_0"));
+  QVERIFY(contains(glb, "VRMC_springBone"));
+  QVERIFY(window->statusText().endsWith(", rigged with spring bones"));
+  const std::string gltf = exportBothWays(*window, folder, project, ".gltf", true);
+  QVERIFY(!gltf.empty());
+  QVERIFY(contains(gltf, "\"skins\""));
+  QVERIFY(contains(gltf, "VRMC_springBone"));
+  const std::string fbx = exportBothWays(*window, folder, project, ".fbx", false);
+  QVERIFY(!fbx.empty());
+  QVERIFY(window->statusText().endsWith(", rigged"));
+  // The rigged files are not the plain ones.
+  const QString plain = folder.filePath("plain.glb");
+  QVERIFY(tuft::vtk::writeHair(window->document()->mesh(), plain.toStdString(),
+                               window->document()->project().name)
+              .size() == 1);
+  QVERIFY(tuft::test::readFile(plain.toStdString()) != glb);
+  QVERIFY(!window->document()->undoStack()->canUndo());
+  QVERIFY(!window->document()->isModified());
+}
+
+// A rig without spring settings: rigged, no VRMC_springBone, as plain `tuft export` writes it.
+void SwingTest::exportWithoutSpringSettingsHasNoSpringBones() {
+  Project rigged =
+      loadProject(std::string(TUFT_TEST_DATA_DIR) + "/samples/anime-bob-rig.tuft.json");
+  rigged.settings.spring.reset();
+  const QString path = temp_.filePath("rig-only.tuft.json");
+  saveProject(rigged, path.toStdString());
+  auto window = makeWindow();
+  QVERIFY2(window->openProject(path), qPrintable(window->lastError()));
+  const QDir folder(temp_.filePath("rig-only"));
+  QVERIFY(QDir().mkpath(folder.path()));
+  for (const char* extension : {".glb", ".gltf"}) {
+    const std::string bytes = exportBothWays(*window, folder, path.toStdString(), extension, false);
+    QVERIFY2(!bytes.empty(), extension);
+    QVERIFY2(contains(bytes, "JOINTS_0") || extension == std::string(".gltf"), extension);
+    QVERIFY2(!contains(bytes, "VRMC_springBone"), extension);
+    QVERIFY(window->statusText().endsWith(", rigged"));
+  }
+}
+
+// A project without rig or spring settings exports as before: no joints.
+void SwingTest::exportOfAProjectWithoutRigIsPlain() {
+  auto window = openSampleCopy(temp_, "anime-bob", [this] { return makeWindow(); });
+  QVERIFY(!window->document()->project().settings.rig);
+  const QString path = temp_.filePath("bob.glb");
+  QVERIFY2(window->exportHair(path), qPrintable(window->lastError()));
+  const std::string bytes = tuft::test::readFile(path.toStdString());
+  QVERIFY(!bytes.empty());
+  QVERIFY(!contains(bytes, "JOINTS_0"));
+  QVERIFY(!contains(bytes, "VRMC_springBone"));
+  const QString plain = temp_.filePath("bob-plain.glb");
+  tuft::vtk::writeHair(window->document()->mesh(), plain.toStdString(),
+                       window->document()->project().name);
+  QCOMPARE(bytes, tuft::test::readFile(plain.toStdString()));
+  QVERIFY(!window->statusText().contains("rigged"));
 }
 
 std::unique_ptr<QObject> tuft::modeler::testing::makeSwingTest() {

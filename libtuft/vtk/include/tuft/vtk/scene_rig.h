@@ -5,6 +5,10 @@
 //! its chain, every chain hanging from one `head` joint; glTF can also carry the spring-bone
 //! parameters as the VRMC_springBone 1.0 extension.
 
+#include "tuft/hairstyle.h"
+#include "tuft/head.h"
+#include "tuft/mesh.h"
+#include "tuft/project.h"
 #include "tuft/rig.h"
 #include "tuft/spring.h"
 #include "tuft/types.h"
@@ -29,5 +33,13 @@ struct SceneRig {
 //! tuft::buildSpringRig (whose chains must be those of buildRigs). Throws InvalidInput when the
 //! chains do not match the mesh's tufts.
 SceneRig buildSceneRig(const Scene& scene, bool springBones);
+
+//! buildSceneRig of a hairstyle held outside a Scene (the modeler's document): `mesh` is
+//! `hairstyle` swept, `head` the loaded head (its H the head joint) and `surface` its ray
+//! queries, needed for `springBones` only. The same rig as buildSceneRig of a Scene holding
+//! the same values.
+SceneRig buildSceneRig(const tuft::Project& project, const tuft::Hairstyle& hairstyle,
+                       const tuft::HairMesh& mesh, const tuft::HeadMesh& head,
+                       const tuft::HeadSurface* surface, bool springBones);
 
 } // namespace tuft::vtk
