@@ -523,7 +523,13 @@ TEST(RigWeights, EverySampleProjectGetsValidWeights) {
     ASSERT_EQ(w.size(), mesh.vertexCount()) << path;
     for (std::size_t r = 0; r < rigs.size(); ++r) {
       const TuftRange& range = mesh.tufts[r];
-      EXPECT_EQ(rigs[r].joints.size(), std::size_t(rigJointCount(rigs[r].length, {})) + 1) << path;
+      // The count its settings give (the samples set none but anime-bob-rig, every 2.5 cm).
+      const Tuft& tuft = style.tufts[r];
+      const Fill* fill = tuft.fill ? project.findFill(*tuft.fill) : nullptr;
+      const RigSettings resolved =
+          resolveRigSettings(tuft.rig, fill ? fill->rig : std::nullopt, project.settings.rig);
+      EXPECT_EQ(rigs[r].joints.size(), std::size_t(rigJointCount(rigs[r].length, resolved)) + 1)
+          << path;
       EXPECT_EQ(rigs[r].joints[0].position, style.tufts[r].points.front()) << path;
       EXPECT_EQ(w[range.firstVertex].weights[0], 1.0f) << path; // the apex at P_0
       EXPECT_EQ(w[range.firstVertex + range.vertexCount - 1].joints[0],
@@ -535,7 +541,7 @@ TEST(RigWeights, EverySampleProjectGetsValidWeights) {
     ++projects;
     vertices += mesh.vertexCount();
   }
-  EXPECT_EQ(projects, 16u);
+  EXPECT_EQ(projects, 17u);
   EXPECT_GT(vertices, 100000u);
 }
 
