@@ -14,6 +14,7 @@ add_library(tuft_modeler STATIC
   panels.cpp panels.h
   progress.cpp progress.h
   recovery.cpp recovery.h
+  references.cpp references.h
   swing.cpp swing.h swing_panel.cpp swing_panel.h mainwindow_swing.cpp
   mainwindow_symmetry.cpp
   tools.cpp tools.h
@@ -22,7 +23,7 @@ target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The bridge and the VTK modules the modeler itself uses (TUFT_VTK_MODELER_MODULES in the top
 # CMakeLists.txt), not the project's whole list.
 target_link_libraries(tuft_modeler
-  PUBLIC tuft_vtk ${TUFT_VTK_MODELER_MODULES} Qt5::Widgets Threads::Threads
+  PUBLIC tuft_vtk ${TUFT_VTK_MODELER_MODULES} VTK::IOImage Qt5::Widgets Threads::Threads
   PRIVATE tuft_warnings)
 vtk_module_autoinit(TARGETS tuft_modeler MODULES ${TUFT_VTK_MODELER_MODULES})
 

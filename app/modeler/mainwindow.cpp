@@ -58,6 +58,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   buildSymmetry();
   buildDocks();
   buildSwing();
+  buildReferences();
   statusBar()->addWidget(statusLabel_, 1);
   statusBar()->addPermanentWidget(countLabel_);
   // A message (what was just done, an error) stays a few seconds; then the status bar says

@@ -33,6 +33,8 @@ class FillPanel;
 class FillPreview;
 class HairView;
 class Recovery;
+class ReferenceImages;
+class ReferencePanel;
 class SwingPanel;
 class SwingPreview;
 class TuftPanel;
@@ -75,6 +77,9 @@ public:
   //! The Swing preview (swing.h) and its dock's panel (mainwindow_swing.cpp).
   SwingPreview* swing() const { return swing_; }
   SwingPanel* swingPanel() const { return swingPanel_; }
+  //! The reference images in the view, and their dialog (references.h), made when first asked.
+  ReferenceImages* references() const { return references_; }
+  ReferencePanel* referencePanel();
   QDockWidget* swingDock() const { return swingDock_; }
   //! Turns the Swing preview on or off (the "swing" action does); editing is off while it
   //! runs. False (and reported) when it cannot start.
@@ -137,6 +142,7 @@ private:
   void buildMenus();
   void buildDocks();
   void buildSwing();
+  void buildReferences(); // references.cpp
   //! The Symmetry toggle and Unlink Twin (mainwindow_symmetry.cpp).
   void buildSymmetry();
   //! `edited` with the twin of tuft `id` made its mirror image again when symmetry is on.
@@ -215,6 +221,8 @@ private:
   SwingPanel* swingPanel_ = nullptr;
   QDockWidget* swingDock_ = nullptr;
   QTimer* swingNoteTimer_ = nullptr;
+  ReferenceImages* references_ = nullptr;
+  ReferencePanel* referencePanel_ = nullptr;
   bool choosingFill_ = false;        // the preview is shown (see updateFillPreview)
   bool fullCircleConfirmed_ = false; // during confirmFullCircle
 };
