@@ -9,7 +9,7 @@ add_library(tuft_modeler STATIC
   fillpreview.cpp fillpreview.h
   hairview.cpp hairview.h hairview_input.cpp hairview_lod.cpp hairview_lod.h
   mainwindow.cpp mainwindow.h mainwindow_edits.cpp mainwindow_fill.cpp mainwindow_files.cpp
-  mainwindow_menus.cpp
+  mainwindow_menus.cpp mainwindow_presets.cpp
   outside_warning.cpp outside_warning.h
   panels.cpp panels.h
   progress.cpp progress.h

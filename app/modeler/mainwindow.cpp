@@ -56,6 +56,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   buildActions();
   buildMenus();
   buildSymmetry();
+  buildPresets();
   buildDocks();
   buildSwing();
   buildReferences();

@@ -7,10 +7,12 @@
 #include "tools.h"
 
 #include "tuft/edits.h"
+#include "tuft/presets.h"
 #include "tuft/project.h"
 
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 #include <memory>
@@ -57,6 +59,8 @@ bool isBundledSample(const QString& path);
 //! that is no JSON object), judged from its first bytes; empty when it may be one (or cannot
 //! be read: the project reader names that).
 QString notAProjectFile(const QString& path);
+//! The bundled samples (data/samples/*.tuft.json), by name: File > Insert Sample offers them.
+QStringList bundledSamples();
 
 //! The main window.
 class MainWindow : public QMainWindow {
@@ -131,6 +135,19 @@ public:
   bool bakeSelectedFill();
   bool bakeAllFills();
 
+  //! Presets (mainwindow_presets.cpp, tuft/presets.h). Saves the selected tuft, or the selected
+  //! fill with its two tufts, as a preset file; false (and reported) when nothing fits or the
+  //! file cannot be written.
+  bool saveSelectionAsPreset(const QString& path);
+  //! Inserts a preset file's tufts and fills, fitted to this head, as one undo step, and
+  //! selects the first fill (else tuft) inserted. False (and reported) for a bad file.
+  bool insertPresetFile(const QString& path);
+  //! Inserts every tuft and fill of a project file (a bundled sample) the same way.
+  bool insertSample(const QString& path);
+  //! The file the next preset dialog answers with, instead of asking (for scripts and tests);
+  //! an empty one cancels it.
+  void setNextPresetFile(const QString& path) { nextPresetFile_ = path.isNull() ? "" : path; }
+
 protected:
   void closeEvent(QCloseEvent* event) override;
   //! Undo and redo keys in a spin box of this window: its typed value is committed, then the
@@ -195,6 +212,14 @@ private:
   void importHeadDialog();
   void exportDialog();
   void screenshotDialog();
+  //! The preset actions and menu entries (mainwindow_presets.cpp).
+  void buildPresets();
+  //! The preset file to save (`save`) or insert: setNextPresetFile's, else a file dialog's.
+  QString presetFileName(bool save);
+  //! The user tufts a preset of the selection takes: the selected tuft, or the selected fill's
+  //! two; none for other selections.
+  std::vector<std::int32_t> presetSelection() const;
+  bool insertPreset(const tuft::Preset& preset, const QString& text, const QString& what);
 
   MainWindowOptions options_;
   Document* document_;
@@ -225,6 +250,7 @@ private:
   ReferencePanel* referencePanel_ = nullptr;
   bool choosingFill_ = false;        // the preview is shown (see updateFillPreview)
   bool fullCircleConfirmed_ = false; // during confirmFullCircle
+  QString nextPresetFile_;           // null: ask (setNextPresetFile)
 };
 
 } // namespace tuft::modeler

@@ -84,6 +84,7 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
     test_modeler_export_inputs.cpp
     test_modeler_keep_outside.cpp
     test_modeler_swing.cpp
+    test_modeler_presets.cpp
     test_modeler_references.cpp
     test_modeler_symmetry.cpp
   SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp

@@ -57,6 +57,7 @@ int main(int argc, char* argv[]) {
   classes.push_back(makeExportInputsTest());
   classes.push_back(makeKeepOutsideTest());
   classes.push_back(makeSwingTest());
+  classes.push_back(makePresetsTest());
   classes.push_back(makeReferencesTest());
   classes.push_back(makeSymmetryTest());
 

@@ -155,6 +155,7 @@ std::unique_ptr<QObject> makeOutsideTest();       //!< test_modeler_outside.cpp
 std::unique_ptr<QObject> makeExportInputsTest();  //!< test_modeler_export_inputs.cpp
 std::unique_ptr<QObject> makeKeepOutsideTest();   //!< test_modeler_keep_outside.cpp
 std::unique_ptr<QObject> makeSwingTest();         //!< test_modeler_swing.cpp
+std::unique_ptr<QObject> makePresetsTest();       //!< test_modeler_presets.cpp
 std::unique_ptr<QObject> makeReferencesTest();    //!< test_modeler_references.cpp
 std::unique_ptr<QObject> makeSymmetryTest();      //!< test_modeler_symmetry.cpp
 
