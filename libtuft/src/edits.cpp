@@ -275,6 +275,7 @@ Project bakeAllFills(const Project& project, const HeadSurface& head) {
 }
 
 Project withAbsoluteHeadPath(Project project, const std::string& projectDir) {
+  project = withAbsoluteReferencePaths(std::move(project), projectDir); // references.h
   if (project.head.path.empty()) return project;
   fs::path head(project.head.path);
   if (head.is_relative()) {
@@ -286,6 +287,7 @@ Project withAbsoluteHeadPath(Project project, const std::string& projectDir) {
 }
 
 Project withHeadPathRelativeTo(Project project, const std::string& folder) {
+  project = withReferencePathsRelativeTo(std::move(project), folder); // references.h
   if (project.head.path.empty() || folder.empty()) return project;
   std::error_code error;
   const fs::path base = fs::absolute(folder, error);
@@ -297,6 +299,10 @@ Project withHeadPathRelativeTo(Project project, const std::string& folder) {
 
 Project relocateProject(Project project, const std::string& projectDir,
                         const std::string& targetFile) {
+  // Reference images may lie anywhere (references.h): relative to the target's folder.
+  project = withReferencePathsRelativeTo(
+      withAbsoluteReferencePaths(std::move(project), projectDir),
+      fs::absolute(fs::path(targetFile)).parent_path().lexically_normal().string());
   if (project.head.path.empty()) return project;
   const fs::path head = withAbsoluteHeadPath(project, projectDir).head.path;
   const fs::path targetFolder = fs::absolute(fs::path(targetFile)).parent_path().lexically_normal();
@@ -311,9 +317,3 @@ Project relocateProject(Project project, const std::string& projectDir,
 }
 
 } // namespace tuft
-  project = withAbsoluteReferencePaths(std::move(project), projectDir); // references.h
-  project = withReferencePathsRelativeTo(std::move(project), folder); // references.h
-  // Reference images may lie anywhere (references.h): relative to the target's folder.
-  project = withReferencePathsRelativeTo(
-      withAbsoluteReferencePaths(std::move(project), projectDir),
-      fs::absolute(fs::path(targetFile)).parent_path().lexically_normal().string());
