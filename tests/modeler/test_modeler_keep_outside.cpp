@@ -243,4 +243,3 @@ std::unique_ptr<QObject> tuft::modeler::testing::makeKeepOutsideTest() {
 }
 
 #include "test_modeler_keep_outside.moc"
-

@@ -103,12 +103,12 @@ struct Fill {
 
 //! A whole hairstyle.
 struct Project {
-  int version = kProjectFormatVersion; //!< format version
-  std::string name;                    //!< shown in titles, written to exported files
-  HeadReference head;                  //!< the head
-  ProjectSettings settings;            //!< settings
-  std::vector<Tuft> tufts;             //!< user tufts (and baked ones)
-  std::vector<Fill> fills;             //!< generators
+  int version = kProjectFormatVersion;    //!< format version
+  std::string name;                       //!< shown in titles, written to exported files
+  HeadReference head;                     //!< the head
+  ProjectSettings settings;               //!< settings
+  std::vector<Tuft> tufts;                //!< user tufts (and baked ones)
+  std::vector<Fill> fills;                //!< generators
   std::vector<ReferenceImage> references; //!< pictures shown behind the head (references.h)
   bool operator==(const Project& o) const;
 
