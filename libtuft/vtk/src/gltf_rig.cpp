@@ -35,10 +35,15 @@ nlohmann::json array3(const glm::dvec3& v) {
 // A position as a 32-bit engine holds it: the joints' translations and inverse bind matrices
 // are made of these, so that a joint's world translation (the sum of its chain's translations,
 // exact in double) and the inverse bind matrix's translation cancel exactly at rest.
+// Each value goes through a volatile float: GCC 12 at -O2 dropped the rounding of two of the
+// three components of this function inlined into addGltfRig (seen in its output).
+double asFloat(double value) {
+  volatile float rounded = static_cast<float>(value);
+  return rounded;
+}
+
 glm::dvec3 asFloats(const glm::dvec3& v) {
-  const std::array<float, 3> f{static_cast<float>(v.x), static_cast<float>(v.y),
-                               static_cast<float>(v.z)};
-  return {f[0], f[1], f[2]};
+  return {asFloat(v.x), asFloat(v.y), asFloat(v.z)};
 }
 
 // The glTF frame's linear part F (scale `unit`) and the translation -t, column major: the
