@@ -103,6 +103,29 @@ std::vector<std::string> exportAsTheCliDoes(const std::string& project, const st
   return tuft::vtk::writeHair(scene.mesh, output, file);
 }
 
+// A binary FBX with its creation time blanked: Assimp's writer stamps the time of the export
+// (the Year..Millisecond integers of CreationTimeStamp and the CreationTime string), so two
+// exports a second apart differ there and nowhere else.
+std::string withoutFbxCreationTime(std::string bytes) {
+  for (const char* field : {"Year", "Month", "Day", "Hour", "Minute", "Second", "Millisecond"}) {
+    const std::string key = std::string(field) + "I"; // the name, then an int32 property
+    const std::size_t at = bytes.find(key);
+    if (at != std::string::npos && at + key.size() + 4 <= bytes.size())
+      bytes.replace(at + key.size(), 4, 4, '\0');
+  }
+  // The node name with its length byte, then a string property: uint32 length, text.
+  const std::string time = std::string("\x0c") + "CreationTimeS";
+  const std::size_t at = bytes.find(time);
+  if (at != std::string::npos && at + time.size() + 4 <= bytes.size()) {
+    std::uint32_t length = 0;
+    for (int k = 3; k >= 0; --k)
+      length = (length << 8) | static_cast<unsigned char>(bytes[at + time.size() + k]);
+    const std::size_t text = at + time.size() + 4;
+    if (text + length <= bytes.size()) bytes.replace(text, length, length, '0');
+  }
+  return bytes;
+}
+
 // The modeler's Export Hair of `project` (opened in `window`) into `folder`/hair<ext> and the
 // CLI's into `folder`/cli/hair<ext>: the same files, byte for byte (a .gltf's buffer too).
 // Returns the modeler's main file's bytes ("" when anything differs or failed).
@@ -119,9 +142,14 @@ std::string exportBothWays(MainWindow& window, const QDir& folder, const std::st
   const std::vector<std::string> written = exportAsTheCliDoes(project, theirs, springBones);
   for (const std::string& file : written) {
     const std::string name = QFileInfo(QString::fromStdString(file)).fileName().toStdString();
-    const std::string mine =
+    std::string mine =
         tuft::test::readFile(folder.filePath(QString::fromStdString(name)).toStdString());
-    if (mine.empty() || mine != tuft::test::readFile(file)) {
+    std::string cli = tuft::test::readFile(file);
+    if (extension == ".fbx") {
+      mine = withoutFbxCreationTime(mine);
+      cli = withoutFbxCreationTime(cli);
+    }
+    if (mine.empty() || mine != cli) {
       qWarning("%s differs from tuft export's", name.c_str());
       return "";
     }

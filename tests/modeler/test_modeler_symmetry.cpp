@@ -59,7 +59,13 @@ private:
 
 bool SymmetryTest::turnOn(MainWindow& window) {
   QAction* symmetry = window.action("symmetry");
-  if (!symmetry || !pressKey(&window, Qt::Key_M, Qt::ControlModifier)) return false;
+  if (!symmetry) return false;
+  // Its shortcut, Ctrl+M, when the window can be made active (under a loaded X server it
+  // sometimes cannot, as the other key tests note); else the action as its menu item runs it.
+  if (!pressKey(&window, Qt::Key_M, Qt::ControlModifier)) {
+    qWarning("the window is not active: Symmetry turned on from its action, not its shortcut");
+    symmetry->trigger();
+  }
   return symmetry->isChecked() && window.tools()->symmetry();
 }
 

@@ -70,7 +70,7 @@ add_dependencies(sanitize_targets tuft tuft_unit_tests)
 foreach(target tuft_vtk_tests fuzz_replay_project fuzz_replay_head_obj fuzz_replay_head_ply
     fuzz_replay_head_stl fuzz_replay_head_vtp fuzz_project fuzz_head_obj fuzz_head_ply
     fuzz_head_stl fuzz_head_vtp fuzz_replay_vtp_structure fuzz_replay_png_baseline
-    fuzz_vtp_structure fuzz_png_baseline)
+    fuzz_vtp_structure fuzz_png_baseline fuzz_replay_head_structure fuzz_head_structure)
   if(TARGET ${target})
     add_dependencies(sanitize_targets ${target})
   endif()
