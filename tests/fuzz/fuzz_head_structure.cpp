@@ -16,6 +16,8 @@
 #include "tuft/head.h"
 #include "tuft/vtk/head_io.h"
 
+#include <glm/geometric.hpp>
+
 #include <unistd.h>
 
 #include <array>
@@ -138,6 +140,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t k = 0; k < corners; ++k)
       face.push_back(static_cast<std::uint32_t>(c.byte() % vertexCount));
   }
+  // Whether some triangle has an area, as validateHead judges it (head.cpp: a cross product
+  // not zero, in the double precision the reader keeps): a head of none is refused.
+  bool anyArea = false;
+  for (const auto& face : faces) {
+    const tuft::Vec3& a = vertices[face[0]];
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+      anyArea = anyArea ||
+                glm::cross(vertices[face[k]] - a, vertices[face[k + 1]] - a) != tuft::Vec3(0.0);
+  }
   const int extras = c.byte(); // bits: which unused properties and elements the file has
 
   // The mutation: 0 none, 1 a cut inside the data, 2 an index past the vertices, 3 a wrong byte.
@@ -228,9 +239,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     head = tuft::vtk::readHeadFile(path);
   } catch (const tuft::Error&) {
-    // A whole file of triangles is a head; of polygons, the ear cut may find none in a
-    // degenerate one (then the file has no triangles and is refused).
-    check(mutation != 0 || polygons, "a whole file of triangles is read");
+    // A whole file of triangles is a head, unless every triangle has no area (a head that is
+    // refused as degenerate); of polygons, the ear cut may find none in a degenerate one
+    // (then the file has no triangles and is refused).
+    check(mutation != 0 || polygons || !anyArea, "a whole file of triangles is read");
     return 0;
   }
   check(mutation != 2, "an index past the vertices is refused");
