@@ -353,7 +353,7 @@ TEST_F(SceneRigExport, SpringBonesAreVrmcSpringBone10) {
   ASSERT_EQ(ext["springs"].size(), 2u);
   const auto& spring = ext["springs"][0];
   EXPECT_EQ(spring["name"], "tuft 7");
-  EXPECT_EQ(spring["colliderGroups"], nlohmann::json({0}));
+  EXPECT_EQ(spring["colliderGroups"], nlohmann::json::array({0}));
   ASSERT_EQ(spring["joints"].size(), 4u); // the chain with its tail joint
   const auto& joints = gltf["skins"][0]["joints"];
   for (std::size_t k = 0; k < 4; ++k) {
