@@ -41,7 +41,13 @@ bool Fill::operator==(const Fill& o) const {
 
 bool Project::operator==(const Project& o) const {
   return version == o.version && name == o.name && head == o.head && settings == o.settings &&
-         tufts == o.tufts && fills == o.fills && references == o.references;
+         tufts == o.tufts && fills == o.fills && references == o.references &&
+         groups == o.groups;
+}
+
+bool TuftGroup::operator==(const TuftGroup& o) const {
+  return id == o.id && name == o.name && tufts == o.tufts && hidden == o.hidden &&
+         locked == o.locked;
 }
 
 const Tuft* Project::findTuft(std::int32_t id) const {
@@ -53,6 +59,12 @@ const Tuft* Project::findTuft(std::int32_t id) const {
 const Fill* Project::findFill(std::int32_t id) const {
   for (const Fill& fill : fills)
     if (fill.id == id) return &fill;
+  return nullptr;
+}
+
+const TuftGroup* Project::findGroup(std::int32_t id) const {
+  for (const TuftGroup& group : groups)
+    if (group.id == id) return &group;
   return nullptr;
 }
 
@@ -87,6 +99,9 @@ std::int32_t Project::nextTuftId() const {
 }
 std::int32_t Project::nextFillId() const {
   return nextId(fills, "fill");
+}
+std::int32_t Project::nextGroupId() const {
+  return nextId(groups, "group");
 }
 
 const char* fillDirectionName(FillDirection direction) {

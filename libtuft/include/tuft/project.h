@@ -101,6 +101,17 @@ struct Fill {
   bool operator==(const Fill& o) const;
 };
 
+//! A named group of user tufts (tuft/groups.h): shown together in an editor's list, hidden and
+//! locked together there. Groups change nothing the project makes.
+struct TuftGroup {
+  std::int32_t id = 0;              //!< unique among groups, >= 1
+  std::string name;                 //!< free text
+  std::vector<std::int32_t> tufts;  //!< ids of user tufts, each in one group at most
+  bool hidden = false;              //!< not drawn (nor picked) in an editor's view
+  bool locked = false;              //!< not picked nor edited in an editor's view
+  bool operator==(const TuftGroup& o) const;
+};
+
 //! A whole hairstyle.
 struct Project {
   int version = kProjectFormatVersion;    //!< format version
@@ -110,12 +121,15 @@ struct Project {
   std::vector<Tuft> tufts;                //!< user tufts (and baked ones)
   std::vector<Fill> fills;                //!< generators
   std::vector<ReferenceImage> references; //!< pictures shown behind the head (references.h)
+  std::vector<TuftGroup> groups;          //!< groups of user tufts (groups.h); written when any
   bool operator==(const Project& o) const;
 
   const Tuft* findTuft(std::int32_t id) const;
   const Fill* findFill(std::int32_t id) const;
   std::int32_t nextTuftId() const;
   std::int32_t nextFillId() const;
+  const TuftGroup* findGroup(std::int32_t id) const;
+  std::int32_t nextGroupId() const;
 };
 
 //! Parses and validates a project from JSON text. `source` names it in messages; `baseDir`
