@@ -3,6 +3,7 @@
 
 #include "tuft/edits.h"
 
+#include "edits_internal.h"
 #include "tuft/error.h"
 #include "tuft/hairstyle.h"
 #include "tuft/profile.h"
@@ -21,13 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<Tuft>::iterator findUserTuft(Project& project, std::int32_t id) {
-  const auto it = std::find_if(project.tufts.begin(), project.tufts.end(),
-                               [id](const Tuft& t) { return t.id == id; });
-  if (it == project.tufts.end())
-    throw InvalidInput("tuft " + std::to_string(id) + " does not exist");
-  return it;
-}
+using edits_internal::findUserTuft;
+using edits_internal::userTuft;
 
 std::vector<Fill>::iterator findFill(Project& project, std::int32_t id) {
   const auto it = std::find_if(project.fills.begin(), project.fills.end(),
@@ -69,14 +65,8 @@ void checkFillEnds(const Project& project, const Fill& fill) {
                        " is not a drawn tuft of the project");
 }
 
-// The user tuft `id` of a project that is not to be changed.
-const Tuft& userTuft(const Project& project, std::int32_t id) {
-  const Tuft* tuft = project.findTuft(id);
-  if (!tuft) throw InvalidInput("tuft " + std::to_string(id) + " does not exist");
-  return *tuft;
-}
-
-// A new user tuft made from `source`: the next id, `suffix` after its name, no fill.
+// A new user tuft made from `source`: the next id, `suffix` after its name, no fill, in the
+// source's group (at its end) when the source is in one (groups.h).
 EditResult addDerived(const Project& project, const Tuft& source, Tuft derived,
                       const std::string& suffix, const HeadSurface& head) {
   derived.id = project.nextTuftId();
@@ -86,6 +76,11 @@ EditResult addDerived(const Project& project, const Tuft& source, Tuft derived,
   derived.mirrorOf.reset(); // a copy is nobody's twin (symmetry.h)
   snapRootToScalp(derived, head);
   EditResult result{project, derived.id, {}};
+  for (TuftGroup& group : result.project.groups)
+    if (std::find(group.tufts.begin(), group.tufts.end(), source.id) != group.tufts.end()) {
+      group.tufts.push_back(derived.id);
+      break;
+    }
   result.project.tufts.push_back(std::move(derived));
   return result;
 }
@@ -109,6 +104,8 @@ EditResult deleteTuft(const Project& project, std::int32_t id) {
   edited.tufts.erase(findUserTuft(edited, id));
   for (Tuft& t : edited.tufts) // its twin, if any, is a twin no longer (symmetry.h)
     if (t.mirrorOf == id) t.mirrorOf.reset();
+  for (TuftGroup& group : edited.groups) // groups left empty stay (groups.h)
+    group.tufts.erase(std::remove(group.tufts.begin(), group.tufts.end(), id), group.tufts.end());
   for (const Fill& f : edited.fills)
     if (f.start == id || f.end == id) result.removedFills.push_back(f.id);
   edited.fills.erase(std::remove_if(edited.fills.begin(), edited.fills.end(),
@@ -143,13 +140,8 @@ Project editSpringSettings(const Project& project,
 EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurface& head) {
   const Tuft& source = userTuft(project, id);
   Tuft turned = source;
-  const Vec3& h = head.center();
-  const double angle = kDuplicateTurnDegrees * M_PI / 180.0;
-  const double c = std::cos(angle), s = std::sin(angle);
-  for (Vec3& p : turned.points) {
-    const Vec3 r = p - h;
-    p = h + Vec3(c * r.x - s * r.y, s * r.x + c * r.y, r.z);
-  }
+  for (Vec3& p : turned.points)
+    p = edits_internal::turnAboutVertical(head.center(), kDuplicateTurnDegrees, p);
   return addDerived(project, source, std::move(turned), " copy", head);
 }
 

@@ -141,9 +141,15 @@ public:
                         {"opacity", &scalar},
                         {"height", &scalar},
                         {"offset", &vec2}});
+    group = object({{"id", &scalar},
+                    {"name", &scalar},
+                    {"tufts", &members},
+                    {"hidden", &scalar},
+                    {"locked", &scalar}});
     tufts.element = &tuft;
     fills.element = &fill;
     references.element = &reference;
+    groups.element = &group;
     root = object({{"format", &scalar},
                    {"version", &scalar},
                    {"name", &scalar},
@@ -151,7 +157,8 @@ public:
                    {"settings", &settings},
                    {"tufts", &tufts},
                    {"fills", &fills},
-                   {"references", &references}});
+                   {"references", &references},
+                   {"groups", &groups}});
   }
   ProjectShape(const ProjectShape&) = delete;
   ProjectShape& operator=(const ProjectShape&) = delete;
@@ -178,7 +185,10 @@ private:
   Shape fills{Kind::Array, nullptr, kMaxFills};
   Shape vec2{Kind::Array, &scalar, 2}; // references[i].offset
   Shape reference;
-  Shape references{Kind::Array, nullptr, 5}; // one per view (referenceViews)
+  Shape references{Kind::Array, nullptr, 5};      // one per view (referenceViews)
+  Shape members{Kind::Array, &scalar, kMaxTufts}; // groups[i].tufts
+  Shape group;
+  Shape groups{Kind::Array, nullptr, kMaxTufts};
 };
 
 const json_io::Shape& projectShape() {
@@ -239,6 +249,14 @@ public:
       for (std::size_t i = 0; i < references->size(); ++i)
         project.references.push_back(readReference((*references)[i], element("references", i)));
       rules_.references(project.references);
+    }
+    if (const Json* groups = find(root, "groups")) {
+      array(*groups, "groups");
+      rules_.groupCount(json_io::elementCount(*groups));
+      project.groups.reserve(groups->size());
+      for (std::size_t i = 0; i < groups->size(); ++i)
+        project.groups.push_back(readGroup((*groups)[i], element("groups", i)));
+      rules_.groups(project.groups);
     }
     return project;
   }
@@ -365,6 +383,29 @@ private:
                           number((*offset)[1], element(at, 1))};
     }
     return reference;
+  }
+
+  // A group of tufts (groups.h): its values here, its rules in Rules::groups.
+  TuftGroup readGroup(const Json& value, const std::string& path) const {
+    object(value, path);
+    keys(value, path, *projectShape().member("groups")->element);
+    TuftGroup group;
+    group.id = static_cast<std::int32_t>(
+        integer(required(value, path, "id"), member(path, "id"), kIdRange));
+    if (const Json* name = find(value, "name")) group.name = string(*name, member(path, "name"));
+    const std::string at = member(path, "tufts");
+    const Json& tufts = required(value, path, "tufts");
+    array(tufts, at);
+    // The count first: a huge array is refused before its ids are read.
+    rules_.groupSize(json_io::elementCount(tufts), at);
+    group.tufts.reserve(tufts.size());
+    for (std::size_t i = 0; i < tufts.size(); ++i)
+      group.tufts.push_back(static_cast<std::int32_t>(integer(tufts[i], element(at, i), kIdRange)));
+    if (const Json* hidden = find(value, "hidden"))
+      group.hidden = boolean(*hidden, member(path, "hidden"));
+    if (const Json* locked = find(value, "locked"))
+      group.locked = boolean(*locked, member(path, "locked"));
+    return group;
   }
 
   HeadReference readHead(const Json& value) const {
@@ -770,6 +811,19 @@ std::string serializeProject(const Project& project) {
       references.push_back(std::move(reference));
     }
     root["references"] = std::move(references);
+  }
+  if (!project.groups.empty()) { // absent: the files of before, byte for byte
+    Json groups = Json::array();
+    for (const TuftGroup& g : project.groups) {
+      Json group = Json::object();
+      group["id"] = g.id;
+      group["name"] = g.name;
+      group["tufts"] = g.tufts;
+      if (g.hidden) group["hidden"] = true;
+      if (g.locked) group["locked"] = true;
+      groups.push_back(std::move(group));
+    }
+    root["groups"] = std::move(groups);
   }
   return json_io::writeText(root);
 }

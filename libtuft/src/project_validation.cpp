@@ -326,6 +326,53 @@ void Rules::fill(const Fill& fill, std::size_t index) {
   if (fill.spring) spring(*fill.spring, member(path, "spring"));
 }
 
+void Rules::groupCount(std::size_t count) const {
+  if (count > kMaxTufts)
+    fail("groups",
+         std::to_string(count) + " groups, at most " + std::to_string(kMaxTufts) + " are allowed");
+}
+
+void Rules::groupSize(std::size_t count, const std::string& path) const {
+  if (count > kMaxTufts)
+    fail(path,
+         std::to_string(count) + " tufts, at most " + std::to_string(kMaxTufts) + " are allowed");
+}
+
+void Rules::groups(const std::vector<TuftGroup>& groups) const {
+  groupCount(groups.size());
+  std::unordered_map<std::int32_t, std::size_t> ids;
+  // Where each tuft is listed: the group's index and the member's.
+  std::unordered_map<std::int32_t, std::pair<std::size_t, std::size_t>> listed;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const TuftGroup& group = groups[i];
+    const std::string path = element("groups", i);
+    const std::string idPath = member(path, "id");
+    integer(group.id, kIdRange, idPath);
+    const auto [same, fresh] = ids.emplace(group.id, i);
+    if (!fresh)
+      fail(idPath, "duplicate id " + std::to_string(group.id) + " (also " +
+                       element("groups", same->second) + ")");
+    text(group.name, member(path, "name"));
+    const std::string at = member(path, "tufts");
+    groupSize(group.tufts.size(), at);
+    for (std::size_t j = 0; j < group.tufts.size(); ++j) {
+      const std::int32_t id = group.tufts[j];
+      const std::string where = element(at, j);
+      tuftReference(id, where);
+      const auto [it, first] = listed.emplace(id, std::make_pair(i, j));
+      if (first) continue;
+      const auto [otherGroup, otherIndex] = it->second;
+      const std::string other = element(member(element("groups", otherGroup), "tufts"), otherIndex);
+      if (otherGroup == i)
+        fail(where, "tuft " + std::to_string(id) + " is listed twice in group " +
+                        std::to_string(group.id) + " (also " + other + ")");
+      fail(where, "tuft " + std::to_string(id) + " is in group " + std::to_string(group.id) +
+                      " and in group " + std::to_string(groups[otherGroup].id) + " (" + other +
+                      "); a tuft is in one group at most");
+    }
+  }
+}
+
 void Rules::identity(std::int32_t id, std::size_t index, const char* list,
                      std::unordered_map<std::int32_t, std::size_t>& seen, const std::string& path) {
   integer(id, kIdRange, path);
@@ -411,6 +458,7 @@ void validateProject(const Project& project, const std::string& source,
   rules.fillCount(project.fills.size());
   for (std::size_t i = 0; i < project.fills.size(); ++i) rules.fill(project.fills[i], i);
   rules.references(project.references);
+  rules.groups(project.groups);
 }
 
 } // namespace tuft

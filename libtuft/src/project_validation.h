@@ -93,6 +93,13 @@ public:
   void spring(const SpringOverrides& spring, const std::string& path) const;
   //! The "references" list (references.h; references.cpp): known views, one image per view.
   void references(const std::vector<ReferenceImage>& references) const;
+  //! The number of groups (at most kMaxTufts).
+  void groupCount(std::size_t count) const;
+  //! The number of tufts of the group whose "tufts" is at `path` (at most kMaxTufts).
+  void groupSize(std::size_t count, const std::string& path) const;
+  //! The "groups" list (groups.h), once every tuft has been checked: ids >= 1 and unique, each
+  //! member a tuft of the project, in one group at most and listed once.
+  void groups(const std::vector<TuftGroup>& groups) const;
 
 private:
   void identity(std::int32_t id, std::size_t index, const char* list,

@@ -604,7 +604,7 @@ string(REPEAT "[[[[[[[[]]]]]]]]," 2350000 nested)
 tuft_hostile_write(unknown-key-nested.tuft.json
   "{\"format\": \"tuft-project\", \"version\": 1, \"junk\": [${nested}[]]}\n")
 unset(nested)
-project_message(m unknown-key-nested "junk: unknown key \\(expected one of: format, version, name, head, settings, tufts, fills, references\\)")
+project_message(m unknown-key-nested "junk: unknown key \\(expected one of: format, version, name, head, settings, tufts, fills, references, groups\\)")
 tuft_hostile_bounded(unknown-key-nested CAP 671088640 COMMAND info
   PROJECT ${generated}/unknown-key-nested.tuft.json STDERR "${m}")
 # A 20 KB project: five fills once around a tuft of 1000 control points, each within the

@@ -164,7 +164,7 @@ TEST(ProjectSyntax, UnknownKeys) {
   json["colour"] = "red";
   EXPECT_EQ(parseError(json),
             message("colour", "unknown key (expected one of: format, version, name, head, "
-                              "settings, tufts, fills, references)"));
+                              "settings, tufts, fills, references, groups)"));
   json = validJson();
   json["settings"]["diamterScale"] = 0.1;
   EXPECT_EQ(parseError(json),

@@ -35,7 +35,8 @@ EditResult addTuft(const Project& project, Tuft tuft);
 
 //! Removes the user tuft `id` and every fill that starts or ends at it (a fill cannot outlive
 //! its tufts); their ids are in removedFills, in project order. Its mirror twin (symmetry.h), if
-//! any, stays and is unlinked. InvalidInput for an unknown id.
+//! any, stays and is unlinked. It leaves its group (groups.h), which stays even when empty.
+//! InvalidInput for an unknown id.
 EditResult deleteTuft(const Project& project, std::int32_t id);
 
 //! Replaces the user tuft whose id is `tuft.id` by `tuft` (a property edit). InvalidInput
@@ -54,12 +55,14 @@ Project editSpringSettings(const Project& project,
 //! A copy of the user tuft `id` with the next free id, named "<name> copy", turned by
 //! kDuplicateTurnDegrees about the vertical (Z) axis through H and moved rigidly so that its
 //! root lies on the scalp (snapRootToScalp). It is no baked tuft and no twin: `fill` and
-//! `mirrorOf` are cleared.
+//! `mirrorOf` are cleared. It joins the source's group (groups.h), at its end, when the source
+//! is in one.
 EditResult duplicateTuft(const Project& project, std::int32_t id, const HeadSurface& head);
 
 //! The mirror image of the user tuft `id` in the head's plane of symmetry x = H.x, with the
 //! next free id, named "<name> mirrored", its root snapped onto the scalp (snapRootToScalp);
-//! `fill` and `mirrorOf` are cleared (addTwin in symmetry.h links the two).
+//! `fill` and `mirrorOf` are cleared (addTwin in symmetry.h links the two). It joins the
+//! source's group as duplicateTuft's copy does.
 EditResult mirrorTuft(const Project& project, std::int32_t id, const HeadSurface& head);
 
 //! Moves control point `index` of the user tuft `tuftId` to `position`. The root (index 0)
@@ -103,8 +106,8 @@ Project updateFill(const Project& project, const Fill& fill);
 
 //! The project with the fill `id` replaced by the tufts it generates, appended to the user
 //! tufts with the ids and names the generator gives them (expandHairstyle) and `fill` = id:
-//! the same tufts as bakeAllFills makes of that fill. InvalidInput for an unknown id or a fill
-//! that cannot be generated (the expandHairstyle message).
+//! the same tufts as bakeAllFills makes of that fill; they join no group (groups.h). InvalidInput
+//! for an unknown id or a fill that cannot be generated (the expandHairstyle message).
 Project bakeFill(const Project& project, std::int32_t id, const HeadSurface& head);
 
 //! The project with every fill replaced by its generated tufts (bakeFill of each, in one go:

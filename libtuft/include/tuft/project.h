@@ -104,11 +104,11 @@ struct Fill {
 //! A named group of user tufts (tuft/groups.h): shown together in an editor's list, hidden and
 //! locked together there. Groups change nothing the project makes.
 struct TuftGroup {
-  std::int32_t id = 0;              //!< unique among groups, >= 1
-  std::string name;                 //!< free text
-  std::vector<std::int32_t> tufts;  //!< ids of user tufts, each in one group at most
-  bool hidden = false;              //!< not drawn (nor picked) in an editor's view
-  bool locked = false;              //!< not picked nor edited in an editor's view
+  std::int32_t id = 0;             //!< unique among groups, >= 1
+  std::string name;                //!< free text
+  std::vector<std::int32_t> tufts; //!< ids of user tufts, each in one group at most
+  bool hidden = false;             //!< not drawn (nor picked) in an editor's view
+  bool locked = false;             //!< not picked nor edited in an editor's view
   bool operator==(const TuftGroup& o) const;
 };
 

@@ -21,10 +21,10 @@ namespace tuft {
 //! counter-clockwise seen from the axis' tip; the vertical Z axis by default, the way Duplicate
 //! turns), then moved by `offset` (world units).
 struct SelectionTransform {
-  Vec3 offset{0.0};          //!< translation, world units
-  double turnDegrees = 0.0;  //!< rotation about the axis through H
-  Vec3 axis{0.0, 0.0, 1.0};  //!< rotation axis (any length > 0)
-  double scale = 1.0;        //!< uniform scale about H, > 0
+  Vec3 offset{0.0};         //!< translation, world units
+  double turnDegrees = 0.0; //!< rotation about the axis through H
+  Vec3 axis{0.0, 0.0, 1.0}; //!< rotation axis (any length > 0)
+  double scale = 1.0;       //!< uniform scale about H, > 0
   //! Whether it changes nothing (zero offset and turn, scale 1).
   bool isIdentity() const;
 };
