@@ -330,3 +330,15 @@ TEST(GroupsFile, Messages) {
   json["group"] = Json::array();
   EXPECT_EQ(parseError(json), message("group", "unknown key (did you mean \"groups\"?)"));
 }
+
+// The error example of docs/project-format.md ("Errors") for groups is the real message.
+TEST(GroupsFile, TheDocumentedMessageIsTheRealOne) {
+  const std::string line = "x.tuft.json: groups[1].tufts[0]: tuft 3 is in group 2 and in group 1 "
+                           "(groups[0].tufts[1]); a tuft is in one group at most";
+  Project project = validProject();
+  project.groups = {group(1, "Fringe", {4, 3}), group(2, "Back", {3})};
+  EXPECT_EQ(parseError(serializeProject(project)), line);
+  const std::string docs =
+      readFile(fs::path(TUFT_TEST_DATA_DIR) / ".." / "docs" / "project-format.md");
+  EXPECT_NE(docs.find(line + "\n"), std::string::npos);
+}
