@@ -140,7 +140,9 @@ TEST(Edits, DuplicateTurnsTenDegreesAboutTheVerticalThroughH) {
 }
 
 TEST(Edits, MirrorIsInThePlaneXEqualsHx) {
-  const Project project{1, "p", {}, {}, {lock(1, {{4, 2, 10}, {6, 1, 12}, {7, -1, 11}})}, {}, {}};
+  Project project;
+  project.name = "p";
+  project.tufts = {lock(1, {{4, 2, 10}, {6, 1, 12}, {7, -1, 11}})};
   const EditResult mirrored = tuft::mirrorTuft(project, 1, boxHead());
   EXPECT_EQ(mirrored.id, 2);
   const Tuft& t = mirrored.project.tufts.at(1);
