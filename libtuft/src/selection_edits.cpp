@@ -25,6 +25,12 @@ std::unordered_set<std::int32_t> selectedTufts(const Project& project,
   return {ids.begin(), ids.end()};
 }
 
+// The largest magnitude of the components: 0 for no direction, and what a direction is divided
+// by before it is normalised, so that neither a tiny nor a huge one underflows or overflows.
+double largest(const Vec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
 bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -37,7 +43,7 @@ void checkTransform(const SelectionTransform& t) {
     throw InvalidInput("the turn must be a finite number of degrees, got " +
                        json_io::formatNumber(t.turnDegrees));
   if (!finite(t.axis)) throw InvalidInput("the turn's axis must be finite");
-  if (t.turnDegrees != 0.0 && !(glm::length(t.axis) > 0.0))
+  if (t.turnDegrees != 0.0 && !(largest(t.axis) > 0.0))
     throw InvalidInput("the turn's axis has no direction (it is zero)");
   if (!finite(t.offset)) throw InvalidInput("the offset must be finite");
 }
@@ -58,7 +64,7 @@ Vec3 transformPoint(const SelectionTransform& transform, const Vec3& center, con
       q = edits_internal::turnAboutVertical(center, degrees, q);
     } else {
       // Rodrigues' rotation formula about the unit axis k.
-      const Vec3 k = glm::normalize(a);
+      const Vec3 k = glm::normalize(a / largest(a));
       const double angle = transform.turnDegrees * M_PI / 180.0;
       const double c = std::cos(angle), s = std::sin(angle);
       const Vec3 r = q - center;

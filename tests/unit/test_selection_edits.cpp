@@ -101,6 +101,11 @@ TEST(SelectionTransform, TransformPointScalesTurnsThenMoves) {
   // About the diagonal (1, 1, 1): a third of a turn cycles the axes.
   expectNear(transformPoint(turned(120, Vec3(1, 1, 1)), c, c + Vec3(1, 0, 0)), c + Vec3(0, 1, 0),
              1e-15);
+  // A tiny or a huge axis is a direction all the same.
+  expectNear(transformPoint(turned(90, Vec3(1e-300, 0, 0)), c, c + Vec3(0, 1, 0)),
+             c + Vec3(0, 0, 1), 1e-15);
+  expectNear(transformPoint(turned(120, Vec3(1e300, 1e300, 1e300)), c, c + Vec3(1, 0, 0)),
+             c + Vec3(0, 1, 0), 1e-15);
   // The identity gives the point back, bit for bit.
   const Vec3 p(0.1, -0.7, 1.0 / 3.0);
   EXPECT_EQ(transformPoint(SelectionTransform{}, c, p), p);
@@ -197,6 +202,8 @@ TEST(SelectionEdits, TransformErrors) {
   EXPECT_EQ(error({1}, turned(nan)), "the turn must be a finite number of degrees, got nan");
   EXPECT_EQ(error({1}, turned(90, Vec3(0, nan, 1))), "the turn's axis must be finite");
   EXPECT_EQ(error({1}, turned(90, Vec3(0.0))), "the turn's axis has no direction (it is zero)");
+  EXPECT_EQ(error({1}, turned(90, Vec3(-0.0, 0, -0.0))),
+            "the turn's axis has no direction (it is zero)");
   EXPECT_EQ(error({1}, moved(Vec3(0, 0, inf))), "the offset must be finite");
   // A zero axis without a turn is no error: an offset alone.
   EXPECT_NO_THROW(transformTufts(project, {1}, turned(0, Vec3(0.0)), head));

@@ -29,7 +29,8 @@ struct SelectionTransform {
   bool isIdentity() const;
 };
 
-//! The point `p` under `transform` about `center` (no scalp snapping).
+//! The point `p` under `transform` about `center` (no scalp snapping). The transform is not
+//! checked here (transformTufts does): a turn about a zero axis gives NaN.
 Vec3 transformPoint(const SelectionTransform& transform, const Vec3& center, const Vec3& p);
 
 //! Every control point of the user tufts `ids` transformed about H (transformPoint), then each
