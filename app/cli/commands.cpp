@@ -309,6 +309,8 @@ ExitStatus runInfo(const InfoOptions& options) {
             << ")\n";
   std::cout << "head:        " << headDescription(project.head) << "\n";
   std::cout << "user tufts:  " << project.tufts.size() << "\n";
+  if (!project.groups.empty()) // only with groups: the output of other projects as before
+    std::cout << "groups:      " << project.groups.size() << "\n";
   std::cout << "fills:       " << scene.hairstyle.fills.size() << "\n";
   for (const FillSummary& fill : scene.hairstyle.fills) {
     const Fill* source = project.findFill(fill.fillId);

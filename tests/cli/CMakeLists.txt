@@ -51,6 +51,12 @@ tuft_add_cli_test(NAME cli.tiny.info.figures
 tuft_add_cli_test(NAME cli.tiny.info.json.figures
   ARGS info ${tiny} --json
   EXPECT_STDOUT "\"name\": \"tiny\",.*\"userTufts\": 2,\n  \"fills\": \\[\n    {\n      \"id\": 1,\n      \"name\": \"back\",\n      \"around\": 2,\n      \"crown\": 0,\n      \"neck\": 4\n    }\n  \\],\n  \"totalTufts\": 8,")
+# Groups (docs/project-format.md, "groups"): tiny with its two tufts in a hidden group and an
+# empty group; `info` counts the groups and prints the same figures otherwise (hidden tufts
+# are built as any other).
+tuft_add_cli_test(NAME cli.grouped.info
+  ARGS info ${projects}/grouped.tuft.json
+  EXPECT_STDOUT "project: +grouped \\(.*grouped\\.tuft\\.json\\)\nhead: +file sphere-head\\.obj\nuser tufts: +2\ngroups: +2\nfills: +1\n  fill 1 \"back\": N=2 crown=0 neck=4\ntotal tufts: +8\n")
 # Hair inside the head (docs/method.md, "Hair inside the head"): the samples kept outside the
 # head have none, the spirals of styles-curls and styles-hairstyle included (their strokes
 # lifted for the spiral's reach, docs/method.md, "Keeping hair outside the head"); Fig. 11 (e),
