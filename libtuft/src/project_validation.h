@@ -52,8 +52,9 @@ std::string versionReason(const std::string& value);
 using RangeReason = std::function<std::string(const std::string&, IntRange)>;
 
 //! The semantic rules. Parts are checked in file order: version, name, head, settings, tufts,
-//! fills; tufts before the fills that name them, and head.center before the tufts' first
-//! points. Every check throws InvalidInput "<source>: <path>: <reason>".
+//! fills, references, groups; tufts before the fills and groups that name them, and
+//! head.center before the tufts' first points. Every check throws InvalidInput "<source>: <path>:
+//! <reason>".
 class Rules {
 public:
   //! `baseDir`: the folder head.path is resolved against; empty: lexical checks only.

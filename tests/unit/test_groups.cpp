@@ -4,6 +4,7 @@
 #include "tuft/error.h"
 #include "tuft/groups.h"
 #include "tuft/presets.h"
+#include "tuft/symmetry.h"
 
 #include "mannequin.h"
 #include "messages.h"
@@ -180,6 +181,22 @@ TEST(Groups, CopiesJoinTheSourcesGroup) {
   EXPECT_EQ(loose.project.groups, project.groups);
   EXPECT_EQ(groupOf(mirrorTuft(project, 2, head).project, 4), nullptr);
   EXPECT_EQ(validateError(mirrored.project), "no error");
+}
+
+TEST(Groups, TwinsFollowTheRules) {
+  // Symmetry's edits (symmetry.h) are made of mirrorTuft and deleteTuft: a twin joins its
+  // source's group; deleting a tuft with its twin takes both out.
+  Project project;
+  project.tufts = {scalpTuft(1, Vec3(0.5, -0.5, 0.7)), scalpTuft(2, Vec3(-0.2, 0.8, 0.5))};
+  project.groups = {group(3, "right", {1}), group(4, "back", {2})};
+  const HeadSurface& head = mannequinSurface();
+  const EditResult twin = addTwin(project, 1, head);
+  EXPECT_EQ(twin.id, 3);
+  EXPECT_EQ(twin.project.groups[0].tufts, (Ids{1, 3}));
+  EXPECT_EQ(twin.project.groups[1].tufts, Ids{2});
+  const EditResult gone = deleteWithTwin(twin.project, 3);
+  EXPECT_EQ(gone.project.groups,
+            (std::vector<TuftGroup>{group(3, "right", {}), project.groups[1]}));
 }
 
 TEST(Groups, BakingAndPresetsAddNoGroup) {
