@@ -16,7 +16,8 @@ add_library(tuft_modeler STATIC
   recovery.cpp recovery.h
   references.cpp references.h
   swing.cpp swing.h swing_panel.cpp swing_panel.h mainwindow_swing.cpp
-  mainwindow_symmetry.cpp
+  mainwindow_symmetry.cpp mainwindow_groups.cpp
+  transform_panel.cpp transform_panel.h
   tools.cpp tools.h
   tufttree.cpp tufttree.h)
 target_include_directories(tuft_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -193,6 +193,7 @@ HairView::HairView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   renderer_->AddActor(headActor_);
 
   hairData_ = vtkSmartPointer<vtkPolyData>::New();
+  fullHair_ = hairData_;
   hairActor_ = makeActor(hairData_);
   hairMapper_ = static_cast<vtkPolyDataMapper*>(hairActor_->GetMapper());
   // The document's hair carries its tufts' colours (Document adds tuftColors).
@@ -362,22 +363,75 @@ void HairView::setHead(vtkPolyData* head) {
   static_cast<vtkGlyph3DMapper*>(draftPointsActor_->GetMapper())->SetScaleFactor(handleRadius_);
 }
 
+namespace {
+
+// `hair` without the triangles of the tufts `hidden` (sorted): its points and point arrays
+// shared, its triangles and their cell arrays copied.
+vtkSmartPointer<vtkPolyData> withoutTufts(vtkPolyData* hair,
+                                          const std::vector<std::int32_t>& hidden) {
+  auto shown = vtkSmartPointer<vtkPolyData>::New();
+  shown->SetPoints(hair->GetPoints());
+  shown->GetPointData()->ShallowCopy(hair->GetPointData());
+  vtkDataArray* ids = hair->GetCellData()->GetArray(tuft::vtk::arrays::kTuftId);
+  vtkCellArray* polys = hair->GetPolys();
+  if (!ids || !polys) return shown;
+  const vtkIdType cells = polys->GetNumberOfCells();
+  auto kept = vtkSmartPointer<vtkCellArray>::New();
+  kept->AllocateEstimate(cells, 3);
+  vtkCellData* out = shown->GetCellData();
+  out->CopyAllocate(hair->GetCellData(), cells);
+  vtkIdType next = 0;
+  vtkIdType count = 0;
+  const vtkIdType* points = nullptr;
+  for (vtkIdType cell = 0; cell < cells; ++cell) {
+    const auto tuft = static_cast<std::int32_t>(ids->GetTuple1(cell));
+    if (std::binary_search(hidden.begin(), hidden.end(), tuft)) continue;
+    polys->GetCellAtId(cell, count, points);
+    kept->InsertNextCell(count, points);
+    out->CopyData(hair->GetCellData(), cell, next++);
+  }
+  out->Squeeze();
+  shown->SetPolys(kept);
+  return shown;
+}
+
+} // namespace
+
 void HairView::setHair(vtkPolyData* hair) {
-  hairData_ = hair;
+  fullHair_ = hair;
+  showHair();
+}
+
+void HairView::showHair() {
+  hairData_ = hiddenTufts_.empty() ? fullHair_ : withoutTufts(fullHair_, hiddenTufts_);
   hairMapper_->SetInputData(hairData_);
   lodFilter_->SetInputData(hairData_);
-  if (hairOutline_) static_cast<vtkPolyDataMapper*>(hairOutline_->GetMapper())->SetInputData(hair);
-  hairChanged();
+  if (hairOutline_)
+    static_cast<vtkPolyDataMapper*>(hairOutline_->GetMapper())->SetInputData(hairData_);
+  hairLocatorStale_ = true;
+}
+
+bool HairView::setHiddenTufts(std::vector<std::int32_t> ids) {
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids == hiddenTufts_) return false;
+  hiddenTufts_ = std::move(ids);
+  showHair();
+  return true;
 }
 
 void HairView::hairChanged() {
-  hairLocatorStale_ = true;
+  // The hair's content changed: the copy without the hidden tufts is made again.
+  if (!hiddenTufts_.empty())
+    showHair();
+  else
+    hairLocatorStale_ = true;
 }
 
 void HairView::setPose(vtkPolyData* posed, const glm::dmat4& headPose) {
   if (posed) {
-    if (!restHair_) restHair_ = hairData_;
-    if (hairData_ != posed) setHair(posed);
+    if (!restHair_) restHair_ = fullHair_;
+    if (fullHair_ != posed) setHair(posed);
     headPose_ = headPose;
   } else {
     if (restHair_) setHair(restHair_);

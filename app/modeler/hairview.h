@@ -90,8 +90,14 @@ public:
   bool posed() const { return restHair_ != nullptr; }
   //! The head's transform as shown (the identity at rest).
   const glm::dmat4& headPose() const { return headPose_; }
-  //! The hair shown: the one of setHair, or the posed copy of setPose.
+  //! The hair shown: the one of setHair, or the posed copy of setPose, without the hidden
+  //! tufts (setHiddenTufts).
   vtkPolyData* shownHair() const { return hairData_; }
+  //! Tufts (user and generated ids, any order) left out of the hair drawn and picked: the
+  //! tufts of hidden groups (tuft/groups.h). Empty shows every tuft, the hair as set.
+  //! Returns whether the hidden tufts changed (the hair shown was then made anew).
+  bool setHiddenTufts(std::vector<std::int32_t> ids);
+  const std::vector<std::int32_t>& hiddenTufts() const { return hiddenTufts_; }
 
   //! Tufts outlined as selected (their swept meshes): a silhouette in the selection colour
   //! around them, their own colour left as it is; empty for none.
@@ -208,6 +214,8 @@ protected:
 private:
   void updateToonViewport();
   void updateVisibility();
+  //! hairData_ made from fullHair_ and hiddenTufts_, and given to the mappers.
+  void showHair();
   void applyHeadPose();
   void placePlane();
   void frameFinished();
@@ -238,7 +246,9 @@ private:
   vtkSmartPointer<vtkActor> draftLineActor_;
   vtkSmartPointer<vtkActor> previewActor_;
   vtkSmartPointer<vtkPolyData> headData_;
-  vtkSmartPointer<vtkPolyData> hairData_;
+  vtkSmartPointer<vtkPolyData> hairData_; //!< drawn and picked: fullHair_ less hiddenTufts_
+  vtkSmartPointer<vtkPolyData> fullHair_; //!< as setHair gave it
+  std::vector<std::int32_t> hiddenTufts_; //!< sorted (setHiddenTufts)
   vtkSmartPointer<vtkPolyData> restHair_; //!< the hair while a pose is shown (setPose)
   glm::dmat4 headPose_{1.0};
   vtkSmartPointer<vtkCellPicker> headPicker_;

@@ -8,6 +8,7 @@
 
 #include "tuft/edits.h"
 #include "tuft/presets.h"
+#include "tuft/selection_edits.h"
 #include "tuft/project.h"
 
 #include <QMainWindow>
@@ -39,6 +40,7 @@ class ReferenceImages;
 class ReferencePanel;
 class SwingPanel;
 class SwingPreview;
+class TransformPanel;
 class TuftPanel;
 class TuftTree;
 
@@ -74,6 +76,8 @@ public:
   ToolController* tools() const { return tools_; }
   TuftPanel* tuftPanel() const { return tuftPanel_; }
   FillPanel* fillPanel() const { return fillPanel_; }
+  //! The Transform panel (transform_panel.h): a move, turn and scale of the selected tufts.
+  TransformPanel* transformPanel() const { return transformPanel_; }
   //! The 3D view's preview of the span the fill panel's choices cover (mainwindow_fill.cpp).
   FillPreview* fillPreview() const { return fillPreview_.get(); }
   DefaultsPanel* defaultsPanel() const { return defaultsPanel_; }
@@ -135,6 +139,30 @@ public:
   bool bakeSelectedFill();
   bool bakeAllFills();
 
+  //! Many tufts at once (mainwindow_groups.cpp, tuft/groups.h, tuft/selection_edits.h). Each
+  //! is one undo step; false (and reported) when refused: nothing selected, a locked tuft.
+  //! Moves, turns and scales the selected drawn tufts about H, roots kept on the scalp (with
+  //! Symmetry on, their twins follow).
+  bool transformSelection(const tuft::SelectionTransform& transform);
+  //! A new group of the selected drawn tufts, named `name` (empty: "Group <id>"); the tufts
+  //! leave the groups they were in.
+  bool groupSelection(const QString& name = {});
+  //! The selected group (selectedGroupId) dissolved: its tufts stay, in no group.
+  bool ungroupSelected();
+  bool renameSelectedGroup(const QString& name);
+  bool setSelectedGroupHidden(bool hidden);
+  bool setSelectedGroupLocked(bool locked);
+  //! Shows every hidden group again, in one step.
+  bool showAllGroups();
+  //! The two selected drawn tufts linked as mirror twins (tuft/symmetry.h), geometry unchanged.
+  bool linkSelectedTwins();
+  //! The group a group action applies to: the one whose row is current in the list, else the
+  //! group of the primary selected tuft; 0 for none.
+  std::int32_t selectedGroupId() const;
+  //! The name the next Group or Rename dialog answers with, instead of asking (for scripts and
+  //! tests); an empty one cancels it.
+  void setNextGroupName(const QString& name) { nextGroupName_ = name.isNull() ? "" : name; }
+
   //! Presets (mainwindow_presets.cpp, tuft/presets.h). Saves the selected tuft, or the selected
   //! fill with its two tufts, as a preset file; false (and reported) when nothing fits or the
   //! file cannot be written.
@@ -162,6 +190,22 @@ private:
   void buildReferences(); // references.cpp
   //! The Symmetry toggle and Unlink Twin (mainwindow_symmetry.cpp).
   void buildSymmetry();
+  //! The Group menu, its actions and the list's context menu (mainwindow_groups.cpp).
+  void buildGroups();
+  //! The selected drawn tufts for an edit named `title`; empty (and reported) when none is
+  //! selected or one is locked.
+  std::vector<std::int32_t> editableSelection(const QString& title);
+  //! The tufts the view leaves out: those of hidden groups, and the tufts of fills between two
+  //! hidden tufts.
+  std::vector<std::int32_t> hiddenTuftIds() const;
+  //! With Symmetry on, `ids` without the tufts whose twin comes earlier in it (an edit goes to
+  //! one of the two and reaches the other through withTwinsFollowing); `ids` otherwise.
+  std::vector<std::int32_t> oneOfEachTwin(const std::vector<std::int32_t>& ids) const;
+  //! `edited` with the twin of each of `ids` made its mirror image again when symmetry is on.
+  tuft::Project withTwinsFollowing(const tuft::Project& edited,
+                                   const std::vector<std::int32_t>& ids) const;
+  //! The name for a group: setNextGroupName's, else a dialog's (null: cancelled).
+  QString groupName(const QString& title, const QString& current);
   //! `edited` with the twin of tuft `id` made its mirror image again when symmetry is on.
   tuft::Project withTwinFollowing(const tuft::Project& edited, std::int32_t id) const;
   //! One spring parameter of the hairstyle ("stiffness", "gravityPower", "dragForce") as an
@@ -191,8 +235,10 @@ private:
                                                const tuft::HeadSurface&));
   //! Builds the project `bake` returns off the GUI thread and makes it one undo step.
   bool bakeWithProgress(const QString& text, const std::function<tuft::Project()>& bake);
+  //! `edit` applied to every selected drawn tuft (`allSelected`), or to the primary one alone
+  //! (a rename), with the twins following under Symmetry; one undo step.
   void editSelectedTuft(const QString& text, const QString& property,
-                        const std::function<void(tuft::Tuft&)>& edit);
+                        const std::function<void(tuft::Tuft&)>& edit, bool allSelected = true);
   //! `control`: the slider or spin box being dragged (its steps merge), empty for a one-shot
   //! change.
   void editSelectedFill(const QString& control);
@@ -229,6 +275,7 @@ private:
   DefaultsPanel* defaultsPanel_;
   TuftPanel* tuftPanel_;
   FillPanel* fillPanel_;
+  TransformPanel* transformPanel_ = nullptr;
   QLabel* statusLabel_;
   QLabel* countLabel_;
   QTimer* statusTimer_ = nullptr;
@@ -251,6 +298,7 @@ private:
   bool choosingFill_ = false;        // the preview is shown (see updateFillPreview)
   bool fullCircleConfirmed_ = false; // during confirmFullCircle
   QString nextPresetFile_;           // null: ask (setNextPresetFile)
+  QString nextGroupName_;            // null: ask (setNextGroupName)
 };
 
 } // namespace tuft::modeler

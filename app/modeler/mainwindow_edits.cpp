@@ -11,10 +11,14 @@
 
 #include "tuft/edits.h"
 #include "tuft/error.h"
+#include "tuft/groups.h"
 #include "tuft/keep_outside.h"
+#include "tuft/selection_edits.h"
 #include "tuft/symmetry.h"
 
 #include <QLabel>
+
+#include <algorithm>
 
 namespace tuft::modeler {
 
@@ -34,16 +38,30 @@ bool MainWindow::applyChange(const QString& text, const std::function<Project()>
 }
 
 void MainWindow::editSelectedTuft(const QString& text, const QString& property,
-                                  const std::function<void(Tuft&)>& edit) {
+                                  const std::function<void(Tuft&)>& edit, bool allSelected) {
   const Selection s = tools_->selection();
-  if (s.kind != Selection::Kind::Tuft || !document_->project().findTuft(s.id)) return;
+  const Project& project = document_->project();
+  if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) return;
+  std::vector<std::int32_t> ids{s.id};
+  if (allSelected && tools_->selectedTufts().size() > 1)
+    ids = oneOfEachTwin(tools_->selectedTufts());
+  for (const std::int32_t id : ids)
+    if (isTuftLocked(project, id)) {
+      reportError(text, tr("Tuft %1 is in a locked group: unlock the group to edit it").arg(id));
+      updatePanels();
+      return;
+    }
   // The steps of one slider drag (or one spin box edit) are one undo step.
   const QString key = property.isEmpty()
                           ? QString()
                           : QString("tuft:%1:%2:%3").arg(s.id).arg(property).arg(editSession_);
+  if (ids.size() == 1) {
+    applyChange(
+        text, [&] { return withTwinFollowing(editTuft(project, s.id, edit), s.id); }, key);
+    return;
+  }
   applyChange(
-      text, [&] { return withTwinFollowing(editTuft(document_->project(), s.id, edit), s.id); },
-      key);
+      text, [&] { return withTwinsFollowing(editTufts(project, ids, edit), ids); }, key);
 }
 
 void MainWindow::editSelectedFill(const QString& control) {
@@ -102,15 +120,39 @@ bool MainWindow::createFill(const Fill& values) {
   // New fills keep their tufts outside the head (docs/modeler.md).
   Fill fill = values;
   if (!fill.keepOutside) fill.keepOutside = kDefaultOutsideMargin;
+  // With Symmetry on, a fill between two tufts that have twins gets its mirror image between
+  // the twins in the same step: the same densities the other way round the head (a mirror
+  // turns counter-clockwise into clockwise), unless the twins are its own two ends the other
+  // way about (the mirrored fill would be itself).
+  const std::int32_t startTwin = tools_->symmetry() ? twinOf(project, fill.start) : 0;
+  const std::int32_t endTwin = tools_->symmetry() ? twinOf(project, fill.end) : 0;
+  const bool mirrored = startTwin && endTwin && !(startTwin == fill.end && endTwin == fill.start);
   EditResult made;
+  std::int32_t mirrorId = 0;
   if (!applyChange(tr("New fill"), [&] {
         made = addFill(project, fill);
-        return made.project;
+        if (!mirrored) return made.project;
+        Fill twin = fill;
+        twin.start = startTwin;
+        twin.end = endTwin;
+        if (fill.direction == FillDirection::CounterClockwise)
+          twin.direction = FillDirection::Clockwise;
+        else if (fill.direction == FillDirection::Clockwise)
+          twin.direction = FillDirection::CounterClockwise;
+        const EditResult second = addFill(made.project, twin);
+        mirrorId = second.id;
+        return second.project;
       }))
     return false;
   tools_->select({Selection::Kind::Fill, made.id});
-  showStatus(
-      tr("Fill %1 made %2 tufts").arg(made.id).arg(document_->generatedTufts(made.id).size()));
+  if (mirrorId)
+    showStatus(tr("Fill %1 made %2 tufts, and its mirror image fill %3 between the twins")
+                   .arg(made.id)
+                   .arg(document_->generatedTufts(made.id).size())
+                   .arg(mirrorId));
+  else
+    showStatus(
+        tr("Fill %1 made %2 tufts").arg(made.id).arg(document_->generatedTufts(made.id).size()));
   return true;
 }
 
@@ -123,11 +165,40 @@ bool MainWindow::deleteSelection() {
     showStatus(tr("Fill %1 deleted").arg(s.id));
     return true;
   }
+  if (tools_->selectedTufts().size() > 1) {
+    const std::vector<std::int32_t> ids = editableSelection(tr("Delete"));
+    if (ids.empty()) return false;
+    // With symmetry on, the twins go with them.
+    std::vector<std::int32_t> all = ids;
+    if (tools_->symmetry())
+      for (const std::int32_t id : ids)
+        if (const std::int32_t twin = twinOf(project, id);
+            twin && std::find(all.begin(), all.end(), twin) == all.end())
+          all.push_back(twin);
+    EditResult deleted;
+    if (!applyChange(tr("Delete %1 tufts").arg(all.size()), [&] {
+          deleted = deleteTufts(project, all);
+          return deleted.project;
+        }))
+      return false;
+    tools_->select({});
+    const auto removedFills = static_cast<int>(deleted.removedFills.size());
+    showStatus(removedFills ? tr("%1 tufts deleted, with the %2 fill(s) that used them")
+                                  .arg(all.size())
+                                  .arg(removedFills)
+                            : tr("%1 tufts deleted").arg(all.size()));
+    return true;
+  }
   if (s.kind != Selection::Kind::Tuft || !project.findTuft(s.id)) {
     reportError(tr("Delete"),
                 s.kind == Selection::Kind::Tuft
                     ? tr("Generated tufts belong to their fill: delete or bake the fill")
                     : tr("Select a tuft or a fill to delete"));
+    return false;
+  }
+  if (isTuftLocked(project, s.id)) {
+    reportError(tr("Delete"),
+                tr("Tuft %1 is in a locked group: unlock the group to delete it").arg(s.id));
     return false;
   }
   EditResult deleted;
@@ -171,13 +242,37 @@ bool MainWindow::addDerivedTuft(const QString& title, const QString& text,
     reportError(title, tr("Select a drawn tuft first"));
     return false;
   }
-  EditResult made;
-  if (!applyChange(text, [&] {
-        made = edit(document_->project(), s.id, *document_->head().surface);
-        return made.project;
-      }))
+  // Every selected tuft; with Symmetry on, a duplicate of a tuft with a twin gets its own twin
+  // (the mirror image of the duplicate), so that the pair stays symmetric. Mirror makes twins
+  // of its own: a mirrored copy is not mirrored again.
+  const std::vector<std::int32_t> ids = tools_->selectedTufts().size() > 1
+                                            ? tools_->selectedTufts()
+                                            : std::vector<std::int32_t>{s.id};
+  const bool twins = tools_->symmetry() && edit == &duplicateTuft;
+  const std::vector<std::int32_t> sources = twins ? oneOfEachTwin(ids) : ids;
+  std::vector<std::int32_t> made;
+  const HeadSurface& head = *document_->head().surface;
+  if (!applyChange(sources.size() > 1 ? tr("%1 (%2 tufts)").arg(text).arg(sources.size()) : text,
+                   [&] {
+                     made.clear();
+                     Project project = document_->project();
+                     for (const std::int32_t id : sources) {
+                       EditResult one = edit(project, id, head);
+                       made.push_back(one.id);
+                       project = std::move(one.project);
+                       if (twins && twinOf(project, id)) {
+                         EditResult twin = addTwin(project, one.id, head);
+                         made.push_back(twin.id);
+                         project = std::move(twin.project);
+                       }
+                     }
+                     return project;
+                   }))
     return false;
-  tools_->select({Selection::Kind::Tuft, made.id});
+  if (made.size() == 1)
+    tools_->select({Selection::Kind::Tuft, made.front()});
+  else
+    tools_->selectTufts(made, made.front());
   return true;
 }
 

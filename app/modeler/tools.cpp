@@ -5,15 +5,18 @@
 
 #include "tuft/edits.h"
 #include "tuft/error.h"
+#include "tuft/groups.h"
 #include "tuft/inside.h"
 #include "tuft/keep_outside.h"
 #include "tuft/sweep.h"
 #include "tuft/symmetry.h"
 
 #include <QKeyEvent>
+#include <QRubberBand>
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tuft::modeler {
@@ -22,6 +25,9 @@ namespace {
 
 // How close (in pixels) a press must be to a handle to grab it.
 constexpr double kHandleGrabRadius = 10.0;
+
+// A box smaller than this (in pixels, width and height) is a click.
+constexpr int kBoxSlop = 3;
 
 // Points closer than this fraction of the head size to the previous one are dropped: the
 // stroke needs distinct consecutive points.
@@ -83,11 +89,73 @@ void ToolController::select(const Selection& selection) {
   Selection next = selection;
   if (next.kind == Selection::Kind::Tuft && !document_->findTuft(next.id)) next = {};
   if (next.kind == Selection::Kind::Fill && !document_->project().findFill(next.id)) next = {};
-  const bool changed = next != selection_;
+  std::vector<std::int32_t> tufts;
+  if (next.kind == Selection::Kind::Tuft && document_->project().findTuft(next.id))
+    tufts.push_back(next.id);
+  const bool changed = next != selection_ || tufts != tufts_;
   selection_ = next;
+  tufts_ = std::move(tufts);
   showSelection();
   view_->scheduleRender();
   if (changed) emit selectionChanged();
+}
+
+void ToolController::selectTufts(const std::vector<std::int32_t>& ids, std::int32_t primary) {
+  std::vector<std::int32_t> tufts;
+  for (const std::int32_t id : ids)
+    if (document_->project().findTuft(id) &&
+        std::find(tufts.begin(), tufts.end(), id) == tufts.end())
+      tufts.push_back(id);
+  if (std::find(tufts.begin(), tufts.end(), primary) == tufts.end())
+    primary = tufts.empty() ? 0 : tufts.front();
+  const Selection next = tufts.empty() ? Selection{} : Selection{Selection::Kind::Tuft, primary};
+  const bool changed = next != selection_ || tufts != tufts_;
+  selection_ = next;
+  tufts_ = std::move(tufts);
+  showSelection();
+  view_->scheduleRender();
+  if (changed) emit selectionChanged();
+}
+
+void ToolController::toggleTuft(std::int32_t id) {
+  if (!document_->project().findTuft(id)) return;
+  std::vector<std::int32_t> tufts = tufts_;
+  const auto at = std::find(tufts.begin(), tufts.end(), id);
+  if (at != tufts.end()) {
+    tufts.erase(at);
+    // The one added before becomes the primary one.
+    selectTufts(tufts, tufts.empty() ? 0 : tufts.back());
+  } else {
+    tufts.push_back(id);
+    selectTufts(tufts, id);
+  }
+}
+
+std::vector<std::int32_t> ToolController::tuftsInRect(const QRect& rect) const {
+  std::vector<std::int32_t> inside;
+  const Project& project = document_->project();
+  for (const Tuft& tuft : project.tufts) {
+    if (isTuftHidden(project, tuft.id) || isTuftLocked(project, tuft.id)) continue;
+    for (const Vec3& point : tuft.points) {
+      const QPointF at = view_->widgetPosition(point);
+      if (rect.contains(QPoint(static_cast<int>(std::lround(at.x())),
+                               static_cast<int>(std::lround(at.y()))))) {
+        inside.push_back(tuft.id);
+        break;
+      }
+    }
+  }
+  return inside;
+}
+
+void ToolController::keepExistingTufts() {
+  std::vector<std::int32_t> kept;
+  for (const std::int32_t id : tufts_)
+    if (document_->project().findTuft(id)) kept.push_back(id);
+  tufts_ = std::move(kept);
+  if (selection_.kind == Selection::Kind::Tuft && document_->project().findTuft(selection_.id) &&
+      std::find(tufts_.begin(), tufts_.end(), selection_.id) == tufts_.end())
+    tufts_.insert(tufts_.begin(), selection_.id);
 }
 
 void ToolController::refresh() {
@@ -96,7 +164,16 @@ void ToolController::refresh() {
   Selection next = selection_;
   if (next.kind == Selection::Kind::Tuft && !document_->findTuft(next.id)) next = {};
   if (next.kind == Selection::Kind::Fill && !document_->project().findFill(next.id)) next = {};
-  const bool changed = next != selection_;
+  const std::vector<std::int32_t> before = tufts_;
+  if (next.kind == Selection::Kind::Fill) {
+    tufts_.clear();
+  } else {
+    keepExistingTufts();
+    // A primary tuft that is gone: the next selected one takes its place.
+    if (next.kind == Selection::Kind::None && !tufts_.empty())
+      next = {Selection::Kind::Tuft, tufts_.back()};
+  }
+  const bool changed = next != selection_ || tufts_ != before;
   selection_ = next;
   showSelection();
   if (changed) emit selectionChanged();
@@ -105,9 +182,17 @@ void ToolController::refresh() {
 void ToolController::showSelection() {
   std::vector<const HairMesh*> highlight;
   std::vector<Vec3> handles;
-  if (selection_.kind == Selection::Kind::Tuft) {
-    highlight.push_back(document_->tuftMesh(selection_.id));
-    if (const Tuft* tuft = selectedUserTuft()) handles = tuft->points;
+  const Project& project = document_->project();
+  if (tufts_.size() > 1) {
+    // Several tufts: each highlighted (hidden ones aside), no handles.
+    for (const std::int32_t id : tufts_)
+      if (!isTuftHidden(project, id)) highlight.push_back(document_->tuftMesh(id));
+  } else if (selection_.kind == Selection::Kind::Tuft) {
+    if (!isTuftHidden(project, selection_.id))
+      highlight.push_back(document_->tuftMesh(selection_.id));
+    // A locked tuft shows no handles: they cannot be dragged.
+    if (const Tuft* tuft = selectedUserTuft(); tuft && !isTuftLocked(project, tuft->id))
+      handles = tuft->points;
   } else if (selection_.kind == Selection::Kind::Fill) {
     if (const Fill* fill = document_->project().findFill(selection_.id)) {
       highlight.push_back(document_->tuftMesh(fill->start));
@@ -290,10 +375,21 @@ void ToolController::snapPlane(PlaneSnap snap) {
   view_->scheduleRender();
 }
 
-bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
-  if (tool_ != Tool::Select || !view_->handlesVisible()) return false;
+bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers modifiers) {
+  if (tool_ != Tool::Select) return false;
+  // Ctrl+drag: a box selection (Ctrl+Shift+drag adds to the selection); a Ctrl-click ends as
+  // a toggle (finishBox).
+  if (modifiers & Qt::ControlModifier) {
+    boxStart_ = position;
+    boxAdds_ = (modifiers & Qt::ShiftModifier) != 0;
+    if (!rubberBand_) rubberBand_ = new QRubberBand(QRubberBand::Rectangle, view_);
+    rubberBand_->setGeometry(QRect(position, QSize()));
+    rubberBand_->show();
+    return true;
+  }
+  if (!view_->handlesVisible() || tufts_.size() > 1) return false;
   const Tuft* tuft = selectedUserTuft();
-  if (!tuft) return false;
+  if (!tuft || isTuftLocked(document_->project(), tuft->id)) return false;
   // The nearest handle within reach on the screen.
   int best = -1;
   double bestDistance = kHandleGrabRadius;
@@ -319,6 +415,10 @@ bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers) {
 }
 
 void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButtons buttons) {
+  if (captured && boxStart_) {
+    rubberBand_->setGeometry(QRect(*boxStart_, position).normalized());
+    return;
+  }
   if (captured && dragIndex_ >= 0) {
     std::optional<Vec3> target;
     // The root stays on the head; other points move in a plane facing the camera.
@@ -344,7 +444,28 @@ void ToolController::moved(const QPoint& position, bool captured, Qt::MouseButto
     updateDraft(planePoint(position));
 }
 
-void ToolController::released(const QPoint&) {
+void ToolController::finishBox(const QPoint& position) {
+  const QRect box = QRect(*boxStart_, position).normalized();
+  boxStart_.reset();
+  rubberBand_->hide();
+  if (box.width() < kBoxSlop && box.height() < kBoxSlop) {
+    clicked(position, Qt::ControlModifier);
+    return;
+  }
+  std::vector<std::int32_t> ids = boxAdds_ ? tufts_ : std::vector<std::int32_t>{};
+  const std::vector<std::int32_t> inside = tuftsInRect(box);
+  ids.insert(ids.end(), inside.begin(), inside.end());
+  selectTufts(ids, inside.empty() ? selection_.id : inside.front());
+  emit status(inside.empty()
+                  ? tr("No tuft in the box")
+                  : tr("%1 tuft(s) in the box, %2 selected").arg(inside.size()).arg(tufts_.size()));
+}
+
+void ToolController::released(const QPoint& position) {
+  if (boxStart_) {
+    finishBox(position);
+    return;
+  }
   if (dragIndex_ < 0) return;
   const int index = dragIndex_;
   dragIndex_ = -1;
@@ -361,9 +482,32 @@ void ToolController::released(const QPoint&) {
   emit status({}); // the window says what the select tool expects
 }
 
-void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers) {
+void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers modifiers) {
   if (tool_ == Tool::Select) {
     const std::optional<std::int32_t> id = view_->pickTuft(position);
+    const Project& project = document_->project();
+    if (id && isTuftLocked(project, *id)) {
+      const TuftGroup* group = groupOf(project, *id);
+      emit status(tr("Tuft %1 is in the locked group %2: unlock the group to edit it")
+                      .arg(*id)
+                      .arg(QString::fromStdString(group ? group->name : std::string())));
+      return;
+    }
+    if (id && (modifiers & (Qt::ControlModifier | Qt::ShiftModifier))) {
+      if (!project.findTuft(*id)) {
+        emit status(tr("Tuft %1 is generated by fill %2: only drawn tufts are selected together")
+                        .arg(*id)
+                        .arg(document_->generatingFill(*id).value_or(0)));
+        return;
+      }
+      const bool was = std::find(tufts_.begin(), tufts_.end(), *id) != tufts_.end();
+      toggleTuft(*id);
+      emit status((was ? tr("Tuft %1 taken out of the selection, %2 selected")
+                       : tr("Tuft %1 added to the selection, %2 selected"))
+                      .arg(*id)
+                      .arg(tufts_.size()));
+      return;
+    }
     if (id) {
       select({Selection::Kind::Tuft, *id});
       const QString warning = selectionWarning_.isEmpty() ? QString() : ". " + selectionWarning_;
@@ -371,6 +515,8 @@ void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers) {
         emit status(tr("Tuft %1, generated by fill %2").arg(*id).arg(*fill) + warning);
       else
         emit status(tr("Tuft %1 selected").arg(*id) + warning);
+    } else if (modifiers & (Qt::ControlModifier | Qt::ShiftModifier)) {
+      emit status(tr("Nothing there to add to the selection"));
     } else {
       select({});
       emit status(tr("Nothing there to select"));

@@ -12,6 +12,7 @@
 #include "tuft/types.h"
 
 #include <QObject>
+#include <QRect>
 #include <QString>
 
 #include <functional>
@@ -19,6 +20,8 @@
 #include <optional>
 #include <utility>
 #include <vector>
+
+class QRubberBand;
 
 namespace tuft::modeler {
 
@@ -54,9 +57,25 @@ public:
   //! Switches tools; leaving the draw tool cancels the tuft being drawn.
   void setTool(Tool tool);
 
+  //! The primary selection: the tuft or fill the panels show (of several selected tufts, the
+  //! one clicked last).
   const Selection& selection() const { return selection_; }
-  //! Selects (and highlights) a tuft or fill; an unknown id selects nothing.
+  //! Selects (and highlights) a tuft or fill alone; an unknown id selects nothing.
   void select(const Selection& selection);
+
+  //! The user tufts selected, in the order they were added (the primary one among them);
+  //! empty when the selection is a fill, a generated tuft or nothing. Ctrl- or Shift-click and
+  //! box selection (Ctrl+drag) select several.
+  const std::vector<std::int32_t>& selectedTufts() const { return tufts_; }
+  //! Selects the user tufts `ids` (ids that are no user tuft dropped), `primary` the one the
+  //! panels show (the first when it is not among them); an empty list selects nothing.
+  void selectTufts(const std::vector<std::int32_t>& ids, std::int32_t primary = 0);
+  //! Adds the user tuft `id` to the selection (it becomes the primary one), or takes it out
+  //! when it is in it (Ctrl- or Shift-click).
+  void toggleTuft(std::int32_t id);
+  //! The user tufts that are neither hidden nor locked (tuft/groups.h) with a control point
+  //! inside `rect` (widget coordinates) on the screen, in project order.
+  std::vector<std::int32_t> tuftsInRect(const QRect& rect) const;
 
   //! New tufts get these.
   void setDefaults(int d, int p, const tuft::Color& color);
@@ -125,11 +144,21 @@ private:
   void showSelection();
   void drawHint();
   const tuft::Tuft* selectedUserTuft() const;
+  //! Ends a box selection at `position`: a box smaller than a click toggles the tuft there.
+  void finishBox(const QPoint& position);
+  //! The tufts of the selection kept after a document change, the primary one first if kept.
+  void keepExistingTufts();
 
   Document* document_;
   HairView* view_;
   Tool tool_ = Tool::Select;
   Selection selection_;
+  std::vector<std::int32_t> tufts_; // see selectedTufts
+
+  // A box being dragged (Ctrl+drag on the select tool): where it started, its rubber band.
+  std::optional<QPoint> boxStart_;
+  bool boxAdds_ = false; // Ctrl+Shift: the tufts in the box are added to the selection
+  QRubberBand* rubberBand_ = nullptr;
 
   int defaultD_ = 50;
   bool symmetry_ = false; // see setSymmetry

@@ -2,7 +2,11 @@
 
 #include "document.h"
 
+#include "tuft/groups.h"
+
 #include <QHeaderView>
+
+#include <algorithm>
 
 #include <set>
 
@@ -35,6 +39,25 @@ void labelTuft(QTreeWidgetItem& item, const Tuft& t) {
   item.setData(0, Qt::DecorationRole, QColor(t.color.r, t.color.g, t.color.b));
 }
 
+void labelGroup(QTreeWidgetItem& item, const TuftGroup& group) {
+  const QString name = group.name.empty() ? QObject::tr("Group %1").arg(group.id)
+                                          : QString::fromStdString(group.name);
+  item.setText(0, name);
+  QString info = QObject::tr("%1 tufts").arg(group.tufts.size());
+  if (group.hidden) info += QObject::tr(", hidden");
+  if (group.locked) info += QObject::tr(", locked");
+  item.setText(1, info);
+  item.setData(0, kKindRole, TuftTree::kGroupRow);
+  item.setData(0, kIdRole, group.id);
+  QFont font = item.font(0);
+  font.setBold(true);
+  item.setFont(0, font);
+  // A hidden group's rows are greyed (they stay selectable, to show or edit them).
+  const QBrush text = group.hidden ? QBrush(Qt::gray) : QBrush();
+  item.setForeground(0, text);
+  item.setForeground(1, text);
+}
+
 void labelFill(QTreeWidgetItem& item, const Project& project, const Fill& fill,
                std::size_t generated) {
   item.setText(0, fillLabel(project, fill));
@@ -59,73 +82,102 @@ TuftTree::TuftTree(QWidget* parent) : QTreeWidget(parent) {
   header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   header()->setStretchLastSection(false);
   setUniformRowHeights(true);
-  setSelectionMode(QAbstractItemView::SingleSelection);
+  setSelectionMode(QAbstractItemView::ExtendedSelection);
   connect(this, &QTreeWidget::itemSelectionChanged, this, &TuftTree::userSelectionChanged);
 }
 
 bool TuftTree::rebuild(const Document& document) {
   const Project& project = document.project();
   std::vector<std::pair<int, std::int32_t>> rows;
-  rows.reserve(document.hairstyle().tufts.size() + project.fills.size());
+  rows.reserve(document.hairstyle().tufts.size() + project.fills.size() + project.groups.size());
   std::vector<std::vector<std::int32_t>> generated;
   generated.reserve(project.fills.size());
-  for (const Tuft& t : project.tufts) rows.emplace_back(kTuftRow, t.id);
+  for (const TuftGroup& g : project.groups) {
+    rows.emplace_back(kGroupRow, g.id);
+    for (std::int32_t id : g.tufts) rows.emplace_back(kTuftRow, id);
+  }
+  for (const Tuft& t : project.tufts)
+    if (!groupOf(project, t.id)) rows.emplace_back(kTuftRow, t.id);
   for (const Fill& f : project.fills) {
     rows.emplace_back(kFillRow, f.id);
     generated.push_back(document.generatedTufts(f.id));
     for (std::int32_t id : generated.back()) rows.emplace_back(kGeneratedRow, id);
   }
 
+  auto label = [&](QTreeWidgetItem& item, int kind, std::int32_t id, std::size_t fill) {
+    switch (kind) {
+    case kGroupRow:
+      labelGroup(item, *project.findGroup(id));
+      break;
+    case kTuftRow:
+      labelTuft(item, *project.findTuft(id));
+      break;
+    case kFillRow:
+      labelFill(item, project, project.fills[fill], generated[fill].size());
+      break;
+    default:
+      break;
+    }
+  };
+
   if (rows == rows_) {
     // The same rows: new labels only (a slider step renames nothing but the info column).
-    int top = 0;
-    for (const Tuft& t : project.tufts) labelTuft(*topLevelItem(top++), t);
-    for (std::size_t f = 0; f < project.fills.size(); ++f)
-      labelFill(*topLevelItem(top++), project, project.fills[f], generated[f].size());
+    std::size_t fill = 0;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      label(*items_[i], rows_[i].first, rows_[i].second, fill);
+      if (rows_[i].first == kFillRow) ++fill;
+    }
     repaintRows();
     return false;
   }
   rows_ = std::move(rows);
 
   std::set<std::int32_t> expanded;
+  std::set<std::int32_t> collapsed;
   for (int i = 0; i < topLevelItemCount(); ++i) {
     const QTreeWidgetItem* item = topLevelItem(i);
-    if (item->data(0, kKindRole).toInt() == kFillRow && item->isExpanded())
-      expanded.insert(item->data(0, kIdRole).toInt());
+    const int kind = item->data(0, kKindRole).toInt();
+    if (kind == kFillRow && item->isExpanded()) expanded.insert(item->data(0, kIdRole).toInt());
+    if (kind == kGroupRow && !item->isExpanded()) collapsed.insert(item->data(0, kIdRole).toInt());
   }
   // Every row is made before any goes into the list, and the list takes them in one insertion:
   // one layout for a list of thousands of generated tufts.
+  items_.clear();
+  items_.reserve(rows_.size());
   QList<QTreeWidgetItem*> items;
-  items.reserve(static_cast<int>(project.tufts.size() + project.fills.size()));
-  for (const Tuft& t : project.tufts) {
+  QTreeWidgetItem* parent = nullptr; // the group or fill whose rows follow
+  std::size_t fill = 0;
+  for (const auto& [kind, id] : rows_) {
     auto* item = new QTreeWidgetItem;
-    labelTuft(*item, t);
-    items.push_back(item);
-  }
-  for (std::size_t f = 0; f < project.fills.size(); ++f) {
-    const Fill& fill = project.fills[f];
-    auto* item = new QTreeWidgetItem;
-    labelFill(*item, project, fill, generated[f].size());
-    QList<QTreeWidgetItem*> children;
-    children.reserve(static_cast<int>(generated[f].size()));
-    for (std::int32_t id : generated[f]) {
-      auto* child = new QTreeWidgetItem;
-      child->setText(0, tr("Generated %1").arg(id));
-      child->setText(1, tr("fill %1").arg(fill.id));
-      child->setData(0, kKindRole, kGeneratedRow);
-      child->setData(0, kIdRole, id);
-      children.push_back(child);
+    items_.push_back(item);
+    if (kind == kGeneratedRow) {
+      const std::int32_t fillId = project.fills[fill - 1].id;
+      item->setText(0, tr("Generated %1").arg(id));
+      item->setText(1, tr("fill %1").arg(fillId));
+      item->setData(0, kKindRole, kGeneratedRow);
+      item->setData(0, kIdRole, id);
+      parent->addChild(item);
+      continue;
     }
-    item->addChildren(children);
+    label(*item, kind, id, fill);
+    if (kind == kTuftRow && parent && parent->data(0, kKindRole).toInt() == kGroupRow &&
+        groupOf(project, id) && groupOf(project, id)->id == parent->data(0, kIdRole).toInt()) {
+      parent->addChild(item);
+      continue;
+    }
     items.push_back(item);
+    parent = (kind == kGroupRow || kind == kFillRow) ? item : nullptr;
+    if (kind == kFillRow) ++fill;
   }
   showing_ = true;
   clear();
   addTopLevelItems(items);
-  for (QTreeWidgetItem* item : items)
-    if (expanded.count(item->data(0, kIdRole).toInt()) &&
-        item->data(0, kKindRole).toInt() == kFillRow)
-      item->setExpanded(true);
+  for (QTreeWidgetItem* item : items) {
+    const int kind = item->data(0, kKindRole).toInt();
+    const std::int32_t id = item->data(0, kIdRole).toInt();
+    if (kind == kFillRow && expanded.count(id)) item->setExpanded(true);
+    if (kind == kGroupRow && !collapsed.count(id)) item->setExpanded(true);
+  }
   showing_ = false;
   repaintRows();
   return true;
@@ -139,22 +191,46 @@ void TuftTree::repaintRows() {
   viewport()->update();
 }
 
-void TuftTree::showSelection(const Selection& s) {
+void TuftTree::showSelection(const Selection& s, const std::vector<std::int32_t>& tufts) {
   showing_ = true;
+  QTreeWidgetItem* current = currentItem();
+  const bool keepCurrent = current && current->isSelected();
+  const std::set<std::int32_t> chosen(tufts.begin(), tufts.end());
   clearSelection();
+  QTreeWidgetItem* primary = nullptr;
+  bool currentSelected = false;
   for (QTreeWidgetItemIterator it(this); *it; ++it) {
     const int kind = (*it)->data(0, kKindRole).toInt();
     const std::int32_t id = (*it)->data(0, kIdRole).toInt();
-    const bool match = (s.kind == Selection::Kind::Fill && kind == kFillRow && id == s.id) ||
-                       (s.kind == Selection::Kind::Tuft && kind != kFillRow && id == s.id);
+    bool match = (s.kind == Selection::Kind::Fill && kind == kFillRow && id == s.id) ||
+                 (s.kind == Selection::Kind::Tuft && (kind == kTuftRow || kind == kGeneratedRow) &&
+                  id == s.id);
+    if (match && !primary) primary = *it;
+    if (kind == kTuftRow && chosen.count(id)) match = true;
+    if (kind == kGroupRow && !chosen.empty() && (*it)->childCount() > 0) {
+      bool all = true;
+      for (int c = 0; c < (*it)->childCount() && all; ++c)
+        all = chosen.count((*it)->child(c)->data(0, kIdRole).toInt()) > 0;
+      match = all;
+    }
     if (match) {
       (*it)->setSelected(true);
-      setCurrentItem(*it);
-      scrollToItem(*it);
-      break;
+      if (*it == current && keepCurrent) currentSelected = true;
     }
   }
+  if (currentSelected) {
+    // The row the user clicked (a group's) stays the current one.
+  } else if (primary) {
+    setCurrentItem(primary, 0, QItemSelectionModel::NoUpdate);
+    scrollToItem(primary);
+  }
   showing_ = false;
+}
+
+std::int32_t TuftTree::currentGroup() const {
+  const QTreeWidgetItem* item = currentItem();
+  if (!item || !item->isSelected() || item->data(0, kKindRole).toInt() != kGroupRow) return 0;
+  return item->data(0, kIdRole).toInt();
 }
 
 void TuftTree::userSelectionChanged() {
@@ -164,9 +240,33 @@ void TuftTree::userSelectionChanged() {
     emit selected({});
     return;
   }
-  const int kind = items.front()->data(0, kKindRole).toInt();
-  const std::int32_t id = items.front()->data(0, kIdRole).toInt();
-  emit selected({kind == kFillRow ? Selection::Kind::Fill : Selection::Kind::Tuft, id});
+  const auto kindOf = [](const QTreeWidgetItem* item) { return item->data(0, kKindRole).toInt(); };
+  const auto idOf = [](const QTreeWidgetItem* item) {
+    return static_cast<std::int32_t>(item->data(0, kIdRole).toInt());
+  };
+  if (items.size() == 1 && kindOf(items.front()) != kGroupRow) {
+    const int kind = kindOf(items.front());
+    emit selected(
+        {kind == kFillRow ? Selection::Kind::Fill : Selection::Kind::Tuft, idOf(items.front())});
+    return;
+  }
+  // Several rows, or a group: the drawn tufts among them (a group's row stands for its tufts).
+  std::vector<std::int32_t> tufts;
+  auto add = [&](std::int32_t id) {
+    if (std::find(tufts.begin(), tufts.end(), id) == tufts.end()) tufts.push_back(id);
+  };
+  for (const QTreeWidgetItem* item : items) {
+    if (kindOf(item) == kTuftRow) add(idOf(item));
+    if (kindOf(item) == kGroupRow)
+      for (int c = 0; c < item->childCount(); ++c) add(idOf(item->child(c)));
+  }
+  std::int32_t primary = 0;
+  if (const QTreeWidgetItem* current = currentItem(); current && current->isSelected()) {
+    if (kindOf(current) == kTuftRow) primary = idOf(current);
+    if (kindOf(current) == kGroupRow && current->childCount() > 0)
+      primary = idOf(current->child(0));
+  }
+  emit selectedTufts(tufts, primary);
 }
 
 } // namespace tuft::modeler

@@ -158,5 +158,6 @@ std::unique_ptr<QObject> makeSwingTest();         //!< test_modeler_swing.cpp
 std::unique_ptr<QObject> makePresetsTest();       //!< test_modeler_presets.cpp
 std::unique_ptr<QObject> makeReferencesTest();    //!< test_modeler_references.cpp
 std::unique_ptr<QObject> makeSymmetryTest();      //!< test_modeler_symmetry.cpp
+std::unique_ptr<QObject> makeSelectionTest();     //!< test_modeler_selection.cpp
 
 } // namespace tuft::modeler::testing

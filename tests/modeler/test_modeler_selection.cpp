@@ -1,0 +1,398 @@
+//! Modeler QTests: many tufts at once (docs/modeler.md, "Many tufts at once"). Ctrl-click in
+//! the view and in the list, Ctrl+drag box selection, the tuft panel's edits on every selected
+//! tuft, the Transform panel (move, turn about H, scale, roots kept on the scalp), Delete and
+//! Duplicate of several, Link as Twins, and Symmetry reaching Duplicate and New Fill. Every
+//! step's project is checked exactly against the core's functions (tuft/selection_edits.h,
+//! tuft/symmetry.h), with its undo and redo.
+
+#include "modeler_support.h"
+
+#include "panels.h"
+#include "tools.h"
+#include "transform_panel.h"
+#include "tufttree.h"
+
+#include "tuft/keep_outside.h"
+#include "tuft/selection_edits.h"
+#include "tuft/symmetry.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTest>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+#include <glm/geometric.hpp>
+
+#include <functional>
+
+using namespace tuft;
+using namespace tuft::modeler;
+using namespace tuft::modeler::testing;
+
+namespace {
+
+// Mouse input with modifiers, as the X server delivers it (send() sends none).
+void sendWith(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
+              Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
+  QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
+                    modifiers);
+  QApplication::sendEvent(widget, &event);
+}
+
+void clickWith(QWidget* widget, const QPoint& at, Qt::KeyboardModifiers modifiers) {
+  sendWith(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, modifiers);
+  sendWith(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, modifiers);
+  sendWith(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+void dragWith(QWidget* widget, const QPoint& from, const QPoint& to,
+              Qt::KeyboardModifiers modifiers) {
+  sendWith(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton, modifiers);
+  sendWith(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
+  for (int i = 1; i <= 8; ++i)
+    sendWith(widget, QEvent::MouseMove, from + (to - from) * i / 8, Qt::NoButton, Qt::LeftButton,
+             modifiers);
+  sendWith(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+// The screen point of the middle of a tuft's stroke (its second control point): a click there
+// picks the tuft.
+QPoint tuftPoint(MainWindow& window, std::int32_t id) {
+  const Tuft* t = window.document()->project().findTuft(id);
+  return screenPoint(window.view(), t->points[t->points.size() / 2]);
+}
+
+// The list row of the user tuft `id`.
+QTreeWidgetItem* tuftRow(QTreeWidget* tree, std::int32_t id) {
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    if ((*it)->data(0, Qt::UserRole).toInt() == TuftTree::kTuftRow &&
+        (*it)->data(0, Qt::UserRole + 1).toInt() == id)
+      return *it;
+  return nullptr;
+}
+
+} // namespace
+
+class SelectionTest : public ModelerTest {
+  Q_OBJECT
+
+private slots:
+  void ctrlClickSelectsSeveral();
+  void boxSelectsTheTuftsInside();
+  void listSelectsSeveral();
+  void panelEditsEverySelectedTuft();
+  void transformPanelMovesTurnsAndScales();
+  void deleteAndDuplicateSeveral();
+  void linkTwinsAndSymmetricDuplicateAndFill();
+
+private:
+  //! Three short tufts drawn in the front view: right, left and middle of the crown.
+  std::vector<std::int32_t> drawThree(MainWindow& window);
+  //! `step` is one undo step that gives `expected`; undo gives the project before it, redo
+  //! `expected` again. Names `what` in failures.
+  void oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
+               const std::function<Project(const Project&)>& expected);
+};
+
+std::vector<std::int32_t> SelectionTest::drawThree(MainWindow& window) {
+  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
+  return {drawTuft(window, {0.55, -0.55, 0.6}, shape), drawTuft(window, {-0.55, -0.55, 0.6}, shape),
+          drawTuft(window, {0.0, -0.45, 0.9}, shape)};
+}
+
+void SelectionTest::oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
+                            const std::function<Project(const Project&)>& expected) {
+  Document* document = window.document();
+  QUndoStack* undo = document->undoStack();
+  const Project before = document->project();
+  const int steps = undo->count();
+  step();
+  const Project after = document->project();
+  QVERIFY2(!(after == before), what);
+  QVERIFY2(after == expected(before), what);
+  QCOMPARE(undo->count(), steps + 1);
+  QVERIFY2(hairIsFresh(*document), what);
+  undo->undo();
+  QVERIFY2(document->project() == before, what);
+  undo->redo();
+  QVERIFY2(document->project() == after, what);
+}
+
+void SelectionTest::ctrlClickSelectsSeveral() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  window->action("select")->trigger();
+  ToolController* tools = window->tools();
+  HairView* view = window->view();
+  click(view, tuftPoint(*window, ids[0]));
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0]}));
+  // Ctrl-click adds (the added one is the primary selection), Shift-click too.
+  clickWith(view, tuftPoint(*window, ids[1]), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1]}));
+  QCOMPARE(tools->selection().id, ids[1]);
+  clickWith(view, tuftPoint(*window, ids[2]), Qt::ShiftModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1], ids[2]}));
+  QVERIFY2(window->statusText().contains("3 selected"), qPrintable(window->statusText()));
+  // The list shows all three selected; the window says what applies to them.
+  for (const std::int32_t id : ids) QVERIFY(tuftRow(window->tuftTree(), id)->isSelected());
+  QVERIFY(window->stateText().startsWith("3 tufts selected"));
+  QVERIFY(window->transformPanel()->isEnabled());
+  QCOMPARE(window->transformPanel()->title(), QString("Transform 3 tufts"));
+  // Ctrl-click on a selected tuft takes it out; the one before becomes the primary one.
+  clickWith(view, tuftPoint(*window, ids[2]), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1]}));
+  QCOMPARE(tools->selection().id, ids[1]);
+  QVERIFY(!tuftRow(window->tuftTree(), ids[2])->isSelected());
+  // Ctrl-click on nothing keeps the selection; a plain click on a tuft selects it alone.
+  clickWith(view, QPoint(5, 5), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts().size(), std::size_t(2));
+  click(view, tuftPoint(*window, ids[2]));
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[2]}));
+  // Esc clears it all.
+  QTest::keyClick(view, Qt::Key_Escape);
+  QVERIFY(tools->selectedTufts().empty());
+  QCOMPARE(tools->selection().kind, Selection::Kind::None);
+}
+
+void SelectionTest::boxSelectsTheTuftsInside() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  window->action("select")->trigger();
+  ToolController* tools = window->tools();
+  HairView* view = window->view();
+  const Project& project = window->document()->project();
+  // A box round the right tuft's points and the middle one's, not the left one's: the box
+  // spans the two strokes' screen points, and the left stroke lies wholly outside it.
+  QRect box;
+  for (const std::int32_t id : {ids[0], ids[2]})
+    for (const Vec3& p : project.findTuft(id)->points)
+      box |= QRect(screenPoint(view, p), QSize(1, 1));
+  box.adjust(-4, -4, 4, 4);
+  for (const Vec3& p : project.findTuft(ids[1])->points)
+    QVERIFY2(!box.contains(screenPoint(view, p)), "the left tuft must be outside the box");
+  const Project before = project;
+  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[2]}));
+  QVERIFY2(window->statusText().contains("2 tuft(s) in the box"), qPrintable(window->statusText()));
+  // A box selects; it changes nothing and orbits nothing.
+  QVERIFY(window->document()->project() == before);
+  QVERIFY(!window->document()->undoStack()->canUndo() ||
+          window->document()->undoStack()->count() == 3);
+  // Ctrl+drag again elsewhere replaces; Ctrl+Shift+drag adds.
+  const QPoint left = tuftPoint(*window, ids[1]);
+  dragWith(view, left - QPoint(30, 60), left + QPoint(30, 60), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1]}));
+  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1], ids[0], ids[2]}));
+  // A box over empty space selects nothing.
+  dragWith(view, QPoint(2, 2), QPoint(30, 30), Qt::ControlModifier);
+  QVERIFY(tools->selectedTufts().empty());
+  QVERIFY2(window->statusText().contains("No tuft in the box"), qPrintable(window->statusText()));
+}
+
+void SelectionTest::listSelectsSeveral() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  QTreeWidget* tree = window->tuftTree();
+  ToolController* tools = window->tools();
+  auto clickRow = [&](std::int32_t id, Qt::KeyboardModifiers modifiers) {
+    QTreeWidgetItem* row = tuftRow(tree, id);
+    QVERIFY(row);
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, modifiers,
+                      tree->visualItemRect(row).center());
+  };
+  clickRow(ids[0], Qt::NoModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0]}));
+  clickRow(ids[2], Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[2]}));
+  QCOMPARE(tools->selection().id, ids[2]);
+  // Shift-click takes the range.
+  clickRow(ids[0], Qt::NoModifier);
+  clickRow(ids[2], Qt::ShiftModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1], ids[2]}));
+  // Two selected tufts are the fill panel's start and end.
+  clickRow(ids[0], Qt::NoModifier);
+  clickRow(ids[1], Qt::ControlModifier);
+  const Fill values = window->fillPanel()->values();
+  QCOMPARE(values.start, ids[0]);
+  QCOMPARE(values.end, ids[1]);
+}
+
+void SelectionTest::panelEditsEverySelectedTuft() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  window->tools()->selectTufts({ids[0], ids[2]}, ids[0]);
+  TuftPanel* panel = window->tuftPanel();
+  QVERIFY(panel->dControl()->spinBox()->isEnabled());
+  const std::vector<std::int32_t> chosen = {ids[0], ids[2]};
+  oneStep(
+      *window, "d of two tufts", [&] { panel->dControl()->spinBox()->setValue(71); },
+      [&](const Project& before) { return editTufts(before, chosen, [](Tuft& t) { t.d = 71; }); });
+  QCOMPARE(window->document()->project().findTuft(ids[1])->d, 50);
+  // A colour and a cross-section the same way; a rename names the shown tuft only.
+  oneStep(
+      *window, "colour of two tufts",
+      [&] {
+        emit panel->colorChosen(Color{10, 200, 30});
+      },
+      [&](const Project& before) {
+        return editTufts(before, chosen, [](Tuft& t) { t.color = Color{10, 200, 30}; });
+      });
+  oneStep(
+      *window, "name of the shown tuft",
+      [&] {
+        QLineEdit* name = panel->nameEdit();
+        name->setText("Fringe lock");
+        name->setModified(true); // as typing leaves it
+        emit name->editingFinished();
+      },
+      [&](const Project& before) {
+        return editTuft(before, ids[0], [](Tuft& t) { t.name = "Fringe lock"; });
+      });
+}
+
+void SelectionTest::transformPanelMovesTurnsAndScales() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  const std::vector<std::int32_t> chosen = {ids[0], ids[1]};
+  window->tools()->selectTufts(chosen, ids[0]);
+  TransformPanel* panel = window->transformPanel();
+  QVERIFY(panel->isEnabled());
+  const HeadSurface& head = *window->document()->head().surface;
+  // A turn of 20 degrees round the head and 150 %: each tuft longer about its own root.
+  panel->turnBox()->setValue(20.0);
+  panel->scaleBox()->setValue(150.0);
+  SelectionTransform expected;
+  expected.turnDegrees = 20.0;
+  expected.scale = 1.5;
+  oneStep(
+      *window, "turn and scale", [&] { QTest::mouseClick(panel->applyButton(), Qt::LeftButton); },
+      [&](const Project& before) { return transformTufts(before, chosen, expected, head); });
+  // The roots stay on the scalp: each is where the ray from H through it leaves the head.
+  const Vec3 h = window->document()->head().mesh.center;
+  for (const std::int32_t id : chosen) {
+    const Vec3 root = window->document()->project().findTuft(id)->points.front();
+    const auto hit = head.scalpPoint(glm::normalize(root - h));
+    QVERIFY(hit);
+    QVERIFY2(glm::length(hit->point - root) < 1e-9, "the root left the scalp");
+  }
+  // Reset, then a move along x about the turn axis front to back.
+  QTest::mouseClick(panel->resetButton(), Qt::LeftButton);
+  QCOMPARE(panel->turnBox()->value(), 0.0);
+  QCOMPARE(panel->scaleBox()->value(), 100.0);
+  panel->moveBox(0)->setValue(1.5);
+  panel->axisBox()->setCurrentIndex(1);
+  panel->turnBox()->setValue(-10.0);
+  SelectionTransform moved;
+  moved.offset = {1.5, 0.0, 0.0};
+  moved.axis = {1.0, 0.0, 0.0};
+  moved.turnDegrees = -10.0;
+  oneStep(
+      *window, "move and tilt", [&] { QTest::mouseClick(panel->applyButton(), Qt::LeftButton); },
+      [&](const Project& before) { return transformTufts(before, chosen, moved, head); });
+  // Apply with nothing to do is no step.
+  QTest::mouseClick(panel->resetButton(), Qt::LeftButton);
+  const int steps = window->document()->undoStack()->count();
+  QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
+  QCOMPARE(window->document()->undoStack()->count(), steps);
+  // Without a selection the panel is off.
+  window->tools()->select({});
+  QVERIFY(!panel->isEnabled());
+}
+
+void SelectionTest::deleteAndDuplicateSeveral() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  const std::vector<std::int32_t> chosen = {ids[0], ids[2]};
+  const HeadSurface& head = *window->document()->head().surface;
+  window->tools()->selectTufts(chosen, ids[2]);
+  // The copies are selected.
+  const std::int32_t next = ids[2] + 1;
+  oneStep(
+      *window, "duplicate two",
+      [&] {
+        window->action("duplicate")->trigger();
+        QCOMPARE(window->tools()->selectedTufts(), std::vector<std::int32_t>({next, next + 1}));
+      },
+      [&](const Project& before) {
+        Project p = duplicateTuft(before, ids[0], head).project;
+        return duplicateTuft(p, ids[2], head).project;
+      });
+  window->tools()->selectTufts(chosen, ids[2]);
+  oneStep(
+      *window, "delete two", [&] { window->action("delete")->trigger(); },
+      [&](const Project& before) { return deleteTufts(before, chosen).project; });
+  QVERIFY(window->tools()->selectedTufts().empty());
+}
+
+void SelectionTest::linkTwinsAndSymmetricDuplicateAndFill() {
+  auto window = makeWindow();
+  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
+  const std::vector<QPoint> mirrored = {{0, -40}, {-10, -80}};
+  // Two pairs drawn by hand on the two sides, not linked.
+  const std::int32_t a = drawTuft(*window, {0.55, -0.55, 0.6}, shape);
+  const std::int32_t b = drawTuft(*window, {-0.55, -0.55, 0.6}, mirrored);
+  const std::int32_t c = drawTuft(*window, {0.25, -0.6, 0.75}, shape);
+  const std::int32_t d = drawTuft(*window, {-0.25, -0.6, 0.75}, mirrored);
+  QVERIFY(a && b && c && d);
+  // Link as Twins wants two tufts.
+  window->tools()->select({Selection::Kind::Tuft, a});
+  QVERIFY(!window->linkSelectedTwins());
+  QVERIFY(window->lastError().contains("exactly two"));
+  window->tools()->selectTufts({a, b}, a);
+  oneStep(
+      *window, "link a and b", [&] { window->action("link-twins")->trigger(); },
+      [&](const Project& before) { return linkTwins(before, a, b); });
+  window->tools()->selectTufts({c, d}, c);
+  window->action("link-twins")->trigger();
+  QCOMPARE(twinOf(window->document()->project(), c), d);
+  // With Symmetry on, Duplicate of a gives a copy and the copy's twin, in one step.
+  window->action("symmetry")->trigger();
+  QVERIFY(window->tools()->symmetry());
+  const HeadSurface& head = *window->document()->head().surface;
+  window->tools()->select({Selection::Kind::Tuft, a});
+  oneStep(
+      *window, "symmetric duplicate", [&] { window->action("duplicate")->trigger(); },
+      [&](const Project& before) {
+        EditResult copy = duplicateTuft(before, a, head);
+        return addTwin(copy.project, copy.id, head).project;
+      });
+  const Project& project = window->document()->project();
+  const std::int32_t copy = project.tufts[project.tufts.size() - 2].id;
+  QCOMPARE(twinOf(project, copy), project.tufts.back().id);
+  // New Fill from a to c makes its mirror image from b to d, the other way round the head.
+  chooseFillEnds(*window->fillPanel(), a, c);
+  oneStep(
+      *window, "symmetric fill", [&] { window->action("new-fill")->trigger(); },
+      [&](const Project& before) {
+        Fill fill = window->fillPanel()->values();
+        fill.keepOutside = kDefaultOutsideMargin;
+        EditResult first = addFill(before, fill);
+        Fill twin = fill;
+        twin.start = b;
+        twin.end = d;
+        twin.direction = FillDirection::Clockwise;
+        return addFill(first.project, twin).project;
+      });
+  QCOMPARE(window->document()->project().fills.size(), std::size_t(2));
+  QVERIFY2(window->statusText().contains("mirror image fill"), qPrintable(window->statusText()));
+}
+
+std::unique_ptr<QObject> tuft::modeler::testing::makeSelectionTest() {
+  return std::make_unique<SelectionTest>();
+}
+
+#include "test_modeler_selection.moc"
