@@ -46,12 +46,13 @@ Project setGroupHidden(const Project& project, std::int32_t groupId, bool hidden
 Project setGroupLocked(const Project& project, std::int32_t groupId, bool locked);
 
 //! Adds `tufts` to the group `id` (at its end, those already in it staying where they are),
-//! taking each out of the group it was in. InvalidInput for an unknown group or tuft.
+//! taking each out of the group it was in (an empty list changes nothing). InvalidInput for an
+//! unknown group or tuft.
 Project addToGroup(const Project& project, std::int32_t groupId,
                    const std::vector<std::int32_t>& tufts);
 
-//! Takes `tufts` out of their groups (groups left empty stay). InvalidInput for an unknown
-//! tuft.
+//! Takes `tufts` out of their groups (groups left empty stay; a tuft in none is no error).
+//! InvalidInput for an unknown tuft.
 Project removeFromGroups(const Project& project, const std::vector<std::int32_t>& tufts);
 
 } // namespace tuft
