@@ -8,8 +8,8 @@
 
 #include "tuft/edits.h"
 #include "tuft/presets.h"
-#include "tuft/selection_edits.h"
 #include "tuft/project.h"
+#include "tuft/selection_edits.h"
 
 #include <QMainWindow>
 #include <QString>
@@ -163,9 +163,9 @@ public:
   //! tests); an empty one cancels it.
   void setNextGroupName(const QString& name) { nextGroupName_ = name.isNull() ? "" : name; }
 
-  //! Presets (mainwindow_presets.cpp, tuft/presets.h). Saves the selected tuft, or the selected
-  //! fill with its two tufts, as a preset file; false (and reported) when nothing fits or the
-  //! file cannot be written.
+  //! Presets (mainwindow_presets.cpp, tuft/presets.h). Saves the selected tufts (with the fills
+  //! between them), or the selected fill with its two tufts, as a preset file; false (and reported)
+  //! when nothing fits or the file cannot be written.
   bool saveSelectionAsPreset(const QString& path);
   //! Inserts a preset file's tufts and fills, fitted to this head, as one undo step, and
   //! selects the first fill (else tuft) inserted. False (and reported) for a bad file.
@@ -262,7 +262,7 @@ private:
   void buildPresets();
   //! The preset file to save (`save`) or insert: setNextPresetFile's, else a file dialog's.
   QString presetFileName(bool save);
-  //! The user tufts a preset of the selection takes: the selected tuft, or the selected fill's
+  //! The user tufts a preset of the selection takes: the selected tufts, or the selected fill's
   //! two; none for other selections.
   std::vector<std::int32_t> presetSelection() const;
   bool insertPreset(const tuft::Preset& preset, const QString& text, const QString& what);

@@ -113,6 +113,8 @@ QString MainWindow::presetFileName(bool save) {
 std::vector<std::int32_t> MainWindow::presetSelection() const {
   const Selection s = tools_->selection();
   const Project& project = document_->project();
+  // Several selected tufts go with every fill between two of them (makePreset).
+  if (tools_->selectedTufts().size() > 1) return tools_->selectedTufts();
   if (s.kind == Selection::Kind::Tuft && project.findTuft(s.id)) return {s.id};
   if (s.kind == Selection::Kind::Fill)
     if (const Fill* fill = project.findFill(s.id)) return {fill->start, fill->end};

@@ -13,6 +13,7 @@
 #include "tufttree.h"
 
 #include "tuft/keep_outside.h"
+#include "tuft/presets.h"
 #include "tuft/selection_edits.h"
 #include "tuft/symmetry.h"
 
@@ -91,6 +92,7 @@ private slots:
   void transformPanelMovesTurnsAndScales();
   void deleteAndDuplicateSeveral();
   void linkTwinsAndSymmetricDuplicateAndFill();
+  void severalTuftsSaveAsOnePreset();
 
 private:
   //! Three short tufts drawn in the front view: right, left and middle of the crown.
@@ -156,6 +158,10 @@ void SelectionTest::ctrlClickSelectsSeveral() {
   QCOMPARE(tools->selectedTufts().size(), std::size_t(2));
   click(view, tuftPoint(*window, ids[2]));
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[2]}));
+  // Select All Tufts (Ctrl+A) takes every drawn tuft.
+  QCOMPARE(window->action("select-all")->shortcut(), QKeySequence(QKeySequence::SelectAll));
+  window->action("select-all")->trigger();
+  QCOMPARE(tools->selectedTufts(), ids);
   // Esc clears it all.
   QTest::keyClick(view, Qt::Key_Escape);
   QVERIFY(tools->selectedTufts().empty());
@@ -389,6 +395,29 @@ void SelectionTest::linkTwinsAndSymmetricDuplicateAndFill() {
       });
   QCOMPARE(window->document()->project().fills.size(), std::size_t(2));
   QVERIFY2(window->statusText().contains("mirror image fill"), qPrintable(window->statusText()));
+}
+
+void SelectionTest::severalTuftsSaveAsOnePreset() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  chooseFillEnds(*window->fillPanel(), ids[0], ids[1]);
+  window->action("new-fill")->trigger();
+  QCOMPARE(window->document()->project().fills.size(), std::size_t(1));
+  // The first two tufts and the fill between them; the third one stays out.
+  window->tools()->selectTufts({ids[1], ids[0]}, ids[1]);
+  const QString path = temp_.filePath("two.tuft-preset.json");
+  window->setNextPresetFile(path);
+  window->action("save-preset")->trigger();
+  QVERIFY2(window->statusText().contains("Saved 2 tuft(s) and 1 fill(s)"),
+           qPrintable(window->statusText() + " / " + window->lastError()));
+  const Preset saved = loadPreset(path.toStdString());
+  const Preset expected = makePreset(window->document()->project(), {ids[0], ids[1]},
+                                     *window->document()->head().surface, "two");
+  QCOMPARE(saved.tufts.size(), std::size_t(2));
+  QCOMPARE(saved.fills.size(), std::size_t(1));
+  QVERIFY(saved.tufts == expected.tufts);
+  QVERIFY(saved.fills == expected.fills);
 }
 
 std::unique_ptr<QObject> tuft::modeler::testing::makeSelectionTest() {
