@@ -154,8 +154,8 @@ QString MainWindow::stateText() const {
   }
   const Selection& s = tools_->selection();
   if (tools_->selectedTufts().size() > 1)
-    return tr("%1 tufts selected: the panels' changes, Transform, Delete, Duplicate and Group "
-              "apply to all; Ctrl-click adds or takes out one, Esc clears the selection")
+    return tr("%1 tufts selected: panel edits, Transform, Delete, Duplicate and Group apply to "
+              "all; Esc clears")
         .arg(tools_->selectedTufts().size());
   if (s.kind == Selection::Kind::Tuft) {
     if (const auto fill = document_->generatingFill(s.id))

@@ -134,12 +134,23 @@ void ToolController::toggleTuft(std::int32_t id) {
 std::vector<std::int32_t> ToolController::tuftsInRect(const QRect& rect) const {
   std::vector<std::int32_t> inside;
   const Project& project = document_->project();
+  const HeadSurface* head = document_->head().surface.get();
+  // Points behind the head (the roots of the back tufts seen from the front) do not count:
+  // what the box takes is what the user sees in it.
+  const double tolerance = 1e-3 * headSize(*document_);
+  auto visible = [&](const Vec3& point, const QPoint& at) {
+    if (!head) return true;
+    const Vec3 eye = view_->ray(at).origin;
+    const auto hit = head->firstHit(eye, point - eye);
+    return !hit || glm::length(hit->point - eye) >= glm::length(point - eye) - tolerance;
+  };
   for (const Tuft& tuft : project.tufts) {
     if (isTuftHidden(project, tuft.id) || isTuftLocked(project, tuft.id)) continue;
     for (const Vec3& point : tuft.points) {
-      const QPointF at = view_->widgetPosition(point);
-      if (rect.contains(QPoint(static_cast<int>(std::lround(at.x())),
-                               static_cast<int>(std::lround(at.y()))))) {
+      const QPointF shown = view_->widgetPosition(point);
+      const QPoint at(static_cast<int>(std::lround(shown.x())),
+                      static_cast<int>(std::lround(shown.y())));
+      if (rect.contains(at) && visible(point, at)) {
         inside.push_back(tuft.id);
         break;
       }

@@ -74,7 +74,7 @@ public:
   //! when it is in it (Ctrl- or Shift-click).
   void toggleTuft(std::int32_t id);
   //! The user tufts that are neither hidden nor locked (tuft/groups.h) with a control point
-  //! inside `rect` (widget coordinates) on the screen, in project order.
+  //! inside `rect` (widget coordinates) on the screen and not behind the head, in project order.
   std::vector<std::int32_t> tuftsInRect(const QRect& rect) const;
 
   //! New tufts get these.

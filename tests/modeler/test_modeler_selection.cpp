@@ -199,6 +199,20 @@ void SelectionTest::boxSelectsTheTuftsInside() {
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1]}));
   dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1], ids[0], ids[2]}));
+  // A tuft on the back of the head, drawn in the back view: seen from the front it is behind
+  // the head, and a box over the whole head leaves it out.
+  window->action("view-back")->trigger();
+  const std::int32_t back = drawTuft(*window, {0.0, 0.6, 0.8}, {{0, 40}, {10, 80}});
+  QVERIFY(back);
+  window->action("select")->trigger();
+  window->action("view-front")->trigger();
+  QRect all;
+  for (const Tuft& t : window->document()->project().tufts)
+    for (const Vec3& p : t.points) all |= QRect(screenPoint(view, p), QSize(1, 1));
+  all.adjust(-4, -4, 4, 4);
+  QVERIFY(all.contains(screenPoint(view, window->document()->project().findTuft(back)->points[0])));
+  dragWith(view, all.topLeft(), all.bottomRight(), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), ids);
   // A box over empty space selects nothing.
   dragWith(view, QPoint(2, 2), QPoint(30, 30), Qt::ControlModifier);
   QVERIFY(tools->selectedTufts().empty());
