@@ -88,6 +88,7 @@ tuft_add_qtest_suite(tuft_modeler_tests PREFIX modeler
     test_modeler_references.cpp
     test_modeler_symmetry.cpp
     test_modeler_selection.cpp
+    test_modeler_groups.cpp
   SOURCES modeler_support.h modeler_support.cpp modeler_main.cpp
   LIBS tuft_modeler
   LABELS modeler)

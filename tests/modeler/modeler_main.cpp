@@ -61,6 +61,7 @@ int main(int argc, char* argv[]) {
   classes.push_back(makeReferencesTest());
   classes.push_back(makeSymmetryTest());
   classes.push_back(makeSelectionTest());
+  classes.push_back(makeGroupsTest());
 
   // The arguments that name a test function go to its class; the others (QTest's options and
   // their values, names no class has) to every class that runs, where QTest judges them.

@@ -159,5 +159,6 @@ std::unique_ptr<QObject> makePresetsTest();       //!< test_modeler_presets.cpp
 std::unique_ptr<QObject> makeReferencesTest();    //!< test_modeler_references.cpp
 std::unique_ptr<QObject> makeSymmetryTest();      //!< test_modeler_symmetry.cpp
 std::unique_ptr<QObject> makeSelectionTest();     //!< test_modeler_selection.cpp
+std::unique_ptr<QObject> makeGroupsTest();        //!< test_modeler_groups.cpp
 
 } // namespace tuft::modeler::testing
