@@ -101,8 +101,22 @@ void MainWindow::editSelectedFill(const QString& control) {
   const QString key = control.isEmpty()
                           ? QString()
                           : QString("fill:%1:%2:%3").arg(id).arg(control).arg(editSession_);
+  // With Symmetry on, the fill between the twins of its ends (New Fill made it) takes the same
+  // values, mirrored; it keeps its own id and name. Ends moved to tufts without twins leave it.
+  const std::int32_t mirror = tools_->symmetry() ? mirrorFillOf(document_->project(), id) : 0;
   applyChange(
-      tr("Change fill"), [&] { return updateFill(document_->project(), edited); }, key);
+      tr("Change fill"),
+      [&] {
+        Project changed = updateFill(document_->project(), edited);
+        if (!mirror || !twinOf(changed, edited.start) || !twinOf(changed, edited.end))
+          return changed;
+        Fill twin = mirroredFill(changed, edited);
+        const Fill* own = changed.findFill(mirror);
+        twin.id = own->id;
+        twin.name = own->name;
+        return updateFill(changed, twin);
+      },
+      key);
 }
 
 bool MainWindow::createFill(const Fill& values) {
@@ -132,13 +146,8 @@ bool MainWindow::createFill(const Fill& values) {
   if (!applyChange(tr("New fill"), [&] {
         made = addFill(project, fill);
         if (!mirrored) return made.project;
-        Fill twin = fill;
-        twin.start = startTwin;
-        twin.end = endTwin;
-        if (fill.direction == FillDirection::CounterClockwise)
-          twin.direction = FillDirection::Clockwise;
-        else if (fill.direction == FillDirection::Clockwise)
-          twin.direction = FillDirection::CounterClockwise;
+        Fill twin = mirroredFill(made.project, fill);
+        twin.id = 0; // the next free one
         const EditResult second = addFill(made.project, twin);
         mirrorId = second.id;
         return second.project;
@@ -160,9 +169,16 @@ bool MainWindow::deleteSelection() {
   const Selection s = tools_->selection();
   const Project& project = document_->project();
   if (s.kind == Selection::Kind::Fill && project.findFill(s.id)) {
-    if (!applyChange(tr("Delete fill"), [&] { return deleteFill(project, s.id); })) return false;
+    // With Symmetry on, the fill between the twins goes too.
+    const std::int32_t mirror = tools_->symmetry() ? mirrorFillOf(project, s.id) : 0;
+    if (!applyChange(tr("Delete fill"), [&] {
+          const Project without = deleteFill(project, s.id);
+          return mirror ? deleteFill(without, mirror) : without;
+        }))
+      return false;
     tools_->select({});
-    showStatus(tr("Fill %1 deleted").arg(s.id));
+    showStatus(mirror ? tr("Fill %1 and its mirror image fill %2 deleted").arg(s.id).arg(mirror)
+                      : tr("Fill %1 deleted").arg(s.id));
     return true;
   }
   if (tools_->selectedTufts().size() > 1) {

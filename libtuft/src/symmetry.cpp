@@ -112,4 +112,31 @@ Project unlinkTwin(const Project& project, std::int32_t id) {
   return edited;
 }
 
+Fill mirroredFill(const Project& project, const Fill& fill) {
+  Fill mirrored = fill;
+  for (std::int32_t* end : {&mirrored.start, &mirrored.end}) {
+    const std::int32_t twin = twinOf(project, *end);
+    if (!twin)
+      throw InvalidInput("fill " + std::to_string(fill.id) + ": tuft " + std::to_string(*end) +
+                         " has no twin");
+    *end = twin;
+  }
+  if (fill.direction == FillDirection::CounterClockwise)
+    mirrored.direction = FillDirection::Clockwise;
+  else if (fill.direction == FillDirection::Clockwise)
+    mirrored.direction = FillDirection::CounterClockwise;
+  return mirrored;
+}
+
+std::int32_t mirrorFillOf(const Project& project, std::int32_t id) {
+  const Fill* fill = project.findFill(id);
+  if (!fill) throw InvalidInput("fill " + std::to_string(id) + " does not exist");
+  const std::int32_t start = twinOf(project, fill->start);
+  const std::int32_t end = twinOf(project, fill->end);
+  if (!start || !end) return 0;
+  for (const Fill& other : project.fills)
+    if (other.id != id && other.start == start && other.end == end) return other.id;
+  return 0;
+}
+
 } // namespace tuft

@@ -409,6 +409,36 @@ void SelectionTest::linkTwinsAndSymmetricDuplicateAndFill() {
       });
   QCOMPARE(window->document()->project().fills.size(), std::size_t(2));
   QVERIFY2(window->statusText().contains("mirror image fill"), qPrintable(window->statusText()));
+  // Its density edited in the fill panel: the mirror fill takes it too, in the same step.
+  const std::int32_t first = window->document()->project().fills[0].id;
+  const std::int32_t second = window->document()->project().fills[1].id;
+  window->tools()->select({Selection::Kind::Fill, first});
+  oneStep(
+      *window, "symmetric fill edit",
+      [&] { window->fillPanel()->mWControl()->spinBox()->setValue(23); },
+      [&](const Project& before) {
+        Fill edited = *before.findFill(first);
+        edited.mW = 23;
+        Project p = updateFill(before, edited);
+        Fill twin = mirroredFill(p, edited);
+        twin.id = second;
+        twin.name = before.findFill(second)->name;
+        return updateFill(p, twin);
+      });
+  QCOMPARE(window->document()->project().findFill(second)->mW, 23);
+  // Delete takes both.
+  window->tools()->select({Selection::Kind::Fill, first});
+  oneStep(
+      *window, "symmetric fill delete", [&] { window->action("delete")->trigger(); },
+      [&](const Project& before) { return deleteFill(deleteFill(before, first), second); });
+  // With Symmetry off, an edit touches the fill alone.
+  window->document()->undoStack()->undo(); // both fills back
+  window->action("symmetry")->trigger();
+  QVERIFY(!window->tools()->symmetry());
+  window->tools()->select({Selection::Kind::Fill, first});
+  window->fillPanel()->mWControl()->spinBox()->setValue(31);
+  QCOMPARE(window->document()->project().findFill(first)->mW, 31);
+  QCOMPARE(window->document()->project().findFill(second)->mW, 23);
 }
 
 void SelectionTest::severalTuftsSaveAsOnePreset() {

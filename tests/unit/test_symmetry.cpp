@@ -256,6 +256,45 @@ TEST(Symmetry, CopiesAreNobodysTwin) {
 // ---------------------------------------------------------------------------------------------
 // The file: tufts[i].mirrorOf
 
+TEST(Symmetry, MirroredFillGoesBetweenTheTwinsTheOtherWayRound) {
+  // Tuft 1 and its twin 3, tuft 2 and its twin 4; fill 1 from 1 to 2.
+  Project project = tuft::addTwin(base(), 1, boxHead()).project;
+  project = tuft::addTwin(project, 2, boxHead()).project;
+  Fill fill = project.fills[0];
+  fill.mW = 37;
+  fill.mU = 4;
+  fill.random = true;
+  fill.seed = 9;
+  fill.keepOutside = 0.25;
+  const Fill mirrored = tuft::mirroredFill(project, fill);
+  Fill expected = fill;
+  expected.start = 3;
+  expected.end = 4;
+  expected.direction = tuft::FillDirection::Clockwise;
+  EXPECT_EQ(mirrored, expected);
+  fill.direction = tuft::FillDirection::Clockwise;
+  EXPECT_EQ(tuft::mirroredFill(project, fill).direction, tuft::FillDirection::CounterClockwise);
+  fill.direction = tuft::FillDirection::Shorter;
+  EXPECT_EQ(tuft::mirroredFill(project, fill).direction, tuft::FillDirection::Shorter);
+  // No mirror fill yet; then fill 2 from 3 to 4 is fill 1's, and fill 1 is fill 2's.
+  EXPECT_EQ(tuft::mirrorFillOf(project, 1), 0);
+  Fill second = tuft::mirroredFill(project, project.fills[0]);
+  second.id = 2;
+  project.fills.push_back(second);
+  EXPECT_EQ(tuft::mirrorFillOf(project, 1), 2);
+  EXPECT_EQ(tuft::mirrorFillOf(project, 2), 1);
+  // A fill from 4 to 3 is not the mirror of 1 to 2 (ends the other way about).
+  project.fills[1].start = 4;
+  project.fills[1].end = 3;
+  EXPECT_EQ(tuft::mirrorFillOf(project, 1), 0);
+  // An end without a twin.
+  const Project alone = base();
+  EXPECT_EQ(tuft::mirrorFillOf(alone, 1), 0);
+  EXPECT_EQ(invalidInputMessage([&] { tuft::mirroredFill(alone, alone.fills[0]); }),
+            "fill 1: tuft 1 has no twin");
+  EXPECT_EQ(invalidInputMessage([&] { tuft::mirrorFillOf(alone, 5); }), "fill 5 does not exist");
+}
+
 TEST(SymmetryFile, MirrorOfRoundTripsAndIsWrittenOnlyWhenSet) {
   using namespace tuft::test;
   const Project plain = validProject();

@@ -41,6 +41,17 @@ Project propagateToTwin(const Project& project, std::int32_t id, const HeadSurfa
 //! or ends at either (removedFills, in project order). InvalidInput for an unknown tuft.
 EditResult deleteWithTwin(const Project& project, std::int32_t id);
 
+//! The mirror image of `fill` in the plane of symmetry: its start and end replaced by their
+//! twins, its direction turned (a mirror makes counter-clockwise clockwise and the other way;
+//! Shorter stays), every other value, its id and name included, kept. InvalidInput when an end
+//! has no twin.
+Fill mirroredFill(const Project& project, const Fill& fill);
+
+//! The fill between the twins of the ends of the fill `id`, as mirroredFill makes its ends
+//! (start to start, end to end); 0 when an end has no twin or there is no such fill.
+//! InvalidInput for an unknown fill.
+std::int32_t mirrorFillOf(const Project& project, std::int32_t id);
+
 //! The user tuft `id` and its twin no longer linked; both geometries unchanged. InvalidInput
 //! for an unknown tuft or one without a twin.
 Project unlinkTwin(const Project& project, std::int32_t id);
