@@ -221,8 +221,16 @@ void TuftTree::showSelection(const Selection& s, const std::vector<std::int32_t>
   if (currentSelected) {
     // The row the user clicked (a group's) stays the current one.
   } else if (primary) {
+    // A tuft of a collapsed group: the group's row is scrolled to (scrolling to the tuft's row,
+    // as a new current row also does, would expand the group: a collapsed group stays so).
+    QTreeWidgetItem* parent = primary->parent();
+    const bool folded =
+        parent && parent->data(0, kKindRole).toInt() == kGroupRow && !parent->isExpanded();
+    const bool scrolls = hasAutoScroll();
+    if (folded) setAutoScroll(false);
     setCurrentItem(primary, 0, QItemSelectionModel::NoUpdate);
-    scrollToItem(primary);
+    setAutoScroll(scrolls);
+    scrollToItem(folded ? parent : primary);
   }
   showing_ = false;
 }

@@ -17,6 +17,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QByteArray>
+#include <QColor>
 #include <QFile>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -237,6 +238,25 @@ void GroupsTest::groupSelectionMakesAGroupRow() {
   window->document()->undoStack()->redo();
   QCOMPARE(childIds(findRow(tree, TuftTree::kGroupRow, side)),
            std::vector<std::int32_t>({ids[1], ids[2]}));
+  // The last tuft of Fringe moved out: Fringe stays, empty, and the rows after it are not its.
+  tools->selectTufts({ids[0]}, ids[0]);
+  oneStep(
+      *window, "empty a group",
+      [&] {
+        window->setNextGroupName("Solo");
+        window->action("group-selection")->trigger();
+      },
+      [&](const Project& before) { return createGroup(before, "Solo", {ids[0]}).project; });
+  QCOMPARE(project().groups.size(), std::size_t(3));
+  QVERIFY(project().groups[0].tufts.empty());
+  row = findRow(tree, TuftTree::kGroupRow, fringe);
+  QCOMPARE(row->text(1), QString("0 tufts"));
+  QCOMPARE(row->childCount(), 0);
+  QCOMPARE(childIds(findRow(tree, TuftTree::kGroupRow, side)),
+           std::vector<std::int32_t>({ids[1], ids[2]}));
+  QCOMPARE(childIds(findRow(tree, TuftTree::kGroupRow, project().groups[2].id)),
+           std::vector<std::int32_t>({ids[0]}));
+  QCOMPARE(tree->topLevelItemCount(), 3);
 }
 
 void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
@@ -292,6 +312,11 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
   QVERIFY(cellTuftIds(document->hairPolyData()) == all);
   QCOMPARE(findRow(window->tuftTree(), TuftTree::kGroupRow, right)->text(1),
            QString("1 tufts, hidden"));
+  QCOMPARE(findRow(window->tuftTree(), TuftTree::kGroupRow, right)->foreground(0).color(),
+           QColor(Qt::gray));
+  // Select All leaves the hidden tuft out.
+  window->action("select-all")->trigger();
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({b, c}));
   // A click where a is does not pick it.
   QTest::keyClick(view, Qt::Key_Escape);
   QVERIFY(tools->selectedTufts().empty());
@@ -367,6 +392,9 @@ void GroupsTest::lockedGroupNotPickedNorEdited() {
            QString("1 tufts, locked"));
   const Project locked = document->project();
   const int steps = document->undoStack()->count();
+  // Select All (Ctrl+A) leaves the locked tuft out.
+  QVERIFY(pressKey(window.get(), Qt::Key_A, Qt::ControlModifier));
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({b, ids[2]}));
 
   // A click on the locked tuft selects nothing and says why.
   QTest::keyClick(view, Qt::Key_Escape);
@@ -570,6 +598,20 @@ void GroupsTest::collapsedGroupStaysCollapsed() {
   document->undoStack()->redo();
   QVERIFY(!findRow(tree, TuftTree::kGroupRow, folded)->isExpanded());
   QVERIFY(findRow(tree, TuftTree::kGroupRow, open)->isExpanded());
+  // With one of its tufts selected (a click in the view) it stays collapsed too, and so it
+  // does when the list is built anew with that tuft still selected (the undo of the drawing).
+  window->action("select")->trigger();
+  click(window->view(), tuftPoint(*window, ids[0]));
+  QCOMPARE(window->tools()->selectedTufts(), std::vector<std::int32_t>({ids[0]}));
+  QVERIFY(findRow(tree, TuftTree::kTuftRow, ids[0])->isSelected());
+  QVERIFY(!findRow(tree, TuftTree::kGroupRow, folded)->isExpanded());
+  document->undoStack()->undo();
+  QCOMPARE(treeRows(tree).size(), before);
+  QCOMPARE(window->tools()->selectedTufts(), std::vector<std::int32_t>({ids[0]}));
+  QVERIFY(findRow(tree, TuftTree::kTuftRow, ids[0])->isSelected());
+  QVERIFY(!findRow(tree, TuftTree::kGroupRow, folded)->isExpanded());
+  // The group's row is scrolled to instead of its hidden child.
+  QCOMPARE(tree->currentItem(), findRow(tree, TuftTree::kTuftRow, ids[0]));
 }
 
 std::unique_ptr<QObject> tuft::modeler::testing::makeGroupsTest() {
