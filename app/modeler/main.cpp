@@ -137,8 +137,11 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption screenshot(
       "screenshot", "Save a picture of the whole window to FILE once it is drawn, then quit.",
       "FILE");
-  const QCommandLineOption select("select",
-                                  "Select the tuft ID (or the fill ID with --select-fill).", "ID");
+  const QCommandLineOption select(
+      "select",
+      "Select the tuft ID; a comma-separated list (3,4,7) selects those tufts together, the "
+      "first one shown in the panels (select a fill with --select-fill).",
+      "ID[,ID...]");
   const QCommandLineOption selectFill("select-fill", "Select the fill ID.", "ID");
   const QCommandLineOption view("view",
                                 "Start in the standard view NAME (front, back, left, "
@@ -146,6 +149,7 @@ int main(int argc, char* argv[]) {
                                 "NAME");
   const QCommandLineOption toon("toon", "Start with toon shading.");
   const QCommandLineOption draw("draw", "Start with the draw tool.");
+  const QCommandLineOption symmetry("symmetry", "Start with Symmetry on (Edit > Symmetry).");
   const QCommandLineOption orbit(
       "orbit-benchmark",
       "Once the first frame is drawn, turn the camera for FRAMES frames as a camera drag does, "
@@ -160,6 +164,7 @@ int main(int argc, char* argv[]) {
   parser.addOption(view);
   parser.addOption(toon);
   parser.addOption(draw);
+  parser.addOption(symmetry);
   const QCommandLineOption swingBenchmark(
       "swing-benchmark",
       "Once the first frame is drawn, run the Swing preview for FRAMES frames; print the frame "
@@ -224,8 +229,18 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(view)) window.view()->setStandardView(parser.value(view).toStdString());
   if (parser.isSet(toon)) window.action("toon")->setChecked(true);
   if (parser.isSet(draw)) window.action("draw")->trigger();
-  if (parser.isSet(select))
-    window.tools()->select({tuft::modeler::Selection::Kind::Tuft, parser.value(select).toInt()});
+  if (parser.isSet(symmetry)) window.action("symmetry")->setChecked(true);
+  if (parser.isSet(select)) {
+    const QStringList ids = parser.value(select).split(',', Qt::SkipEmptyParts);
+    if (ids.size() == 1) {
+      window.tools()->select({tuft::modeler::Selection::Kind::Tuft, ids.front().toInt()});
+    } else if (ids.size() > 1) {
+      // Several tufts selected together, the first one the primary one (the panels show it).
+      std::vector<std::int32_t> tufts;
+      for (const QString& id : ids) tufts.push_back(id.trimmed().toInt());
+      window.tools()->selectTufts(tufts, tufts.front());
+    }
+  }
   if (parser.isSet(selectFill))
     window.tools()->select(
         {tuft::modeler::Selection::Kind::Fill, parser.value(selectFill).toInt()});
