@@ -213,6 +213,10 @@ void TuftTree::showSelection(const Selection& s, const std::vector<std::int32_t>
         all = chosen.count((*it)->child(c)->data(0, kIdRole).toInt()) > 0;
       match = all;
     }
+    // An empty group's row the user selected stays selected (it stands for no tuft): Rename
+    // and Ungroup apply to it.
+    if (kind == kGroupRow && (*it)->childCount() == 0)
+      match = *it == current && keepCurrent && chosen.empty() && s.kind == Selection::Kind::None;
     if (match) {
       (*it)->setSelected(true);
       if (*it == current && keepCurrent) currentSelected = true;

@@ -257,6 +257,22 @@ void GroupsTest::groupSelectionMakesAGroupRow() {
   QCOMPARE(childIds(findRow(tree, TuftTree::kGroupRow, project().groups[2].id)),
            std::vector<std::int32_t>({ids[0]}));
   QCOMPARE(tree->topLevelItemCount(), 3);
+  // The empty group's row is selected by a click, and Ungroup removes the group.
+  clickRow(tree, findRow(tree, TuftTree::kGroupRow, fringe));
+  QVERIFY(findRow(tree, TuftTree::kGroupRow, fringe)->isSelected());
+  QCOMPARE(window->selectedGroupId(), fringe);
+  QVERIFY(tools->selectedTufts().empty());
+  // A tuft picked in the view then takes the row's place.
+  click(view, tuftPoint(*window, ids[1]));
+  QVERIFY(!findRow(tree, TuftTree::kGroupRow, fringe)->isSelected());
+  QCOMPARE(window->selectedGroupId(), side);
+  clickRow(tree, findRow(tree, TuftTree::kGroupRow, fringe));
+  QCOMPARE(window->selectedGroupId(), fringe);
+  oneStep(
+      *window, "ungroup the empty group", [&] { window->action("ungroup")->trigger(); },
+      [&](const Project& before) { return ungroup(before, fringe); });
+  QVERIFY(!findRow(tree, TuftTree::kGroupRow, fringe));
+  QCOMPARE(tree->topLevelItemCount(), 2);
 }
 
 void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
