@@ -20,6 +20,7 @@
 #include <QColor>
 #include <QFile>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QSpinBox>
 #include <QStringList>
@@ -324,6 +325,23 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
       [&] { QVERIFY(pressKey(window.get(), Qt::Key_H, Qt::ControlModifier)); },
       [&](const Project& before) { return setGroupHidden(before, right, true); });
   QVERIFY2(window->statusText().contains("Right hidden"), qPrintable(window->statusText()));
+  // The Group menu then offers to show it, and Ctrl+H again shows it; a third time hides it.
+  QMenu* menu = window->findChild<QMenu*>("groupMenu");
+  QVERIFY(menu);
+  emit menu->aboutToShow();
+  QCOMPARE(window->action("hide-group")->text(), QString("S&how Group"));
+  QCOMPARE(window->action("lock-group")->text(), QString("&Lock Group"));
+  oneStep(
+      *window, "show right again",
+      [&] { QVERIFY(pressKey(window.get(), Qt::Key_H, Qt::ControlModifier)); },
+      [&](const Project& before) { return setGroupHidden(before, right, false); });
+  QVERIFY(cellTuftIds(view->shownHair()) == all);
+  emit menu->aboutToShow();
+  QCOMPARE(window->action("hide-group")->text(), QString("&Hide Group"));
+  oneStep(
+      *window, "hide right again",
+      [&] { QVERIFY(pressKey(window.get(), Qt::Key_H, Qt::ControlModifier)); },
+      [&](const Project& before) { return setGroupHidden(before, right, true); });
   QVERIFY(cellTuftIds(view->shownHair()) == without(all, {a}));
   QVERIFY(cellTuftIds(document->hairPolyData()) == all);
   QCOMPARE(findRow(window->tuftTree(), TuftTree::kGroupRow, right)->text(1),
@@ -366,7 +384,8 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
 
   // Show All brings them all back in one step.
   oneStep(
-      *window, "show all", [&] { window->action("show-all-groups")->trigger(); },
+      *window, "show all",
+      [&] { QVERIFY(pressKey(window.get(), Qt::Key_H, Qt::ControlModifier | Qt::ShiftModifier)); },
       [&](const Project& before) {
         return setGroupHidden(setGroupHidden(before, right, false), left, false);
       });
@@ -513,7 +532,8 @@ void GroupsTest::renameUngroupAndGroupRowSelects() {
   clickRow(tree, findRow(tree, TuftTree::kGroupRow, crown));
   QCOMPARE(window->selectedGroupId(), crown);
   oneStep(
-      *window, "ungroup", [&] { window->action("ungroup")->trigger(); },
+      *window, "ungroup",
+      [&] { QVERIFY(pressKey(window.get(), Qt::Key_G, Qt::ControlModifier | Qt::ShiftModifier)); },
       [&](const Project& before) { return ungroup(before, crown); });
   QVERIFY2(window->statusText().contains("Top of the head dissolved"),
            qPrintable(window->statusText()));
