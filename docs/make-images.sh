@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Remakes the pictures in README.md and docs/ from the bundled samples with the project's own
-# CLI. Usage: docs/make-images.sh [BUILD_DIR]   (default build/default; run `make` first)
+# CLI and modeler. Usage: docs/make-images.sh [BUILD_DIR]   (default build/default; run `make`
+# first). Needs xvfb-run, ImageMagick's convert and python3.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/default}
