@@ -357,6 +357,15 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
   click(view, tuftPoint(*window, a));
   QVERIFY(tools->selectedTufts().empty());
   QVERIFY(tools->selection().kind != Selection::Kind::Tuft || tools->selection().id != a);
+  // Nor does a box round it and the middle one: that one alone.
+  QRect box;
+  for (const std::int32_t id : {a, c})
+    for (const Vec3& p : document->project().findTuft(id)->points)
+      box |= QRect(screenPoint(view, p), QSize(1, 1));
+  box.adjust(-4, -4, 4, 4);
+  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier);
+  QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({c}));
+  QTest::keyClick(view, Qt::Key_Escape);
 
   // The left group hidden from its row in the list: both ends of the fill hidden, its tufts
   // too.
@@ -462,6 +471,11 @@ void GroupsTest::lockedGroupNotPickedNorEdited() {
   QVERIFY2(window->lastError().contains("locked"), qPrintable(window->lastError()));
   QVERIFY(document->project() == locked);
   QCOMPARE(document->undoStack()->count(), steps);
+  // Group Selection too: the tuft stays in its locked group.
+  QVERIFY(!window->groupSelection("Elsewhere"));
+  QVERIFY2(window->lastError().contains(QString("Tuft %1 is in the locked group Fixed").arg(a)),
+           qPrintable(window->lastError()));
+  QVERIFY(document->project() == locked);
   SelectionTransform moved;
   moved.offset = {0.5, 0.0, 0.0};
   QVERIFY(!window->transformSelection(moved));
