@@ -1,17 +1,13 @@
 #include "tuft/presets.h"
 
+#include "bounded_file.h"
 #include "json_io.h"
 #include "project_validation.h"
 #include "tuft/atomic_file.h"
 #include "tuft/edits.h"
 #include "tuft/error.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -71,10 +67,6 @@ const json_io::Shape& presetShape() {
     return root;
   }();
   return shape;
-}
-
-std::string errorText(int error) {
-  return std::strerror(error);
 }
 
 } // namespace
@@ -262,38 +254,7 @@ Preset parsePreset(const std::string& json, const std::string& source) {
 }
 
 Preset loadPreset(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (status.type() == fs::file_type::not_found) throw InvalidInput(path + ": no such file");
-  if (error) throw InvalidInput(path + ": cannot read: " + error.message());
-  if (fs::is_directory(status)) throw InvalidInput(path + ": is a directory");
-  if (!fs::is_regular_file(status)) throw InvalidInput(path + ": not a regular file");
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InvalidInput(path + ": cannot read: " + errorText(errno));
-  const auto tooLarge = [&] {
-    ::close(fd);
-    throw InvalidInput(path + ": larger than " + std::to_string(kMaxPresetFileBytes >> 20) +
-                       " MiB, too large for a preset file");
-  };
-  struct stat info {};
-  if (::fstat(fd, &info) == 0 && static_cast<std::uintmax_t>(info.st_size) > kMaxPresetFileBytes)
-    tooLarge();
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t got = ::read(fd, buffer, sizeof buffer);
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      const int readError = errno;
-      ::close(fd);
-      throw InvalidInput(path + ": cannot read: " + errorText(readError));
-    }
-    if (got == 0) break;
-    text.append(buffer, static_cast<std::size_t>(got));
-    if (text.size() > kMaxPresetFileBytes) tooLarge();
-  }
-  ::close(fd);
+  const std::string text = detail::readBoundedFile(path, kMaxPresetFileBytes, "a preset file");
   if (const auto foreign = recogniseForeignFile(text))
     throw InvalidInput(path + ": " + foreign->what +
                        ", not a tuft preset (a .tuft-preset.json file)");

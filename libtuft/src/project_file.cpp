@@ -1,14 +1,10 @@
+#include "bounded_file.h"
 #include "json_io.h"
 #include "tuft/atomic_file.h"
 #include "tuft/error.h"
 #include "tuft/project.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -39,10 +35,6 @@ std::uintmax_t fewestProjectBytes(const Project& project) {
   return bytes;
 }
 
-std::string errorText(int error) {
-  return std::strerror(error);
-}
-
 } // namespace
 
 std::optional<ForeignFile> recogniseForeignFile(const std::string& start) {
@@ -71,42 +63,7 @@ std::optional<ForeignFile> recogniseForeignFile(const std::string& start) {
 }
 
 Project loadProject(const std::string& path) {
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (status.type() == fs::file_type::not_found) throw InvalidInput(path + ": no such file");
-  if (error) throw InvalidInput(path + ": cannot read: " + error.message());
-  if (fs::is_directory(status)) throw InvalidInput(path + ": is a directory");
-  // A FIFO or a device would block or never end.
-  if (!fs::is_regular_file(status)) throw InvalidInput(path + ": not a regular file");
-
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InvalidInput(path + ": cannot read: " + errorText(errno));
-  std::string text;
-  struct stat info {};
-  if (::fstat(fd, &info) == 0 && static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes) {
-    ::close(fd);
-    throw InvalidInput(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
-                       " MiB, too large for a project file");
-  }
-  text.reserve(static_cast<std::size_t>(std::max<off_t>(info.st_size, 0)));
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t got = ::read(fd, buffer, sizeof buffer);
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      const int readError = errno;
-      ::close(fd);
-      throw InvalidInput(path + ": cannot read: " + errorText(readError));
-    }
-    if (got == 0) break;
-    text.append(buffer, static_cast<std::size_t>(got));
-    if (text.size() > kMaxFileBytes) {
-      ::close(fd);
-      throw InvalidInput(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
-                         " MiB, too large for a project file");
-    }
-  }
-  ::close(fd);
+  const std::string text = detail::readBoundedFile(path, kMaxFileBytes, "a project file");
   // A picture or a mesh would only get the JSON parser's complaint about its first byte.
   if (const auto foreign = recogniseForeignFile(text))
     throw InvalidInput(path + ": " + foreign->what + ", not a tuft project (a .tuft.json file)");
