@@ -139,9 +139,9 @@ int main(int argc, char* argv[]) {
       "FILE");
   const QCommandLineOption select(
       "select",
-      "Select the tuft ID; a comma-separated list (3,4,7) selects those tufts together, the "
-      "first one shown in the panels (select a fill with --select-fill).",
-      "ID[,ID...]");
+      "Select the tuft ID, or several tufts together with a comma-separated list of ids "
+      "(3,4,7: the first one shown in the panels). A fill: --select-fill.",
+      "ID");
   const QCommandLineOption selectFill("select-fill", "Select the fill ID.", "ID");
   const QCommandLineOption view("view",
                                 "Start in the standard view NAME (front, back, left, "
