@@ -174,9 +174,13 @@ int main(int argc, char* argv[]) {
   parser.addOption(swingBenchmark);
   parser.process(app);
 
+  // A scripted run (a screenshot, a benchmark) asks nothing: an error is printed and ends it.
+  const bool scripted = parser.isSet(screenshot) || parser.isSet(quitAfterFirstFrame) ||
+                        parser.isSet(orbit) || parser.isSet(swingBenchmark);
   tuft::modeler::MainWindowOptions options;
   options.timing = parser.isSet(timing);
   options.autosave = !parser.isSet(noRecovery);
+  options.interactive = !scripted;
   tuft::modeler::MainWindow window(options);
   window.view()->setStartTime(clock.msecsSinceReference());
 
@@ -220,6 +224,10 @@ int main(int argc, char* argv[]) {
   bool opened = false;
   if (!arguments.isEmpty()) {
     opened = window.openProject(arguments.front());
+    if (!opened && scripted) {
+      std::fprintf(stderr, "tuft-modeler: %s\n", qPrintable(window.lastError()));
+      return 2;
+    }
   } else {
     const QString sample =
         QString::fromStdString(tuft::vtk::dataDirectory() + "/samples/anime-bob.tuft.json");
@@ -245,7 +253,6 @@ int main(int argc, char* argv[]) {
     window.tools()->select(
         {tuft::modeler::Selection::Kind::Fill, parser.value(selectFill).toInt()});
   window.show();
-  const bool scripted = parser.isSet(screenshot) || parser.isSet(quitAfterFirstFrame);
   if (options.autosave && !scripted) {
     // After the window is up, so that the question has a parent to sit on.
     QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });

@@ -10,6 +10,7 @@
 #   WITH_DISPLAY   tests/xvfb/with-display.sh when the run needs the fixture's X server
 #   XVFB_STATE     the fixture's state folder
 #   NO_DISPLAY     true: run with DISPLAY unset
+#   ERROR_PREFIX   the program's name in its one-line errors ("tuft" when unset)
 
 string(REPLACE "|" ";" args "${ARGS}")
 string(REPLACE "|" ";" no_files "${NO_FILE}")
@@ -23,6 +24,14 @@ endforeach()
 set(command "${TUFT}" ${args})
 if(WITH_DISPLAY)
   set(command "${WITH_DISPLAY}" "${XVFB_STATE}" ${command})
+  # A Qt program warns on stderr without a runtime folder of its own (mode 0700).
+  set(runtime "${XVFB_STATE}/runtime")
+  file(MAKE_DIRECTORY "${runtime}")
+  file(CHMOD "${runtime}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+  set(ENV{XDG_RUNTIME_DIR} "${runtime}")
+endif()
+if(NOT ERROR_PREFIX)
+  set(ERROR_PREFIX tuft)
 endif()
 if(NO_DISPLAY)
   set(command "${CMAKE_COMMAND}" -E env --unset=DISPLAY ${command})
@@ -50,8 +59,8 @@ if(NOT "${EXPECT_STDERR}" STREQUAL "" AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 # The error contract of the program: one line, "tuft: <message>".
 if("${EXPECT_EXIT}" STREQUAL "1" OR "${EXPECT_EXIT}" STREQUAL "2")
-  if(NOT err MATCHES "^tuft: [^\n]+\n$")
-    string(APPEND failures "\n  stderr is not one line starting \"tuft: \"")
+  if(NOT err MATCHES "^${ERROR_PREFIX}: [^\n]+\n$")
+    string(APPEND failures "\n  stderr is not one line starting \"${ERROR_PREFIX}: \"")
   endif()
 endif()
 foreach(path IN LISTS no_files)

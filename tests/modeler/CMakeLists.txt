@@ -112,3 +112,19 @@ foreach(option help version)
       -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
   set_tests_properties(modeler.cli.${option} PROPERTIES LABELS modeler TIMEOUT 60)
 endforeach()
+
+# A scripted run (--screenshot) asks nothing: a project that cannot be opened is printed and
+# ends it with status 2, no picture (it waited on a message box before).
+add_test(NAME modeler.cli.screenshot-missing-project
+  COMMAND ${CMAKE_COMMAND}
+    "-DTUFT=$<TARGET_FILE:tuft-modeler>"
+    "-DARGS=${TUFT_MODELER_TEST_OUTPUT}/no-such.tuft.json|--no-recovery|--screenshot|${TUFT_MODELER_TEST_OUTPUT}/no-such.png"
+    "-DEXPECT_EXIT=2"
+    "-DEXPECT_STDERR=tuft-modeler: [^\n]*no-such.tuft.json: no such file"
+    "-DNO_FILE=${TUFT_MODELER_TEST_OUTPUT}/no-such.png"
+    "-DERROR_PREFIX=tuft-modeler"
+    "-DWITH_DISPLAY=${TUFT_XVFB_DIR}/with-display.sh"
+    "-DXVFB_STATE=${TUFT_XVFB_STATE}"
+    -P ${TUFT_TEST_SOURCE_DIR}/cli/run_cli_test.cmake)
+set_tests_properties(modeler.cli.screenshot-missing-project PROPERTIES LABELS modeler TIMEOUT 60)
+tuft_require_display(modeler.cli.screenshot-missing-project)
