@@ -201,12 +201,17 @@ private:
   //! With Symmetry on, `ids` without the tufts whose twin comes earlier in it (an edit goes to
   //! one of the two and reaches the other through withTwinsFollowing); `ids` otherwise.
   std::vector<std::int32_t> oneOfEachTwin(const std::vector<std::int32_t>& ids) const;
-  //! `edited` with the twin of each of `ids` made its mirror image again when symmetry is on.
+  //! With Symmetry on, InvalidInput naming the first twin of `ids` that is in a locked group
+  //! (an edit would change it); nothing otherwise.
+  void refuseLockedTwins(const std::vector<std::int32_t>& ids) const;
+  //! `edited` with the twin of each of `ids` made its mirror image again when symmetry is on
+  //! (refuseLockedTwins first).
   tuft::Project withTwinsFollowing(const tuft::Project& edited,
                                    const std::vector<std::int32_t>& ids) const;
   //! The name for a group: setNextGroupName's, else a dialog's (null: cancelled).
   QString groupName(const QString& title, const QString& current);
-  //! `edited` with the twin of tuft `id` made its mirror image again when symmetry is on.
+  //! `edited` with the twin of tuft `id` made its mirror image again when symmetry is on
+  //! (refuseLockedTwins first).
   tuft::Project withTwinFollowing(const tuft::Project& edited, std::int32_t id) const;
   //! One spring parameter of the hairstyle ("stiffness", "gravityPower", "dragForce") as an
   //! undo step; the steps of one spin box edit merge.

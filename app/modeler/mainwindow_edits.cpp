@@ -193,6 +193,7 @@ bool MainWindow::deleteSelection() {
           all.push_back(twin);
     EditResult deleted;
     if (!applyChange(tr("Delete %1 tufts").arg(all.size()), [&] {
+          refuseLockedTwins(ids);
           deleted = deleteTufts(project, all);
           return deleted.project;
         }))
@@ -221,6 +222,7 @@ bool MainWindow::deleteSelection() {
   // With symmetry on, its twin goes in the same step (mainwindow_symmetry.cpp).
   const std::int32_t twin = tools_->symmetry() ? twinOf(project, s.id) : 0;
   if (!applyChange(tr("Delete tuft"), [&] {
+        refuseLockedTwins({s.id});
         deleted = twin ? deleteWithTwin(project, s.id) : deleteTuft(project, s.id);
         return deleted.project;
       }))

@@ -28,8 +28,7 @@ namespace tuft::modeler {
 namespace {
 
 QString groupTitle(const TuftGroup& group) {
-  return group.name.empty() ? QObject::tr("Group %1").arg(group.id)
-                            : QString::fromStdString(group.name);
+  return QString::fromStdString(groupLabel(group));
 }
 
 } // namespace
@@ -179,9 +178,23 @@ std::vector<std::int32_t> MainWindow::oneOfEachTwin(const std::vector<std::int32
   return kept;
 }
 
+void MainWindow::refuseLockedTwins(const std::vector<std::int32_t>& ids) const {
+  if (!tools_->symmetry()) return;
+  const Project& project = document_->project();
+  for (const std::int32_t id : ids) {
+    const std::int32_t twin = twinOf(project, id);
+    if (twin && isTuftLocked(project, twin))
+      throw InvalidInput("tuft " + std::to_string(twin) + ", the twin of tuft " +
+                         std::to_string(id) + ", is in the locked group " +
+                         groupLabel(*groupOf(project, twin)) +
+                         ": unlock the group or turn Symmetry off");
+  }
+}
+
 Project MainWindow::withTwinsFollowing(const Project& edited,
                                        const std::vector<std::int32_t>& ids) const {
   if (!tools_->symmetry()) return edited;
+  refuseLockedTwins(ids);
   Project result = edited;
   for (const std::int32_t id : ids)
     result = propagateToTwin(result, id, *document_->head().surface);

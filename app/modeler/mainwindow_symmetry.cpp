@@ -53,6 +53,7 @@ void MainWindow::buildSymmetry() {
 
 Project MainWindow::withTwinFollowing(const Project& edited, std::int32_t id) const {
   if (!tools_->symmetry()) return edited;
+  refuseLockedTwins({id});
   return propagateToTwin(edited, id, *document_->head().surface);
 }
 

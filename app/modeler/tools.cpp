@@ -401,6 +401,9 @@ bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers modif
   if (!view_->handlesVisible() || tufts_.size() > 1) return false;
   const Tuft* tuft = selectedUserTuft();
   if (!tuft || isTuftLocked(document_->project(), tuft->id)) return false;
+  // With symmetry on, a drag moves the twin too: not one in a locked group.
+  const std::int32_t twin = symmetry_ ? twinOf(document_->project(), tuft->id) : 0;
+  const bool twinLocked = twin && isTuftLocked(document_->project(), twin);
   // The nearest handle within reach on the screen.
   int best = -1;
   double bestDistance = kHandleGrabRadius;
@@ -413,6 +416,14 @@ bool ToolController::pressed(const QPoint& position, Qt::KeyboardModifiers modif
     }
   }
   if (best < 0) return false;
+  if (twinLocked) {
+    emit status(tr("Tuft %1, the twin of tuft %2, is in the locked group %3: unlock the group "
+                   "or turn Symmetry off")
+                    .arg(twin)
+                    .arg(tuft->id)
+                    .arg(QString::fromStdString(groupLabel(*groupOf(document_->project(), twin)))));
+    return true; // the press is taken: no camera turn under a refused drag
+  }
   dragIndex_ = best;
   dragBefore_ = document_->project();
   dragPlaneOrigin_ = tuft->points[best];
@@ -501,7 +512,7 @@ void ToolController::clicked(const QPoint& position, Qt::KeyboardModifiers modif
       const TuftGroup* group = groupOf(project, *id);
       emit status(tr("Tuft %1 is in the locked group %2: unlock the group to edit it")
                       .arg(*id)
-                      .arg(QString::fromStdString(group ? group->name : std::string())));
+                      .arg(QString::fromStdString(group ? groupLabel(*group) : std::string())));
       return;
     }
     if (id && (modifiers & (Qt::ControlModifier | Qt::ShiftModifier))) {

@@ -40,9 +40,7 @@ void labelTuft(QTreeWidgetItem& item, const Tuft& t) {
 }
 
 void labelGroup(QTreeWidgetItem& item, const TuftGroup& group) {
-  const QString name = group.name.empty() ? QObject::tr("Group %1").arg(group.id)
-                                          : QString::fromStdString(group.name);
-  item.setText(0, name);
+  item.setText(0, QString::fromStdString(groupLabel(group)));
   QString info = QObject::tr("%1 tufts").arg(group.tufts.size());
   if (group.hidden) info += QObject::tr(", hidden");
   if (group.locked) info += QObject::tr(", locked");

@@ -127,4 +127,8 @@ Project removeFromGroups(const Project& project, const std::vector<std::int32_t>
   return edited;
 }
 
+std::string groupLabel(const TuftGroup& group) {
+  return group.name.empty() ? "Group " + std::to_string(group.id) : group.name;
+}
+
 } // namespace tuft

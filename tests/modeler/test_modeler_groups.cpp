@@ -125,6 +125,7 @@ private slots:
   void renameUngroupAndGroupRowSelects();
   void groupsSurviveSaveAndOpen();
   void collapsedGroupStaysCollapsed();
+  void lockedTwinIsNotEditedThroughSymmetry();
 
 private:
   //! Three short tufts drawn in the front view: right, left and middle of the crown.
@@ -662,6 +663,44 @@ void GroupsTest::collapsedGroupStaysCollapsed() {
   QVERIFY(!findRow(tree, TuftTree::kGroupRow, folded)->isExpanded());
   // The group's row is scrolled to instead of its hidden child.
   QCOMPARE(tree->currentItem(), findRow(tree, TuftTree::kTuftRow, ids[0]));
+}
+
+void GroupsTest::lockedTwinIsNotEditedThroughSymmetry() {
+  auto window = makeWindow();
+  const std::vector<std::int32_t> ids = drawThree(*window);
+  QVERIFY(ids[0] && ids[1] && ids[2]);
+  Document* document = window->document();
+  // Tufts 1 and 2 linked as twins, tuft 2 alone in a locked group, Symmetry on.
+  window->tools()->selectTufts({ids[0], ids[1]}, ids[0]);
+  window->action("link-twins")->trigger();
+  window->tools()->select({Selection::Kind::Tuft, ids[1]});
+  window->setNextGroupName("Right");
+  QVERIFY(window->groupSelection());
+  QVERIFY(window->setSelectedGroupLocked(true));
+  window->action("symmetry")->trigger();
+  QVERIFY(window->tools()->symmetry());
+  const Project before = document->project();
+  const int steps = document->undoStack()->count();
+  // A panel edit, a transform and Delete of tuft 1 would change its locked twin: refused.
+  window->tools()->select({Selection::Kind::Tuft, ids[0]});
+  window->tuftPanel()->dControl()->spinBox()->setValue(77);
+  QVERIFY2(window->lastError().contains("is in the locked group Right"),
+           qPrintable(window->lastError()));
+  QCOMPARE(window->tuftPanel()->dControl()->value(), 50);
+  SelectionTransform turn;
+  turn.turnDegrees = 15;
+  QVERIFY(!window->transformSelection(turn));
+  QVERIFY(!window->deleteSelection());
+  // A handle drag is refused at the press; the status says why.
+  const QPoint handle = screenPoint(window->view(), before.findTuft(ids[0])->points[1]);
+  drag(window->view(), handle, handle + QPoint(20, 0));
+  QVERIFY2(window->statusText().contains("the twin of tuft"), qPrintable(window->statusText()));
+  QVERIFY(document->project() == before);
+  QCOMPARE(document->undoStack()->count(), steps);
+  // With Symmetry off the edit touches tuft 1 alone.
+  window->action("symmetry")->trigger();
+  window->tuftPanel()->dControl()->spinBox()->setValue(77);
+  QVERIFY(document->project() == editTuft(before, ids[0], [](Tuft& t) { t.d = 77; }));
 }
 
 std::unique_ptr<QObject> tuft::modeler::testing::makeGroupsTest() {

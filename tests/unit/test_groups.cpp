@@ -359,3 +359,11 @@ TEST(GroupsFile, TheDocumentedMessageIsTheRealOne) {
       readFile(fs::path(TUFT_TEST_DATA_DIR) / ".." / "docs" / "project-format.md");
   EXPECT_NE(docs.find(line + "\n"), std::string::npos);
 }
+
+TEST(Groups, LabelIsTheNameOrGroupAndItsId) {
+  tuft::TuftGroup group;
+  group.id = 3;
+  EXPECT_EQ(tuft::groupLabel(group), "Group 3");
+  group.name = "Fringe";
+  EXPECT_EQ(tuft::groupLabel(group), "Fringe");
+}

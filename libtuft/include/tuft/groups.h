@@ -20,6 +20,9 @@ namespace tuft {
 //! The group the user tuft `id` is in; null when it is in none.
 const TuftGroup* groupOf(const Project& project, std::int32_t tuftId);
 
+//! What an editor calls the group: its name, or "Group <id>" when it has none.
+std::string groupLabel(const TuftGroup& group);
+
 //! Whether the tuft `id` is in a hidden group.
 bool isTuftHidden(const Project& project, std::int32_t tuftId);
 //! Whether the tuft `id` is in a locked group.
