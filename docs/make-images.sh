@@ -47,7 +47,9 @@ rm -r "$strip"
 # --screenshot under Xvfb (always: the pictures are of a 1280 x 800 window on a bare X server),
 # of projects made here from the bundled anime-bob sample.
 modeler=$build/app/modeler/tuft-modeler
-work=$(mktemp -d)
+# A fixed folder, since the status bar names the project's path in the pictures.
+work=/tmp/tuft-images
+rm -rf "$work" && mkdir -p "$work"
 shot() { # PROJECT NAME OPTIONS...: docs/images/NAME.png; tried again when it comes out black
   # (or not at all: a window that waits on a question is given up after two minutes)
   for try in 1 2 3; do
