@@ -22,8 +22,10 @@
 #include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGlyph3DMapper.h>
+#include <vtkIdTypeArray.h>
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImplicitPlaneWidget2.h>
+#include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
@@ -365,8 +367,35 @@ void HairView::setHead(vtkPolyData* head) {
 
 namespace {
 
-// `hair` without the triangles of the tufts `hidden` (sorted): its points and point arrays
-// shared, its triangles and their cell arrays copied.
+// The cells of `runs` ([first, last) cell ranges) of a cell array's offsets and connectivity,
+// appended to `offsets` and `connectivity`.
+template <typename Array>
+void copyCellRuns(Array* offsetsIn, Array* connectivityIn,
+                  const std::vector<std::pair<vtkIdType, vtkIdType>>& runs, vtkIdTypeArray* offsets,
+                  vtkIdTypeArray* connectivity) {
+  const auto* from = offsetsIn->GetPointer(0);
+  const auto* points = connectivityIn->GetPointer(0);
+  vtkIdType size = 0;
+  for (const auto& [first, last] : runs) size += vtkIdType(from[last] - from[first]);
+  vtkIdType cells = 0;
+  for (const auto& [first, last] : runs) cells += last - first;
+  offsets->SetNumberOfValues(cells + 1);
+  connectivity->SetNumberOfValues(size);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* point = connectivity->GetPointer(0);
+  vtkIdType at = 0;
+  *offset++ = 0;
+  for (const auto& [first, last] : runs) {
+    for (vtkIdType c = first; c < last; ++c) *offset++ = at + vtkIdType(from[c + 1] - from[first]);
+    const vtkIdType n = vtkIdType(from[last] - from[first]);
+    std::copy(points + from[first], points + from[first] + n, point);
+    point += n;
+    at += n;
+  }
+}
+
+} // namespace
+
 vtkSmartPointer<vtkPolyData> withoutTufts(vtkPolyData* hair,
                                           const std::vector<std::int32_t>& hidden) {
   auto shown = vtkSmartPointer<vtkPolyData>::New();
@@ -375,27 +404,56 @@ vtkSmartPointer<vtkPolyData> withoutTufts(vtkPolyData* hair,
   vtkDataArray* ids = hair->GetCellData()->GetArray(tuft::vtk::arrays::kTuftId);
   vtkCellArray* polys = hair->GetPolys();
   if (!ids || !polys) return shown;
+  // The runs of consecutive cells shown: a tuft's triangles are consecutive, so there are few.
   const vtkIdType cells = polys->GetNumberOfCells();
-  auto kept = vtkSmartPointer<vtkCellArray>::New();
-  kept->AllocateEstimate(cells, 3);
-  vtkCellData* out = shown->GetCellData();
-  out->CopyAllocate(hair->GetCellData(), cells);
-  vtkIdType next = 0;
-  vtkIdType count = 0;
-  const vtkIdType* points = nullptr;
+  std::vector<std::pair<vtkIdType, vtkIdType>> runs;
+  std::int32_t current = 0;
+  bool hiddenTuft = false;
+  const auto* typedIds = vtkIntArray::SafeDownCast(ids); // as the bridge makes it
   for (vtkIdType cell = 0; cell < cells; ++cell) {
-    const auto tuft = static_cast<std::int32_t>(ids->GetTuple1(cell));
-    if (std::binary_search(hidden.begin(), hidden.end(), tuft)) continue;
-    polys->GetCellAtId(cell, count, points);
-    kept->InsertNextCell(count, points);
-    out->CopyData(hair->GetCellData(), cell, next++);
+    const auto tuft = typedIds ? static_cast<std::int32_t>(typedIds->GetValue(cell))
+                               : static_cast<std::int32_t>(ids->GetTuple1(cell));
+    if (cell == 0 || tuft != current) {
+      current = tuft;
+      hiddenTuft = std::binary_search(hidden.begin(), hidden.end(), tuft);
+    }
+    if (hiddenTuft) continue;
+    if (!runs.empty() && runs.back().second == cell)
+      runs.back().second = cell + 1;
+    else
+      runs.emplace_back(cell, cell + 1);
   }
-  out->Squeeze();
+  vtkIdType count = 0;
+  for (const auto& [first, last] : runs) count += last - first;
+  // Their triangles, and their values of every cell array.
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  if (polys->IsStorage64Bit())
+    copyCellRuns(polys->GetOffsetsArray64(), polys->GetConnectivityArray64(), runs, offsets,
+                 connectivity);
+  else
+    copyCellRuns(polys->GetOffsetsArray32(), polys->GetConnectivityArray32(), runs, offsets,
+                 connectivity);
+  auto kept = vtkSmartPointer<vtkCellArray>::New();
+  kept->SetData(offsets, connectivity);
   shown->SetPolys(kept);
+  vtkCellData* in = hair->GetCellData();
+  vtkCellData* out = shown->GetCellData();
+  out->CopyAllocate(in, count);
+  for (int a = 0; a < in->GetNumberOfArrays(); ++a) {
+    vtkAbstractArray* source = in->GetAbstractArray(a);
+    vtkAbstractArray* target =
+        source->GetName() ? out->GetAbstractArray(source->GetName()) : nullptr;
+    if (!target) continue;
+    target->SetNumberOfTuples(count);
+    vtkIdType at = 0;
+    for (const auto& [first, last] : runs) {
+      target->InsertTuples(at, last - first, first, source);
+      at += last - first;
+    }
+  }
   return shown;
 }
-
-} // namespace
 
 void HairView::setHair(vtkPolyData* hair) {
   fullHair_ = hair;

@@ -63,6 +63,12 @@ struct Ray {
   tuft::Vec3 direction{0.0}; //!< unit, into the scene
 };
 
+//! `hair` (a hair vtkPolyData with its TuftId cell array) without the triangles of the tufts
+//! `hidden` (sorted ids): its points and point arrays shared, its triangles and their cell
+//! arrays copied. What HairView draws and picks while groups are hidden.
+vtkSmartPointer<vtkPolyData> withoutTufts(vtkPolyData* hair,
+                                          const std::vector<std::int32_t>& hidden);
+
 //! The modeler's 3D view.
 class HairView : public QVTKOpenGLNativeWidget {
   Q_OBJECT

@@ -6,6 +6,7 @@
 // polydata laid out again). Needs no display: nothing is rendered.
 #include "bench_fixtures.h"
 #include "document.h"
+#include "hairview.h"
 #include "thousand_tufts.h"
 
 #include "tuft/error.h"
@@ -109,10 +110,32 @@ void Modeler_AddTuft(benchmark::State& state) {
   timingCounters(state, *document);
 }
 
+// The hair the view draws while half of the 1 000 tufts are in hidden groups (withoutTufts,
+// hairview.h): made again after every edit while a group is hidden. Against the rebuild of
+// one edit (Modeler_EditOneTuft), what hiding adds to it.
+void Modeler_HideHalf(benchmark::State& state) {
+  Project project;
+  const std::unique_ptr<Document> document = thousandTuftDocument(project);
+  std::vector<std::int32_t> hidden;
+  for (std::int32_t id = 1; id <= kTufts; id += 2) hidden.push_back(id);
+  vtkIdType shown = 0;
+  for (auto _ : state) {
+    const vtkSmartPointer<vtkPolyData> visible =
+        modeler::withoutTufts(document->hairPolyData(), hidden);
+    shown = visible->GetNumberOfCells();
+    benchmark::DoNotOptimize(shown);
+  }
+  const vtkIdType all = document->hairPolyData()->GetNumberOfCells();
+  if (shown <= 0 || shown >= all) state.SkipWithError("hiding half the tufts hid none or all");
+  state.counters["triangles"] = double(all);
+  state.counters["shown"] = double(shown);
+}
+
 } // namespace
 
 BENCHMARK(Modeler_EditOneTuft)->Apply(common);
 BENCHMARK(Modeler_AddTuft)->Apply(common);
+BENCHMARK(Modeler_HideHalf)->Apply(common);
 
 } // namespace tuft::bench
 

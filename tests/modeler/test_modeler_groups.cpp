@@ -13,6 +13,7 @@
 
 #include "tuft/groups.h"
 #include "tuft/selection_edits.h"
+#include "tuft/vtk/polydata.h"
 
 #include <QAction>
 #include <QApplication>
@@ -27,6 +28,12 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <QUndoStack>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <functional>
 
@@ -105,6 +112,34 @@ QString rowsText(const std::vector<TreeRow>& rows) {
   QStringList lines;
   for (const TreeRow& r : rows) lines << QString("%1 %2 '%3'").arg(r.kind).arg(r.id).arg(r.label);
   return lines.join("; ");
+}
+
+// Whether `shown` is `hair` without the cells of tuft `hidden`: the same points, and every
+// other cell in order with the same point ids and the same value of every cell array.
+bool sameCellsWithout(vtkPolyData* hair, vtkPolyData* shown, std::int32_t hidden) {
+  if (shown->GetPoints() != hair->GetPoints()) return false;
+  vtkDataArray* ids = hair->GetCellData()->GetArray(tuft::vtk::arrays::kTuftId);
+  vtkIdType next = 0;
+  vtkNew<vtkIdList> a;
+  vtkNew<vtkIdList> b;
+  for (vtkIdType cell = 0; cell < hair->GetNumberOfCells(); ++cell) {
+    if (static_cast<std::int32_t>(ids->GetTuple1(cell)) == hidden) continue;
+    if (next >= shown->GetNumberOfCells()) return false;
+    hair->GetCellPoints(cell, a);
+    shown->GetCellPoints(next, b);
+    if (a->GetNumberOfIds() != b->GetNumberOfIds()) return false;
+    for (vtkIdType k = 0; k < a->GetNumberOfIds(); ++k)
+      if (a->GetId(k) != b->GetId(k)) return false;
+    for (int array = 0; array < hair->GetCellData()->GetNumberOfArrays(); ++array) {
+      vtkDataArray* from = hair->GetCellData()->GetArray(array);
+      vtkDataArray* to = shown->GetCellData()->GetArray(from->GetName());
+      if (!to || to->GetNumberOfComponents() != from->GetNumberOfComponents()) return false;
+      for (int c = 0; c < from->GetNumberOfComponents(); ++c)
+        if (from->GetComponent(cell, c) != to->GetComponent(next, c)) return false;
+    }
+    ++next;
+  }
+  return next == shown->GetNumberOfCells();
 }
 
 QByteArray fileBytes(const QString& path) {
@@ -345,6 +380,7 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
       [&](const Project& before) { return setGroupHidden(before, right, true); });
   QVERIFY(cellTuftIds(view->shownHair()) == without(all, {a}));
   QVERIFY(cellTuftIds(document->hairPolyData()) == all);
+  QVERIFY(sameCellsWithout(document->hairPolyData(), view->shownHair(), a));
   QCOMPARE(findRow(window->tuftTree(), TuftTree::kGroupRow, right)->text(1),
            QString("1 tufts, hidden"));
   QCOMPARE(findRow(window->tuftTree(), TuftTree::kGroupRow, right)->foreground(0).color(),
