@@ -92,6 +92,10 @@ void ToolController::select(const Selection& selection) {
   std::vector<std::int32_t> tufts;
   if (next.kind == Selection::Kind::Tuft && document_->project().findTuft(next.id))
     tufts.push_back(next.id);
+  setSelection(next, std::move(tufts));
+}
+
+void ToolController::setSelection(const Selection& next, std::vector<std::int32_t> tufts) {
   const bool changed = next != selection_ || tufts != tufts_;
   selection_ = next;
   tufts_ = std::move(tufts);
@@ -109,12 +113,7 @@ void ToolController::selectTufts(const std::vector<std::int32_t>& ids, std::int3
   if (std::find(tufts.begin(), tufts.end(), primary) == tufts.end())
     primary = tufts.empty() ? 0 : tufts.front();
   const Selection next = tufts.empty() ? Selection{} : Selection{Selection::Kind::Tuft, primary};
-  const bool changed = next != selection_ || tufts != tufts_;
-  selection_ = next;
-  tufts_ = std::move(tufts);
-  showSelection();
-  view_->scheduleRender();
-  if (changed) emit selectionChanged();
+  setSelection(next, std::move(tufts));
 }
 
 void ToolController::toggleTuft(std::int32_t id) {

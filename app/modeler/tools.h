@@ -144,6 +144,9 @@ private:
   void showSelection();
   void drawHint();
   const tuft::Tuft* selectedUserTuft() const;
+  //! Makes `next` the primary selection and `tufts` the selected tufts, shows them, and says so
+  //! when they changed.
+  void setSelection(const Selection& next, std::vector<std::int32_t> tufts);
   //! Ends a box selection at `position`: a box smaller than a click toggles the tuft there.
   void finishBox(const QPoint& position);
   //! The tufts of the selection kept after a document change, the primary one first if kept.

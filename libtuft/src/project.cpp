@@ -41,8 +41,7 @@ bool Fill::operator==(const Fill& o) const {
 
 bool Project::operator==(const Project& o) const {
   return version == o.version && name == o.name && head == o.head && settings == o.settings &&
-         tufts == o.tufts && fills == o.fills && references == o.references &&
-         groups == o.groups;
+         tufts == o.tufts && fills == o.fills && references == o.references && groups == o.groups;
 }
 
 bool TuftGroup::operator==(const TuftGroup& o) const {

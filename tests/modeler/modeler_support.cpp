@@ -17,6 +17,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
+#include <QUndoStack>
 #include <QTreeWidget>
 #include <QWindow>
 
@@ -41,16 +42,16 @@ MainWindowOptions quietOptions(const QString& recoveryFolder) {
 }
 
 void send(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
-          Qt::MouseButtons buttons) {
+          Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
   QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
-                    Qt::NoModifier);
+                    modifiers);
   QApplication::sendEvent(widget, &event);
 }
 
-void click(QWidget* widget, const QPoint& at) {
-  send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton);
-  send(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  send(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+void click(QWidget* widget, const QPoint& at, Qt::KeyboardModifiers modifiers) {
+  send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, modifiers);
+  send(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, modifiers);
+  send(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, modifiers);
 }
 
 void doubleClick(QWidget* widget, const QPoint& at) {
@@ -59,18 +60,24 @@ void doubleClick(QWidget* widget, const QPoint& at) {
   send(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
 }
 
-void drag(QWidget* widget, const QPoint& from, const QPoint& to, int steps) {
-  send(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton);
-  send(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+void drag(QWidget* widget, const QPoint& from, const QPoint& to, int steps,
+          Qt::KeyboardModifiers modifiers) {
+  send(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton, modifiers);
+  send(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
   for (int i = 1; i <= steps; ++i) {
     const QPoint at = from + (to - from) * i / steps;
-    send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    send(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton, modifiers);
   }
-  send(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  send(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
 }
 
 QPoint screenPoint(HairView* view, const Vec3& world) {
   return view->widgetPosition(world).toPoint();
+}
+
+QPoint tuftPoint(MainWindow& window, std::int32_t id) {
+  const Tuft* t = window.document()->project().findTuft(id);
+  return screenPoint(window.view(), t->points[t->points.size() / 2]);
 }
 
 Vec3 scalp(const Document& document, const Vec3& direction) {
@@ -240,6 +247,30 @@ std::int32_t ModelerTest::drawTuft(MainWindow& window, const Vec3& direction,
     return 0;
   }
   return window.document()->project().tufts.back().id;
+}
+
+void ModelerTest::oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
+                          const std::function<Project(const Project&)>& expected) {
+  Document* document = window.document();
+  QUndoStack* undo = document->undoStack();
+  const Project before = document->project();
+  const int steps = undo->count();
+  step();
+  const Project after = document->project();
+  QVERIFY2(!(after == before), what);
+  QVERIFY2(after == expected(before), what);
+  QCOMPARE(undo->count(), steps + 1);
+  QVERIFY2(hairIsFresh(*document), what);
+  undo->undo();
+  QVERIFY2(document->project() == before, what);
+  undo->redo();
+  QVERIFY2(document->project() == after, what);
+}
+
+std::vector<std::int32_t> ModelerTest::drawThree(MainWindow& window) {
+  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
+  return {drawTuft(window, {0.55, -0.55, 0.6}, shape), drawTuft(window, {-0.55, -0.55, 0.6}, shape),
+          drawTuft(window, {0.0, -0.45, 0.9}, shape)};
 }
 
 std::pair<std::int32_t, std::int32_t> ModelerTest::drawTwoBackTufts(MainWindow& window) {

@@ -43,13 +43,15 @@ MainWindowOptions quietOptions(const QString& recoveryFolder = {});
 //! double-click event and a second release. Sent straight to the view (QTest::mouseMove would
 //! move the real pointer and deliver later).
 void send(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
-          Qt::MouseButtons buttons);
-//! A move to `at`, then a left press and release there.
-void click(QWidget* widget, const QPoint& at);
+          Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
+//! A move to `at`, then a left press and release there (with `modifiers` held: Ctrl-click).
+void click(QWidget* widget, const QPoint& at, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 //! A click, then the double-click event and the second release.
 void doubleClick(QWidget* widget, const QPoint& at);
-//! A left press at `from`, `steps` moves with the button down to `to`, a release there.
-void drag(QWidget* widget, const QPoint& from, const QPoint& to, int steps = 8);
+//! A left press at `from`, `steps` moves with the button down to `to`, a release there (with
+//! `modifiers` held: Ctrl+drag).
+void drag(QWidget* widget, const QPoint& from, const QPoint& to, int steps = 8,
+          Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 //! A key pressed as the X server delivers it, to the window (shortcuts included). Shortcuts go
 //! to the active window only, and the modeler tests running beside this one have windows on the
 //! same display: the window is made active first. False when it does not become active.
@@ -72,6 +74,8 @@ double headSize(const Document& document);
 double distanceToHeadAlongView(const Document& document, HairView* view, const Vec3& p);
 //! The largest Radius of the swept vertices of one tuft.
 double maxRadius(const Document& document, std::int32_t id);
+//! The screen point of the middle control point of the user tuft `id`: a click there picks it.
+QPoint tuftPoint(MainWindow& window, std::int32_t id);
 //! The tuft ids of the cells of the hair polydata.
 std::set<int> cellTuftIds(vtkPolyData* hair);
 //! Whether the document's hair is exactly what a build from scratch makes of its project (no
@@ -133,9 +137,17 @@ protected:
                         const std::vector<QPoint>& offsets);
   //! Two short tufts drawn with drawTuft, one on each side of the back of the head.
   std::pair<std::int32_t, std::int32_t> drawTwoBackTufts(MainWindow& window);
+  //! Three short tufts drawn with drawTuft in the front view: right, left and middle of the
+  //! crown (0 for one that could not be drawn).
+  std::vector<std::int32_t> drawThree(MainWindow& window);
   //! The scripted session of the screenshot test, the undo test and the file tests: the
   //! project after each of its steps, the empty one first (none when a drawing failed).
   std::vector<Project> scriptedSession(MainWindow& window);
+  //! `step` is one undo step that gives `expected` of the project before it, its hair
+  //! rebuilt fresh; undo gives the project before it, redo the one after again. Names `what`
+  //! in failures.
+  void oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
+               const std::function<Project(const Project&)>& expected);
 
   QTemporaryDir temp_;
 

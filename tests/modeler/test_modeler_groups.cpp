@@ -43,36 +43,6 @@ using namespace tuft::modeler::testing;
 
 namespace {
 
-// Mouse input with modifiers, as the X server delivers it (send() sends none).
-void sendWith(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
-              Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
-  QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
-                    modifiers);
-  QApplication::sendEvent(widget, &event);
-}
-
-void clickWith(QWidget* widget, const QPoint& at, Qt::KeyboardModifiers modifiers) {
-  sendWith(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, modifiers);
-}
-
-void dragWith(QWidget* widget, const QPoint& from, const QPoint& to,
-              Qt::KeyboardModifiers modifiers) {
-  sendWith(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
-  for (int i = 1; i <= 8; ++i)
-    sendWith(widget, QEvent::MouseMove, from + (to - from) * i / 8, Qt::NoButton, Qt::LeftButton,
-             modifiers);
-  sendWith(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
-}
-
-// The screen point of the middle of a tuft's stroke: a click there picks the tuft.
-QPoint tuftPoint(MainWindow& window, std::int32_t id) {
-  const Tuft* t = window.document()->project().findTuft(id);
-  return screenPoint(window.view(), t->points[t->points.size() / 2]);
-}
-
 // The list row of kind `kind` and id `id`.
 QTreeWidgetItem* findRow(QTreeWidget* tree, int kind, std::int32_t id) {
   for (QTreeWidgetItemIterator it(tree); *it; ++it)
@@ -161,39 +131,7 @@ private slots:
   void groupsSurviveSaveAndOpen();
   void collapsedGroupStaysCollapsed();
   void lockedTwinIsNotEditedThroughSymmetry();
-
-private:
-  //! Three short tufts drawn in the front view: right, left and middle of the crown.
-  std::vector<std::int32_t> drawThree(MainWindow& window);
-  //! `step` is one undo step that gives `expected`; undo gives the project before it, redo
-  //! `expected` again. Names `what` in failures.
-  void oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-               const std::function<Project(const Project&)>& expected);
 };
-
-std::vector<std::int32_t> GroupsTest::drawThree(MainWindow& window) {
-  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
-  return {drawTuft(window, {0.55, -0.55, 0.6}, shape), drawTuft(window, {-0.55, -0.55, 0.6}, shape),
-          drawTuft(window, {0.0, -0.45, 0.9}, shape)};
-}
-
-void GroupsTest::oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-                         const std::function<Project(const Project&)>& expected) {
-  Document* document = window.document();
-  QUndoStack* undo = document->undoStack();
-  const Project before = document->project();
-  const int steps = undo->count();
-  step();
-  const Project after = document->project();
-  QVERIFY2(!(after == before), what);
-  QVERIFY2(after == expected(before), what);
-  QCOMPARE(undo->count(), steps + 1);
-  QVERIFY2(hairIsFresh(*document), what);
-  undo->undo();
-  QVERIFY2(document->project() == before, what);
-  undo->redo();
-  QVERIFY2(document->project() == after, what);
-}
 
 void GroupsTest::groupSelectionMakesAGroupRow() {
   auto window = makeWindow();
@@ -203,7 +141,7 @@ void GroupsTest::groupSelectionMakesAGroupRow() {
   HairView* view = window->view();
   ToolController* tools = window->tools();
   click(view, tuftPoint(*window, ids[0]));
-  clickWith(view, tuftPoint(*window, ids[1]), Qt::ControlModifier);
+  click(view, tuftPoint(*window, ids[1]), Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1]}));
   // An empty name cancels: no step.
   const int steps = window->document()->undoStack()->count();
@@ -245,7 +183,7 @@ void GroupsTest::groupSelectionMakesAGroupRow() {
 
   // Ctrl+G on a grouped tuft and an ungrouped one moves the grouped one into the new group.
   click(view, tuftPoint(*window, ids[1]));
-  clickWith(view, tuftPoint(*window, ids[2]), Qt::ControlModifier);
+  click(view, tuftPoint(*window, ids[2]), Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1], ids[2]}));
   oneStep(
       *window, "group a grouped tuft again",
@@ -400,7 +338,7 @@ void GroupsTest::hiddenGroupLeftOutOfViewNotExport() {
     for (const Vec3& p : document->project().findTuft(id)->points)
       box |= QRect(screenPoint(view, p), QSize(1, 1));
   box.adjust(-4, -4, 4, 4);
-  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier);
+  drag(view, box.topLeft(), box.bottomRight(), 8, Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({c}));
   QTest::keyClick(view, Qt::Key_Escape);
 
@@ -493,7 +431,7 @@ void GroupsTest::lockedGroupNotPickedNorEdited() {
   box.adjust(-4, -4, 4, 4);
   for (const Vec3& p : document->project().findTuft(b)->points)
     QVERIFY2(!box.contains(screenPoint(view, p)), "the left tuft must be outside the box");
-  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier);
+  drag(view, box.topLeft(), box.bottomRight(), 8, Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({c}));
 
   // Selected in the list, its panel is read-only and Transform off.

@@ -39,37 +39,6 @@ using namespace tuft::modeler::testing;
 
 namespace {
 
-// Mouse input with modifiers, as the X server delivers it (send() sends none).
-void sendWith(QWidget* widget, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
-              Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
-  QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
-                    modifiers);
-  QApplication::sendEvent(widget, &event);
-}
-
-void clickWith(QWidget* widget, const QPoint& at, Qt::KeyboardModifiers modifiers) {
-  sendWith(widget, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, modifiers);
-}
-
-void dragWith(QWidget* widget, const QPoint& from, const QPoint& to,
-              Qt::KeyboardModifiers modifiers) {
-  sendWith(widget, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton, modifiers);
-  sendWith(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
-  for (int i = 1; i <= 8; ++i)
-    sendWith(widget, QEvent::MouseMove, from + (to - from) * i / 8, Qt::NoButton, Qt::LeftButton,
-             modifiers);
-  sendWith(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
-}
-
-// The screen point of the middle of a tuft's stroke (its second control point): a click there
-// picks the tuft.
-QPoint tuftPoint(MainWindow& window, std::int32_t id) {
-  const Tuft* t = window.document()->project().findTuft(id);
-  return screenPoint(window.view(), t->points[t->points.size() / 2]);
-}
-
 // The list row of the user tuft `id`.
 QTreeWidgetItem* tuftRow(QTreeWidget* tree, std::int32_t id) {
   for (QTreeWidgetItemIterator it(tree); *it; ++it)
@@ -93,39 +62,7 @@ private slots:
   void deleteAndDuplicateSeveral();
   void linkTwinsAndSymmetricDuplicateAndFill();
   void severalTuftsSaveAsOnePreset();
-
-private:
-  //! Three short tufts drawn in the front view: right, left and middle of the crown.
-  std::vector<std::int32_t> drawThree(MainWindow& window);
-  //! `step` is one undo step that gives `expected`; undo gives the project before it, redo
-  //! `expected` again. Names `what` in failures.
-  void oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-               const std::function<Project(const Project&)>& expected);
 };
-
-std::vector<std::int32_t> SelectionTest::drawThree(MainWindow& window) {
-  const std::vector<QPoint> shape = {{0, -40}, {10, -80}};
-  return {drawTuft(window, {0.55, -0.55, 0.6}, shape), drawTuft(window, {-0.55, -0.55, 0.6}, shape),
-          drawTuft(window, {0.0, -0.45, 0.9}, shape)};
-}
-
-void SelectionTest::oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-                            const std::function<Project(const Project&)>& expected) {
-  Document* document = window.document();
-  QUndoStack* undo = document->undoStack();
-  const Project before = document->project();
-  const int steps = undo->count();
-  step();
-  const Project after = document->project();
-  QVERIFY2(!(after == before), what);
-  QVERIFY2(after == expected(before), what);
-  QCOMPARE(undo->count(), steps + 1);
-  QVERIFY2(hairIsFresh(*document), what);
-  undo->undo();
-  QVERIFY2(document->project() == before, what);
-  undo->redo();
-  QVERIFY2(document->project() == after, what);
-}
 
 void SelectionTest::ctrlClickSelectsSeveral() {
   auto window = makeWindow();
@@ -137,10 +74,10 @@ void SelectionTest::ctrlClickSelectsSeveral() {
   click(view, tuftPoint(*window, ids[0]));
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0]}));
   // Ctrl-click adds (the added one is the primary selection), Shift-click too.
-  clickWith(view, tuftPoint(*window, ids[1]), Qt::ControlModifier);
+  click(view, tuftPoint(*window, ids[1]), Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1]}));
   QCOMPARE(tools->selection().id, ids[1]);
-  clickWith(view, tuftPoint(*window, ids[2]), Qt::ShiftModifier);
+  click(view, tuftPoint(*window, ids[2]), Qt::ShiftModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1], ids[2]}));
   QVERIFY2(window->statusText().contains("3 selected"), qPrintable(window->statusText()));
   // The list shows all three selected; the window says what applies to them.
@@ -149,12 +86,12 @@ void SelectionTest::ctrlClickSelectsSeveral() {
   QVERIFY(window->transformPanel()->isEnabled());
   QCOMPARE(window->transformPanel()->title(), QString("Transform 3 tufts"));
   // Ctrl-click on a selected tuft takes it out; the one before becomes the primary one.
-  clickWith(view, tuftPoint(*window, ids[2]), Qt::ControlModifier);
+  click(view, tuftPoint(*window, ids[2]), Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[1]}));
   QCOMPARE(tools->selection().id, ids[1]);
   QVERIFY(!tuftRow(window->tuftTree(), ids[2])->isSelected());
   // Ctrl-click on nothing keeps the selection; a plain click on a tuft selects it alone.
-  clickWith(view, QPoint(5, 5), Qt::ControlModifier);
+  click(view, QPoint(5, 5), Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts().size(), std::size_t(2));
   click(view, tuftPoint(*window, ids[2]));
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[2]}));
@@ -186,7 +123,7 @@ void SelectionTest::boxSelectsTheTuftsInside() {
   for (const Vec3& p : project.findTuft(ids[1])->points)
     QVERIFY2(!box.contains(screenPoint(view, p)), "the left tuft must be outside the box");
   const Project before = project;
-  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier);
+  drag(view, box.topLeft(), box.bottomRight(), 8, Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[0], ids[2]}));
   QVERIFY2(window->statusText().contains("2 tuft(s) in the box"), qPrintable(window->statusText()));
   // A box selects; it changes nothing and orbits nothing.
@@ -195,9 +132,9 @@ void SelectionTest::boxSelectsTheTuftsInside() {
           window->document()->undoStack()->count() == 3);
   // Ctrl+drag again elsewhere replaces; Ctrl+Shift+drag adds.
   const QPoint left = tuftPoint(*window, ids[1]);
-  dragWith(view, left - QPoint(30, 60), left + QPoint(30, 60), Qt::ControlModifier);
+  drag(view, left - QPoint(30, 60), left + QPoint(30, 60), 8, Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1]}));
-  dragWith(view, box.topLeft(), box.bottomRight(), Qt::ControlModifier | Qt::ShiftModifier);
+  drag(view, box.topLeft(), box.bottomRight(), 8, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(tools->selectedTufts(), std::vector<std::int32_t>({ids[1], ids[0], ids[2]}));
   // A tuft on the back of the head, drawn in the back view: seen from the front it is behind
   // the head, and a box over the whole head leaves it out.
@@ -211,10 +148,10 @@ void SelectionTest::boxSelectsTheTuftsInside() {
     for (const Vec3& p : t.points) all |= QRect(screenPoint(view, p), QSize(1, 1));
   all.adjust(-4, -4, 4, 4);
   QVERIFY(all.contains(screenPoint(view, window->document()->project().findTuft(back)->points[0])));
-  dragWith(view, all.topLeft(), all.bottomRight(), Qt::ControlModifier);
+  drag(view, all.topLeft(), all.bottomRight(), 8, Qt::ControlModifier);
   QCOMPARE(tools->selectedTufts(), ids);
   // A box over empty space selects nothing.
-  dragWith(view, QPoint(2, 2), QPoint(30, 30), Qt::ControlModifier);
+  drag(view, QPoint(2, 2), QPoint(30, 30), 8, Qt::ControlModifier);
   QVERIFY(tools->selectedTufts().empty());
   QVERIFY2(window->statusText().contains("No tuft in the box"), qPrintable(window->statusText()));
 }

@@ -51,10 +51,6 @@ private:
   //! one undo step, exactly as addTwin makes it.
   std::int32_t drawWithTwin(MainWindow& window, const Vec3& direction,
                             const std::vector<QPoint>& offsets);
-  //! `step` is one undo step that gives `expected`; undo gives the project before it, redo
-  //! `expected` again. Names `what` in failures.
-  void oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-               const std::function<Project(const Project&)>& expected);
 };
 
 bool SymmetryTest::turnOn(MainWindow& window) {
@@ -91,24 +87,6 @@ std::int32_t SymmetryTest::drawWithTwin(MainWindow& window, const Vec3& directio
   if (!(addTwin(drawn, id, *document->head().surface).project == after)) return 0;
   if (window.tools()->selection().id != id) return 0;
   return id;
-}
-
-void SymmetryTest::oneStep(MainWindow& window, const char* what, const std::function<void()>& step,
-                           const std::function<Project(const Project&)>& expected) {
-  Document* document = window.document();
-  QUndoStack* undo = document->undoStack();
-  const Project before = document->project();
-  const int steps = undo->count();
-  step();
-  const Project after = document->project();
-  QVERIFY2(!(after == before), what);
-  QVERIFY2(after == expected(before), what);
-  QCOMPARE(undo->count(), steps + 1);
-  QVERIFY2(hairIsFresh(*document), what);
-  undo->undo();
-  QVERIFY2(document->project() == before, what);
-  undo->redo();
-  QVERIFY2(document->project() == after, what);
 }
 
 void SymmetryTest::symmetryDrawsATwin() {

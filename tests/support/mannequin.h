@@ -1,7 +1,7 @@
 #pragma once
 //! \file mannequin.h
-//! The bundled mannequin head (data/heads/mannequin.ply: binary little-endian, float x y z,
-//! faces as a uchar count and int indices; H at the origin, data/heads/mannequin.json), read
+//! The bundled heads (data/heads/*.ply: binary little-endian, float x y z, faces as a uchar
+//! count and int indices; the mannequin's H at the origin, data/heads/mannequin.json), read
 //! without VTK, for the core's tests that need the real head.
 
 #include "tuft/error.h"
@@ -17,9 +17,10 @@
 
 namespace tuft::test {
 
-//! The mannequin as a mesh; InvalidInput for a missing or broken file.
-inline HeadMesh readMannequinHead() {
-  const std::string path = std::string(TUFT_TEST_DATA_DIR) + "/heads/mannequin.ply";
+//! A bundled head's PLY file as tuft-make-head writes it (binary little-endian, float x y z,
+//! faces as a uchar count and int indices), named after its path, its H left unset; InvalidInput
+//! for a missing, broken or other file.
+inline HeadMesh readBundledHeadPly(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path + ": cannot open");
   std::string line;
@@ -28,12 +29,15 @@ inline HeadMesh readMannequinHead() {
     std::istringstream words(line);
     std::string a, b;
     std::size_t n = 0;
-    words >> a >> b >> n;
+    words >> a >> b;
+    if (a == "format" && b != "binary_little_endian")
+      throw InvalidInput(path + ": not binary little-endian");
+    words >> n;
     if (a == "element" && b == "vertex") vertices = n;
     if (a == "element" && b == "face") faces = n;
   }
   HeadMesh mesh;
-  mesh.name = "mannequin";
+  mesh.name = path;
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
   std::size_t at = 0;
@@ -55,7 +59,15 @@ inline HeadMesh readMannequinHead() {
     take(idx, sizeof idx);
     mesh.triangles.push_back({std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2])});
   }
-  mesh.center = Vec3(0.0); // mannequin.json
+  return mesh;
+}
+
+//! The mannequin as a mesh, H at the origin (mannequin.json); InvalidInput for a missing or
+//! broken file.
+inline HeadMesh readMannequinHead() {
+  HeadMesh mesh = readBundledHeadPly(std::string(TUFT_TEST_DATA_DIR) + "/heads/mannequin.ply");
+  mesh.name = "mannequin";
+  mesh.center = Vec3(0.0);
   return mesh;
 }
 

@@ -16,7 +16,9 @@
 #include "projects.h"
 #include "tufts.h"
 
+#include "mannequin.h"
 #include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,45 +42,10 @@ using tuft::test::invalidInputMessage;
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-// The bundled heads' PLY layout as tuft-make-head writes it (data/heads/mannequin.ply: binary
-// little-endian, float x y z, faces as a uchar count and int indices), read here so that the core's
+// The bundled heads' PLY files, read without VTK (tests/support/mannequin.h), so that the core's
 // tests load the sample projects with their real head and H, as the programs do.
 HeadMesh readBundledPly(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open");
-  std::string line;
-  std::size_t vertices = 0, faces = 0;
-  while (std::getline(in, line) && line != "end_header") {
-    std::istringstream words(line);
-    std::string word, kind;
-    words >> word;
-    if (word == "format" && (words >> kind, kind != "binary_little_endian"))
-      throw InvalidInput(path + ": not binary little-endian");
-    if (word == "element") {
-      std::size_t count = 0;
-      words >> kind >> count;
-      (kind == "vertex" ? vertices : faces) = count;
-    }
-  }
-  HeadMesh mesh;
-  mesh.name = path;
-  mesh.vertices.resize(vertices);
-  for (Vec3& v : mesh.vertices) {
-    float xyz[3];
-    in.read(reinterpret_cast<char*>(xyz), sizeof xyz);
-    v = Vec3(xyz[0], xyz[1], xyz[2]);
-  }
-  mesh.triangles.resize(faces);
-  for (auto& t : mesh.triangles) {
-    unsigned char count = 0;
-    std::int32_t index[3];
-    in.read(reinterpret_cast<char*>(&count), 1);
-    if (count != 3) throw InvalidInput(path + ": a face is not a triangle");
-    in.read(reinterpret_cast<char*>(index), sizeof index);
-    t = {std::uint32_t(index[0]), std::uint32_t(index[1]), std::uint32_t(index[2])};
-  }
-  if (!in) throw InvalidInput(path + ": truncated");
-  return mesh;
+  return tuft::test::readBundledHeadPly(path);
 }
 
 const std::string kData = TUFT_TEST_DATA_DIR;

@@ -6,6 +6,8 @@
 #include "tuft/head.h"
 #include "tuft/spring.h"
 
+#include "mannequin.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -78,46 +80,9 @@ Vec3 apply(const glm::dmat4& m, const Vec3& p) {
   return Vec3(m * glm::dvec4(p, 1.0));
 }
 
-// The bundled mannequin (data/heads/mannequin.ply: binary little-endian, float x y z, faces as
-// a uchar count and int indices), read without VTK.
+// The bundled mannequin, read without VTK (tests/support/mannequin.h).
 HeadMesh readMannequin() {
-  const std::string path = std::string(TUFT_TEST_DATA_DIR) + "/heads/mannequin.ply";
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << path;
-  std::string line;
-  std::size_t vertices = 0, faces = 0;
-  while (std::getline(in, line) && line != "end_header") {
-    std::istringstream words(line);
-    std::string a, b;
-    std::size_t n = 0;
-    words >> a >> b >> n;
-    if (a == "element" && b == "vertex") vertices = n;
-    if (a == "element" && b == "face") faces = n;
-  }
-  HeadMesh mesh;
-  mesh.name = "mannequin";
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t at = 0;
-  auto take = [&](void* out, std::size_t size) {
-    if (at + size > bytes.size()) throw InvalidInput(path + ": truncated");
-    std::memcpy(out, bytes.data() + at, size);
-    at += size;
-  };
-  for (std::size_t i = 0; i < vertices; ++i) {
-    float xyz[3];
-    take(xyz, sizeof xyz);
-    mesh.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
-  }
-  for (std::size_t i = 0; i < faces; ++i) {
-    std::uint8_t n = 0;
-    take(&n, 1);
-    EXPECT_EQ(n, 3);
-    std::int32_t idx[3];
-    take(idx, sizeof idx);
-    mesh.triangles.push_back({std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2])});
-  }
-  mesh.center = Vec3(0.0); // mannequin.json
-  return mesh;
+  return tuft::test::readMannequinHead();
 }
 
 } // namespace
