@@ -17,8 +17,8 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
-#include <QUndoStack>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QWindow>
 
 #include <vtkCamera.h>
