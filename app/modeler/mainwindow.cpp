@@ -335,7 +335,8 @@ void MainWindow::projectChanged() {
   clock.start();
   // The tufts of hidden groups are left out of the view (a change of them makes the view's
   // copy anew, which takes the hair's change too).
-  if (!view_->setHiddenTufts(hiddenTuftIds())) view_->hairChanged();
+  if (!view_->setHiddenTufts(hiddenTufts(document_->project(), document_->hairstyle())))
+    view_->hairChanged();
   tools_->refresh();
   swingProjectChanged();
   if (tree_->rebuild(*document_))

@@ -195,11 +195,8 @@ private:
   //! The selected drawn tufts for an edit named `title`; empty (and reported) when none is
   //! selected or one is locked.
   std::vector<std::int32_t> editableSelection(const QString& title);
-  //! The tufts the view leaves out: those of hidden groups, and the tufts of fills between two
-  //! hidden tufts.
-  std::vector<std::int32_t> hiddenTuftIds() const;
-  //! With Symmetry on, `ids` without the tufts whose twin comes earlier in it (an edit goes to
-  //! one of the two and reaches the other through withTwinsFollowing); `ids` otherwise.
+  //! With Symmetry on, tuft::oneOfEachTwin of `ids` (an edit goes to one of the two and reaches
+  //! the other through withTwinsFollowing); `ids` otherwise.
   std::vector<std::int32_t> oneOfEachTwin(const std::vector<std::int32_t>& ids) const;
   //! With Symmetry on, InvalidInput naming the first twin of `ids` that is in a locked group
   //! (an edit would change it); nothing otherwise.

@@ -138,9 +138,7 @@ bool MainWindow::createFill(const Fill& values) {
   // the twins in the same step: the same densities the other way round the head (a mirror
   // turns counter-clockwise into clockwise), unless the twins are its own two ends the other
   // way about (the mirrored fill would be itself).
-  const std::int32_t startTwin = tools_->symmetry() ? twinOf(project, fill.start) : 0;
-  const std::int32_t endTwin = tools_->symmetry() ? twinOf(project, fill.end) : 0;
-  const bool mirrored = startTwin && endTwin && !(startTwin == fill.end && endTwin == fill.start);
+  const bool mirrored = tools_->symmetry() && hasMirrorFill(project, fill);
   EditResult made;
   std::int32_t mirrorId = 0;
   if (!applyChange(tr("New fill"), [&] {

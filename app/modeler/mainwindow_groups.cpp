@@ -21,7 +21,6 @@
 #include <QMenuBar>
 
 #include <algorithm>
-#include <set>
 
 namespace tuft::modeler {
 
@@ -152,30 +151,8 @@ std::vector<std::int32_t> MainWindow::editableSelection(const QString& title) {
   return ids;
 }
 
-std::vector<std::int32_t> MainWindow::hiddenTuftIds() const {
-  const Project& project = document_->project();
-  std::vector<std::int32_t> hidden;
-  for (const TuftGroup& g : project.groups)
-    if (g.hidden) hidden.insert(hidden.end(), g.tufts.begin(), g.tufts.end());
-  if (hidden.empty()) return hidden;
-  const std::set<std::int32_t> users(hidden.begin(), hidden.end());
-  for (const Fill& f : project.fills)
-    if (users.count(f.start) && users.count(f.end)) {
-      const std::vector<std::int32_t> made = document_->generatedTufts(f.id);
-      hidden.insert(hidden.end(), made.begin(), made.end());
-    }
-  return hidden;
-}
-
 std::vector<std::int32_t> MainWindow::oneOfEachTwin(const std::vector<std::int32_t>& ids) const {
-  if (!tools_->symmetry()) return ids;
-  std::vector<std::int32_t> kept;
-  for (const std::int32_t id : ids) {
-    const std::int32_t twin = twinOf(document_->project(), id);
-    if (twin && std::find(kept.begin(), kept.end(), twin) != kept.end()) continue;
-    kept.push_back(id);
-  }
-  return kept;
+  return tools_->symmetry() ? tuft::oneOfEachTwin(document_->project(), ids) : ids;
 }
 
 void MainWindow::refuseLockedTwins(const std::vector<std::int32_t>& ids) const {

@@ -131,4 +131,21 @@ std::string groupLabel(const TuftGroup& group) {
   return group.name.empty() ? "Group " + std::to_string(group.id) : group.name;
 }
 
+std::vector<std::int32_t> hiddenTufts(const Project& project, const Hairstyle& hairstyle) {
+  std::vector<std::int32_t> hidden;
+  if (std::none_of(project.groups.begin(), project.groups.end(),
+                   [](const TuftGroup& g) { return g.hidden; }))
+    return hidden;
+  for (std::size_t i = 0; i < hairstyle.tufts.size(); ++i) {
+    const Tuft& tuft = hairstyle.tufts[i];
+    const std::optional<std::int32_t> fill = hairstyle.generatingFill(i);
+    const Fill* from = fill ? project.findFill(*fill) : nullptr;
+    const bool out =
+        fill ? from && isTuftHidden(project, from->start) && isTuftHidden(project, from->end)
+             : isTuftHidden(project, tuft.id);
+    if (out) hidden.push_back(tuft.id);
+  }
+  return hidden;
+}
+
 } // namespace tuft

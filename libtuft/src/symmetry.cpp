@@ -139,4 +139,21 @@ std::int32_t mirrorFillOf(const Project& project, std::int32_t id) {
   return 0;
 }
 
+bool hasMirrorFill(const Project& project, const Fill& fill) {
+  const std::int32_t start = twinOf(project, fill.start);
+  const std::int32_t end = twinOf(project, fill.end);
+  return start && end && !(start == fill.end && end == fill.start);
+}
+
+std::vector<std::int32_t> oneOfEachTwin(const Project& project,
+                                        const std::vector<std::int32_t>& ids) {
+  std::vector<std::int32_t> kept;
+  for (const std::int32_t id : ids) {
+    const std::int32_t twin = twinOf(project, id);
+    if (twin && std::find(kept.begin(), kept.end(), twin) != kept.end()) continue;
+    kept.push_back(id);
+  }
+  return kept;
+}
+
 } // namespace tuft

@@ -295,6 +295,23 @@ TEST(Symmetry, MirroredFillGoesBetweenTheTwinsTheOtherWayRound) {
   EXPECT_EQ(invalidInputMessage([&] { tuft::mirrorFillOf(alone, 5); }), "fill 5 does not exist");
 }
 
+TEST(Symmetry, OneOfEachTwinAndWhichFillsHaveAMirror) {
+  // Tuft 1 and its twin 3, tuft 2 and its twin 4.
+  Project project = tuft::addTwin(base(), 1, boxHead()).project;
+  project = tuft::addTwin(project, 2, boxHead()).project;
+  EXPECT_EQ(tuft::oneOfEachTwin(project, {1, 2, 3}), (std::vector<std::int32_t>{1, 2}));
+  EXPECT_EQ(tuft::oneOfEachTwin(project, {3, 1, 4}), (std::vector<std::int32_t>{3, 4}));
+  Fill fill;
+  fill.start = 1;
+  fill.end = 2;
+  EXPECT_TRUE(tuft::hasMirrorFill(project, fill));
+  fill.end = 3; // from a tuft to its own twin: the mirror image is 3 to 1, the same span
+  EXPECT_FALSE(tuft::hasMirrorFill(project, fill));
+  const Project alone = base(); // no twins
+  EXPECT_FALSE(tuft::hasMirrorFill(alone, alone.fills[0]));
+  EXPECT_EQ(tuft::oneOfEachTwin(alone, {2, 1}), (std::vector<std::int32_t>{2, 1}));
+}
+
 TEST(SymmetryFile, MirrorOfRoundTripsAndIsWrittenOnlyWhenSet) {
   using namespace tuft::test;
   const Project plain = validProject();

@@ -12,6 +12,7 @@
 #include "tuft/project.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace tuft {
 
@@ -46,6 +47,15 @@ EditResult deleteWithTwin(const Project& project, std::int32_t id);
 //! Shorter stays), every other value, its id and name included, kept. InvalidInput when an end
 //! has no twin.
 Fill mirroredFill(const Project& project, const Fill& fill);
+
+//! Whether New Fill with symmetry makes a mirror image of `fill`: both its ends have twins, and
+//! its mirror image is not itself again (ends that are each other's twins, the other way about).
+bool hasMirrorFill(const Project& project, const Fill& fill);
+
+//! `ids` without the tufts whose twin comes earlier in it: an edit of one twin reaches the other
+//! through propagateToTwin, so each pair is edited once.
+std::vector<std::int32_t> oneOfEachTwin(const Project& project,
+                                        const std::vector<std::int32_t>& ids);
 
 //! The fill between the twins of the ends of the fill `id`, as mirroredFill makes its ends
 //! (start to start, end to end); 0 when an end has no twin or there is no such fill.
